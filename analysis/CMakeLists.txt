@@ -1,0 +1,1 @@
+# crater_analysis arrives with its issue

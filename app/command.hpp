@@ -1,0 +1,25 @@
+#pragma once
+// A subcommand of `crater`: its name, one-line summary, --help text and entry point.
+#include <string>
+#include <vector>
+
+namespace crater {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  const char* help;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+const std::vector<Command>& commands();
+
+// Exit statuses: 0 success, 1 run failure (a guard stopped the run), 2 bad input.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRunFailed = 1;
+inline constexpr int kExitBadInput = 2;
+
+int cmd_info(const std::vector<std::string>& args);
+int cmd_keys(const std::vector<std::string>& args);
+
+}  // namespace crater

@@ -1,0 +1,1 @@
+# crater_io arrives with its issue

@@ -1,0 +1,1 @@
+# crater_render arrives with its issue

@@ -1,0 +1,7 @@
+add_library(crater_sim
+  scene_schema.cpp
+  scene_parser.cpp
+  derived_parameters.cpp
+  two_grain_collision.cpp
+)
+target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

@@ -1,0 +1,25 @@
+#pragma once
+// Hertzian contact, LAMMPS pair gran/hertz/history and fix wall/gran hertz/history: the
+// Hooke normal and tangential forces multiplied by sqrt(delta R_i R_j / (R_i + R_j))
+// (against a wall sqrt(delta R_i)). Units: k in Pa (N/m^2), gamma in 1/(s m).
+#include <cmath>
+
+namespace crater {
+
+struct HertzContact {
+  static constexpr bool is_hertz = true;
+  double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0, mu = 0;
+
+  // Same operation order as LAMMPS: sqrt((radsum - r) * radi * radj / radsum).
+  static double pair_scale(double overlap, double ri, double rj, double radsum) {
+    return std::sqrt(overlap * ri * rj / radsum);
+  }
+  static double wall_scale(double overlap, double r) { return std::sqrt(overlap * r); }
+
+  // Elastic normal energy: integral of k_n sqrt(R_eff) delta^1.5 = 2/5 k_n sqrt(R_eff) delta^2.5.
+  double normal_energy(double overlap, double reff) const {
+    return 0.4 * k_n * std::sqrt(reff * overlap) * overlap * overlap;
+  }
+};
+
+}  // namespace crater

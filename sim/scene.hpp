@@ -1,0 +1,132 @@
+#pragma once
+// A validated scene: what a scene file asks for, in SI units, before anything is derived.
+// Parsing and validation live in scene_parser.cpp; the key table (names, units, defaults,
+// ranges) in scene_schema.cpp, which docs/scenes.md documents key by key.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace crater {
+
+// A bad scene file, data file or command-line value. The message is one line naming the
+// file, line and key and what is allowed. The command exits with status 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class ContactLaw { hooke, hertz };
+enum class MassModel { sphere, disc };  // 2D only: LAMMPS sphere-in-plane or set density/disc
+enum class BedSource { pour, lammps_data, checkpoint };
+
+struct GrainsSpec {
+  std::int64_t count = 0;
+  std::vector<double> diameters;      // m
+  std::vector<double> fractions;      // number fractions, sum 1
+  std::optional<double> density;      // kg/m^3 (sphere) or kg/m^2 (disc)
+  std::optional<double> mass_smallest;  // kg; fixes the density instead
+  MassModel mass_model = MassModel::sphere;
+  std::uint64_t seed = 1;
+};
+
+struct BoxSpec {
+  double width = 0;    // x extent, m
+  double depth = 0;    // y extent (3D), m
+  double height = 0;   // vertical extent, m
+  bool periodic_x = true;
+  bool periodic_y = true;  // 3D only
+};
+
+struct ContactSpec {
+  ContactLaw law = ContactLaw::hooke;
+  double k_n = 0;       // hooke: N/m; hertz: Pa (N/m^2)
+  double k_t = 0;       // same units as k_n
+  double gamma_n = 0;   // hooke: 1/s; hertz: 1/(s m)
+  double gamma_t = 0;   // same units as gamma_n
+  double mu = 0;
+  std::optional<double> restitution;  // e for the smallest pair; sets gamma_n
+  bool gamma_n_given = false;
+  bool clip_normal_force = false;     // LAMMPS default: no clipping
+};
+
+struct TimeSpec {
+  std::optional<double> dt;           // s
+  double dt_over_tcol = 1.0 / 50.0;
+  std::optional<std::int64_t> steps;
+  std::optional<double> duration;     // s
+  std::optional<double> reference_speed;  // m/s, Hertz t_col (default: V0 or free fall)
+  bool allow_unstable = false;
+};
+
+struct IntruderSpec {
+  bool present = false;
+  std::optional<double> diameter;     // m
+  double diameter_over_dp = 10.0;
+  std::optional<double> density;      // same convention as grains
+  std::optional<double> v0;           // m/s, downward
+  std::optional<double> v0_over_va;
+  double gap_over_dp = 0.05;          // gap above the highest grain under it, in D_p
+  double rest_speed = 0.0;            // m/s; 0 = 1e-3 V0
+  double rest_time = 0.0;             // s; 0 = 50 t_col
+  std::optional<double> max_time;     // s
+};
+
+struct BedSpec {
+  BedSource source = BedSource::pour;
+  std::string file;                   // LAMMPS data file or checkpoint (resolved path)
+  int layers = 10;
+  double settle_time = 0;             // s; 0 = automatic
+};
+
+struct OutputSpec {
+  std::int64_t interval = 100;        // steps, for intruder.csv and energy.csv
+  bool intruder_csv = true;
+  bool energy_csv = true;
+  std::int64_t hdf5_interval = 0;     // steps, 0 = no run.h5
+  std::int64_t vtu_interval = 0;      // steps, 0 = no vtu/
+};
+
+struct VideoSpec {
+  std::string view;                   // force-chains, displacement, velocity, quantity, photoelastic
+  std::string file;                   // under DIR/videos/
+  std::int64_t interval = 100;        // steps per frame
+  int fps = 30;
+  int width = 1920, height = 1080;
+  double magnify = 40.0;
+  std::string quantity = "speed";
+  double threshold = 0.0;             // f/<f> below which contacts are not drawn
+  std::string camera = "bed";         // bed or follow
+};
+
+struct GuardSpec {
+  double max_overlap = 0.5;           // fraction of the smaller diameter
+};
+
+struct Scene {
+  std::string path;                   // the file it came from
+  std::string name;
+  int dimension = 2;
+  GrainsSpec grains;
+  BoxSpec box;
+  ContactSpec contact;
+  double gravity = 9.8;               // m/s^2
+  TimeSpec time;
+  IntruderSpec intruder;
+  BedSpec bed;
+  OutputSpec output;
+  std::vector<VideoSpec> videos;
+  GuardSpec guards;
+  std::string source_text;            // the file as read, for scene.toml in the run directory
+  std::map<std::string, int> lines;   // "section.key" -> line in the file, for messages
+
+  // "FILE:LINE: [section] key" for a message about that key (LINE omitted if unknown).
+  std::string where(const std::string& section, const std::string& key) const;
+};
+
+// Parses and validates a scene file; throws InputError with a one-line message.
+Scene load_scene(const std::string& path);
+Scene parse_scene(const std::string& text, const std::string& path);
+
+}  // namespace crater

@@ -1,0 +1,5 @@
+include(GoogleTest)
+add_executable(test_scene scene_test.cpp derived_parameters_test.cpp)
+target_link_libraries(test_scene PRIVATE crater_sim GTest::gtest_main)
+target_compile_definitions(test_scene PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
+gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)

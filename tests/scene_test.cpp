@@ -1,0 +1,161 @@
+// Scene parsing and validation: every shipped scene parses; bad scenes fail with one line
+// naming the key and exit status 2.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "sim/derived_parameters.hpp"
+#include "sim/scene.hpp"
+#include "sim/scene_schema.hpp"
+
+namespace fs = std::filesystem;
+using namespace crater;
+
+namespace {
+
+const char* kGood = R"([scene]
+dimension = 2
+[grains]
+count = 100
+diameters = [0.2, 0.28]
+mass_smallest = 0.133
+[box]
+width = 4.0
+height = 20.0
+[contact]
+k_n = 2e5
+restitution = 0.9
+[intruder]
+v0_over_va = 0.03
+)";
+
+// Replace the line starting with `prefix` by `line` (or append `line` if prefix is empty).
+std::string edit(const std::string& prefix, const std::string& line) {
+  std::string s = kGood;
+  if (prefix.empty()) return s + line + "\n";
+  auto pos = s.find(prefix);
+  EXPECT_NE(pos, std::string::npos) << prefix;
+  auto end = s.find('\n', pos);
+  return s.substr(0, pos) + line + s.substr(end);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    Scene s = parse_scene(text, "bad.toml");
+    derive_parameters(s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string run_capture(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (p && fgets(buf, sizeof buf, p)) out += buf;
+  int st = pclose(p);
+  *status = WEXITSTATUS(st);
+  return out;
+}
+
+}  // namespace
+
+TEST(Scene, EveryShippedSceneParsesAndDerives) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(CRATER_SOURCE_DIR) / "scenes")) {
+    if (e.path().extension() != ".toml") continue;
+    SCOPED_TRACE(e.path().string());
+    Scene s = load_scene(e.path().string());
+    DerivedParameters p = derive_parameters(s);
+    EXPECT_GT(p.dt, 0);
+    EXPECT_GT(p.t_col, p.dt);
+    ++n;
+  }
+  EXPECT_GE(n, 6);
+}
+
+TEST(Scene, GoodSceneParses) {
+  Scene s = parse_scene(kGood, "good.toml");
+  EXPECT_EQ(s.dimension, 2);
+  EXPECT_EQ(s.grains.count, 100);
+  EXPECT_NEAR(s.contact.k_t, 2e5 * 2.0 / 7.0, 1e-9);
+  EXPECT_TRUE(s.intruder.present);
+}
+
+struct BadCase {
+  const char* name;
+  std::string text;
+  const char* expected;  // regex the one-line message must match
+};
+
+TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
+  const std::vector<BadCase> cases = {
+      {"unknown key", edit("k_n = 2e5", "k_nn = 2e5"), R"(bad\.toml:11: unknown key 'k_nn' in \[contact\]; did you mean 'k_n'\?)"},
+      {"unknown section", edit("[box]", "[boxx]"), R"(bad\.toml:7: unknown section \[boxx\]; did you mean \[box\]\?)"},
+      {"wrong type", edit("count = 100", "count = \"many\""), R"(bad\.toml:4: \[grains\] count must be an integer)"},
+      {"float for integer", edit("count = 100", "count = 100.5"), R"(\[grains\] count must be an integer)"},
+      {"negative stiffness", edit("k_n = 2e5", "k_n = -2e5"), R"(bad\.toml:11: \[contact\] k_n = -200000: must be > 0)"},
+      {"zero stiffness", edit("k_n = 2e5", "k_n = 0"), R"(\[contact\] k_n = 0: must be > 0)"},
+      {"negative mu", edit("", "mu = -0.1").replace(std::string(kGood).find("[intruder]"), 0, "mu = -0.1\n"), R"(\[contact\] mu = -0.1: must be >= 0)"},
+      {"e above 1", edit("restitution = 0.9", "restitution = 1.2"), R"(bad\.toml:12: \[contact\] restitution = 1.2: must be in \(0, 1\])"},
+      {"e zero", edit("restitution = 0.9", "restitution = 0"), R"(\[contact\] restitution = 0: must be in \(0, 1\])"},
+      {"e and gamma", edit("restitution = 0.9", "restitution = 0.9\ngamma_n = 600"), R"(give gamma_n or restitution, not both)"},
+      {"bed too big", edit("count = 100", "count = 100000"), R"(bad\.toml:9: \[box\] height = 20 m: 100000 grains need a bed)"},
+      {"dt above limit", edit("[intruder]", "[time]\ndt = 0.01\n[intruder]"), R"(\[time\] dt = 0\.01: above the stable limit)"},
+      {"negative diameter", edit("diameters = [0.2, 0.28]", "diameters = [0.2, -0.28]"), R"(\[grains\] diameters = -0\.28: every diameter must be > 0)"},
+      {"fractions sum", edit("mass_smallest = 0.133", "mass_smallest = 0.133\nfractions = [0.5, 0.6]"), R"(fractions must sum to 1)"},
+      {"dimension", edit("dimension = 2", "dimension = 4"), R"(\[scene\] dimension = 4: must be 2 or 3)"},
+      {"no mass", edit("mass_smallest = 0.133", ""), R"(needs density \(kg/m\^3\) or mass_smallest)"},
+      {"box narrower than grain", edit("width = 4.0", "width = 0.1"), R"(\[box\] width = 0\.1: must exceed the largest grain diameter)"},
+      {"bad law", edit("k_n = 2e5", "k_n = 2e5\nlaw = \"linear\""), R"(\[contact\] law = "linear": must be "hooke" or "hertz")"},
+      {"odd video size", edit("", "[[video]]\nview = \"force-chains\"\nwidth = 1921"), R"(\[\[video\]\] width = 1921: must be even)"},
+      {"bad view", edit("", "[[video]]\nview = \"force-chain\""), R"(unknown view.*did you mean "force-chains")"},
+      {"syntax", edit("count = 100", "count = = 100"), R"(bad\.toml:4:\d+: TOML syntax error)"},
+      {"disc in 3D", edit("dimension = 2", "dimension = 3").replace(std::string(kGood).find("[box]"), 0, "mass_model = \"disc\"\n"), R"(disc is for 2D scenes only)"},
+      {"missing bed file", edit("", "[bed]\nsource = \"lammps_data\"\nfile = \"nope.data\""), R"(\[bed\] file = ".*nope\.data": no such file)"},
+      {"mass model", edit("mass_smallest = 0.133", "mass_smallest = 0.133\nmass_model = \"cube\""), R"(mass_model = "cube": must be "sphere" or "disc")"},
+      {"v0 and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nv0 = 3.0"), R"(give v0 or v0_over_va, not both)"},
+  };
+  EXPECT_GE(cases.size(), 15u);
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::string msg = error_of(c.text);
+    EXPECT_FALSE(msg.empty()) << "scene was accepted:\n" << c.text;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_TRUE(std::regex_search(msg, std::regex(c.expected))) << "message: " << msg << "\nexpected: " << c.expected;
+  }
+}
+
+TEST(Scene, BadSceneExitsWithStatusTwoAndWritesNothing) {
+  fs::path dir = fs::temp_directory_path() / "crater_bad_scene_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.toml") << edit("k_n = 2e5", "k_nn = 2e5");
+  int status = 0;
+  std::string out = run_capture(std::string(CRATER_BINARY) + " info " + (dir / "bad.toml").string(), &status);
+  EXPECT_EQ(status, 2) << out;
+  EXPECT_NE(out.find("unknown key 'k_nn' in [contact]; did you mean 'k_n'?"), std::string::npos) << out;
+  int files = 0;
+  for (auto& e : fs::directory_iterator(dir)) { (void)e; ++files; }
+  EXPECT_EQ(files, 1);
+  fs::remove_all(dir);
+}
+
+TEST(Scene, DocsDescribeEveryKey) {
+  std::ifstream in(fs::path(CRATER_SOURCE_DIR) / "docs" / "scenes.md");
+  ASSERT_TRUE(in) << "docs/scenes.md is missing";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string doc = ss.str();
+  for (const auto& k : scene_keys()) {
+    std::string row = "| `" + std::string(k.key) + "` |";
+    std::string head = "[" + std::string(k.section) + "]";
+    EXPECT_NE(doc.find(head), std::string::npos) << head;
+    EXPECT_NE(doc.find(row), std::string::npos) << k.section << "." << k.key << " is not in docs/scenes.md";
+  }
+}
