@@ -101,7 +101,7 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"float for integer", edit("count = 100", "count = 100.5"), R"(\[grains\] count must be an integer)"},
       {"negative stiffness", edit("k_n = 2e5", "k_n = -2e5"), R"(bad\.toml:11: \[contact\] k_n = -200000: must be > 0)"},
       {"zero stiffness", edit("k_n = 2e5", "k_n = 0"), R"(\[contact\] k_n = 0: must be > 0)"},
-      {"negative mu", edit("", "mu = -0.1").replace(std::string(kGood).find("[intruder]"), 0, "mu = -0.1\n"), R"(\[contact\] mu = -0.1: must be >= 0)"},
+      {"negative mu", edit("restitution = 0.9", "restitution = 0.9\nmu = -0.1"), R"(\[contact\] mu = -0.1: must be >= 0)"},
       {"e above 1", edit("restitution = 0.9", "restitution = 1.2"), R"(bad\.toml:12: \[contact\] restitution = 1.2: must be in \(0, 1\])"},
       {"e zero", edit("restitution = 0.9", "restitution = 0"), R"(\[contact\] restitution = 0: must be in \(0, 1\])"},
       {"e and gamma", edit("restitution = 0.9", "restitution = 0.9\ngamma_n = 600"), R"(give gamma_n or restitution, not both)"},
