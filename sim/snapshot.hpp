@@ -15,9 +15,10 @@ struct SnapshotFields {
   bool spins = false;
   bool displacements = false;
   bool contacts = false;
+  bool dissipation = false;
   SnapshotFields& operator|=(const SnapshotFields& o) {
     velocities |= o.velocities; spins |= o.spins;
-    displacements |= o.displacements; contacts |= o.contacts;
+    displacements |= o.displacements; contacts |= o.contacts; dissipation |= o.dissipation;
     return *this;
   }
 };
@@ -44,6 +45,8 @@ struct Snapshot {
   std::vector<double> velocity;      // m/s      (if fields.velocities)
   std::vector<double> omega;         // rad/s    (if fields.spins)
   std::vector<double> displacement;  // m, from the pre-impact reference (if fields.displacements)
+  std::vector<double> dissipated;    // J, energy dissipated at this grain's contacts so far
+                                     // (half of each contact's share; if fields.dissipation)
 
   // Contacts (m = contact_i.size()). Indices are into the particle arrays of this
   // snapshot; contact_j == kWallIndex for the bottom wall. Forces act on particle i.
