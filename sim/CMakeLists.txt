@@ -3,5 +3,7 @@ add_library(crater_sim
   scene_parser.cpp
   derived_parameters.cpp
   two_grain_collision.cpp
+  engine.cpp
+  lammps_data.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

@@ -16,6 +16,7 @@ struct CheckpointState {
   std::vector<std::uint8_t> kind;  // ParticleKind
   std::vector<double> radius, mass;
   std::vector<double> position, velocity, omega;  // dimension or spin components each
+  std::vector<double> force, torque;              // of the last step, so a restart is bitwise
   std::vector<double> reference_position;         // pre-impact state (may be empty)
 
   // Contact history: one entry per touching pair, keyed by particle ids; shear has

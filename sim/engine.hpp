@@ -1,0 +1,74 @@
+#pragma once
+// The DEM engine behind a dimension- and law-free interface. make_engine() picks one of the
+// instantiations Engine<Dim, Law, Friction> (engine_impl.hpp), so the inner loops carry no
+// branch for what a scene does not use.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "sim/checkpoint_state.hpp"
+#include "sim/energy_ledger.hpp"
+#include "sim/engine_config.hpp"
+#include "sim/particle_init.hpp"
+#include "sim/scene.hpp"
+#include "sim/snapshot.hpp"
+
+namespace crater {
+
+// The intruder's state, 3 components (z = 0 in 2D).
+struct BodyState {
+  bool present = false;
+  std::array<double, 3> position{}, velocity{}, force{};  // m, m/s, N (contact force only)
+  double radius = 0, mass = 0;
+};
+
+// Largest overlap seen, relative to the smaller diameter of the pair.
+struct OverlapRecord {
+  double fraction = 0;
+  std::int64_t step = 0;
+  std::int64_t id_i = -1, id_j = -1;  // id_j = -1: the wall
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  // Forces of the initial state without advancing history (LAMMPS's set-up). Call once
+  // before advance() and after restore().
+  virtual void setup() = 0;
+  // n velocity-Verlet steps. Throws RunError when a guard trips.
+  virtual void advance(std::int64_t n) = 0;
+  virtual std::int64_t step() const = 0;
+  virtual double time() const = 0;
+  virtual int dimension() const = 0;
+  virtual std::size_t particle_count() const = 0;  // grains + intruder
+
+  virtual void snapshot(const SnapshotFields& fields, Snapshot& out) const = 0;
+  virtual EnergyLedger energy() const = 0;
+  virtual BodyState intruder() const = 0;
+  virtual std::array<double, 3> wall_force() const = 0;  // force of the grains on the bottom wall, N
+  virtual OverlapRecord largest_overlap() const = 0;
+  virtual std::int64_t rebuild_count() const = 0;
+
+  // Displacements are measured from the state at this call (the pre-impact reference).
+  virtual void set_reference() = 0;
+  // Adds the intruder (kind intruder) at position with velocity; id = max id + 1.
+  virtual void add_intruder(double radius, double mass, const std::array<double, 3>& position,
+                            const std::array<double, 3>& velocity) = 0;
+  // Sets every grain's velocity and spin to zero (bed preparation).
+  virtual void freeze_grains() = 0;
+  // Scales every grain velocity and spin by factor (bed preparation damping).
+  virtual void scale_grain_velocities(double factor) = 0;
+  // Largest grain speed (m/s) and the sum of |F| and |torque|/r over grains (N).
+  virtual std::array<double, 3> grain_motion_stats() const = 0;
+
+  // The exact state: restore() leaves the engine ready to advance (no setup() needed) and
+  // the continued run is bitwise identical to one never stopped.
+  virtual CheckpointState checkpoint() const = 0;
+  virtual void restore(const CheckpointState& state) = 0;
+};
+
+std::unique_ptr<Engine> make_engine(int dimension, ContactLaw law, bool friction, const EngineConfig& config,
+                                    const ParticleInit& particles);
+
+}  // namespace crater

@@ -1,0 +1,1175 @@
+#pragma once
+// Engine<Dim, Law, Friction>: structure-of-arrays grains, a cell list + Verlet list with
+// skin for the grains, the intruder handled apart (its own list, so it does not inflate the
+// grain cells), flat walls, velocity Verlet as LAMMPS fix nve/sphere.
+//
+// Determinism: every list row is kept sorted by partner index and the pair forces are
+// written to a per-entry buffer, then gathered per particle in a fixed order. So results
+// are bitwise independent of the thread count and of when the Verlet list is rebuilt;
+// particles are re-sorted (and wrapped into the periodic box) only at fixed step
+// multiples, so a restart from a checkpoint reproduces an uninterrupted run bitwise.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "sim/engine.hpp"
+#include "sim/granular_contact.hpp"
+#include "sim/pair_history_table.hpp"
+
+namespace crater {
+
+template <int Dim, class Law, bool Friction>
+class EngineImpl final : public Engine {
+  static constexpr int R = kSpinComponents<Dim>;
+  static constexpr int V = Dim - 1;  // vertical axis
+  static constexpr int H = Friction ? Dim : 0;  // history components per entry
+  static constexpr std::int64_t kSortInterval = 1000;
+
+ public:
+  EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
+    law_.k_n = c.k_n; law_.k_t = c.k_t; law_.gamma_n = c.gamma_n; law_.gamma_t = c.gamma_t; law_.mu = c.mu;
+    for (int d = 0; d < Dim; ++d) {
+      lo_[d] = c.box_lo[d];
+      hi_[d] = c.box_hi[d];
+      len_[d] = hi_[d] - lo_[d];
+      periodic_[d] = d == V ? false : c.periodic[d];
+    }
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) n += p.kind[k] == ParticleKind::grain;
+    resize(n);
+    std::size_t g = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (p.kind[k] == ParticleKind::intruder) {
+        std::array<double, 3> x{}, v{};
+        for (int d = 0; d < 3; ++d) { x[d] = p.position[3 * k + d]; v[d] = p.velocity[3 * k + d]; }
+        add_intruder_with_id(p.radius[k], p.mass[k], x, v, p.id[k]);
+        continue;
+      }
+      id_[g] = p.id[k];
+      radius_[g] = p.radius[k];
+      mass_[g] = p.mass[k];
+      for (int d = 0; d < Dim; ++d) {
+        x_[d][g] = p.position[3 * k + d];
+        v_[d][g] = p.velocity[3 * k + d];
+        xref_[d][g] = x_[d][g];
+      }
+      if constexpr (Dim == 2) w_[0][g] = p.omega[3 * k + 2];
+      else for (int d = 0; d < 3; ++d) w_[d][g] = p.omega[3 * k + d];
+      ++g;
+    }
+    max_radius_ = 0;
+    for (double r : radius_) max_radius_ = std::max(max_radius_, r);
+    min_radius_ = radius_.empty() ? 0 : *std::min_element(radius_.begin(), radius_.end());
+  }
+
+  // --- interface ---------------------------------------------------------------------
+  void setup() override {
+    resort();
+    compute_forces(false);
+  }
+
+  void advance(std::int64_t n) override {
+    for (std::int64_t k = 0; k < n; ++k) one_step();
+  }
+  std::int64_t step() const override { return step_; }
+  double time() const override { return time_; }
+  int dimension() const override { return Dim; }
+  std::size_t particle_count() const override { return n_ + (body_.present ? 1 : 0); }
+  std::int64_t rebuild_count() const override { return rebuilds_; }
+  OverlapRecord largest_overlap() const override { return worst_; }
+
+  BodyState intruder() const override {
+    BodyState b;
+    b.present = body_.present;
+    if (!b.present) return b;
+    for (int d = 0; d < Dim; ++d) { b.position[d] = body_.x[d]; b.velocity[d] = body_.v[d]; b.force[d] = body_.fc[d]; }
+    b.radius = body_.radius;
+    b.mass = body_.mass;
+    return b;
+  }
+  std::array<double, 3> wall_force() const override {
+    std::array<double, 3> out{};
+    for (int d = 0; d < Dim; ++d) out[d] = wall_force_[d];
+    return out;
+  }
+
+  void set_reference() override {
+    for (int d = 0; d < Dim; ++d)
+      for (std::size_t i = 0; i < n_; ++i) xref_[d][i] = unwrapped(d, i);
+    std::fill(dissipated_.begin(), dissipated_.end(), 0.0);
+    ledger_acc_ = {};
+  }
+
+  void add_intruder(double radius, double mass, const std::array<double, 3>& position,
+                    const std::array<double, 3>& velocity) override {
+    std::int64_t next = 0;
+    for (auto i : id_) next = std::max(next, i + 1);
+    add_intruder_with_id(radius, mass, position, velocity, next);
+    build_intruder_list();
+    compute_forces(false);
+  }
+
+  void freeze_grains() override {
+    for (int d = 0; d < Dim; ++d) std::fill(v_[d].begin(), v_[d].end(), 0.0);
+    for (int d = 0; d < R; ++d) std::fill(w_[d].begin(), w_[d].end(), 0.0);
+  }
+  void scale_grain_velocities(double s) override {
+    for (int d = 0; d < Dim; ++d) for (auto& x : v_[d]) x *= s;
+    for (int d = 0; d < R; ++d) for (auto& x : w_[d]) x *= s;
+  }
+  std::array<double, 3> grain_motion_stats() const override {
+    double vmax2 = 0, fsum = 0, tsum = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      double v2 = 0, f2 = 0, t2 = 0;
+      for (int d = 0; d < Dim; ++d) { v2 += v_[d][i] * v_[d][i]; f2 += f_[d][i] * f_[d][i]; }
+      for (int d = 0; d < R; ++d) t2 += t_[d][i] * t_[d][i];
+      vmax2 = std::max(vmax2, v2);
+      fsum += std::sqrt(f2);
+      tsum += std::sqrt(t2) / radius_[i];
+    }
+    return {std::sqrt(vmax2), fsum, tsum};
+  }
+
+  EnergyLedger energy() const override;
+  void snapshot(const SnapshotFields& fields, Snapshot& out) const override;
+  CheckpointState checkpoint() const override;
+  void restore(const CheckpointState& s) override;
+
+ private:
+  struct Body {
+    bool present = false;
+    std::int64_t id = -1;
+    double x[Dim]{}, v[Dim]{}, f[Dim]{}, fc[Dim]{}, w[R]{}, t[R]{}, xbuild[Dim]{}, xref[Dim]{};
+    double radius = 0, mass = 0, dissipated = 0;
+  };
+
+  // One neighbour-list entry's contact result (written by the pair loop, read by the gather).
+  struct PairResult {
+    double f[Dim];
+    double tor[R];
+  };
+
+  // --- state -------------------------------------------------------------------------
+  void resize(std::size_t n) {
+    n_ = n;
+    for (int d = 0; d < Dim; ++d) {
+      x_[d].assign(n, 0); v_[d].assign(n, 0); f_[d].assign(n, 0); xbuild_[d].assign(n, 0); xref_[d].assign(n, 0);
+      image_[d].assign(n, 0);
+    }
+    for (int d = 0; d < R; ++d) { w_[d].assign(n, 0); t_[d].assign(n, 0); }
+    radius_.assign(n, 0); mass_.assign(n, 0); id_.assign(n, 0); dissipated_.assign(n, 0);
+  }
+
+  void add_intruder_with_id(double radius, double mass, const std::array<double, 3>& x,
+                            const std::array<double, 3>& v, std::int64_t id) {
+    body_ = Body{};
+    body_.present = true;
+    body_.id = id;
+    body_.radius = radius;
+    body_.mass = mass;
+    for (int d = 0; d < Dim; ++d) { body_.x[d] = x[d]; body_.v[d] = v[d]; body_.xref[d] = x[d]; }
+  }
+
+  double unwrapped(int d, std::size_t i) const {
+    return periodic_[d] ? x_[d][i] + static_cast<double>(image_[d][i]) * len_[d] : x_[d][i];
+  }
+
+  // --- integration (LAMMPS fix nve/sphere) -------------------------------------------
+  void one_step() {
+    const double dt = cfg_.dt;
+    const double dtf = 0.5 * dt;
+    const double dtfrotate = dtf / cfg_.inertia_factor;
+    double maxdisp2 = 0;
+    std::int64_t bad = -1;
+#pragma omp parallel for schedule(static) reduction(max : maxdisp2)
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double dtfm = dtf / mass_[i];
+      double disp2 = 0;
+      for (int d = 0; d < Dim; ++d) {
+        v_[d][i] += dtfm * f_[d][i];
+        x_[d][i] += dt * v_[d][i];
+        const double u = x_[d][i] - xbuild_[d][i];
+        disp2 += u * u;
+      }
+      const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
+      for (int d = 0; d < R; ++d) w_[d][i] += dtirotate * t_[d][i];
+      maxdisp2 = std::max(maxdisp2, disp2);
+    }
+    if (!(maxdisp2 <= std::numeric_limits<double>::max())) bad = find_bad_state();
+    if (body_.present) {
+      const double dtfm = dtf / body_.mass;
+      for (int d = 0; d < Dim; ++d) { body_.v[d] += dtfm * body_.f[d]; body_.x[d] += dt * body_.v[d]; }
+      const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
+      for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
+    }
+    ++step_;
+    time_ = static_cast<double>(step_) * dt;
+    if (bad >= 0) fail_state(bad);
+    check_box();
+
+    if (step_ % kSortInterval == 0) {
+      resort();
+    } else if (maxdisp2 > 0.25 * cfg_.skin * cfg_.skin) {
+      rebuild();
+    } else if (body_.present) {
+      double b2 = 0;
+      for (int d = 0; d < Dim; ++d) { double u = body_.x[d] - body_.xbuild[d]; b2 += u * u; }
+      const double allow = 0.5 * (cfg_.intruder_skin - cfg_.skin);
+      if (b2 > allow * allow) build_intruder_list();
+    }
+    compute_forces(true);
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double dtfm = dtf / mass_[i];
+      for (int d = 0; d < Dim; ++d) v_[d][i] += dtfm * f_[d][i];
+      const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
+      for (int d = 0; d < R; ++d) w_[d][i] += dtirotate * t_[d][i];
+    }
+    if (body_.present) {
+      const double dtfm = dtf / body_.mass;
+      for (int d = 0; d < Dim; ++d) body_.v[d] += dtfm * body_.f[d];
+      const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
+      for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
+    }
+  }
+
+  std::int64_t find_bad_state() const {
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int d = 0; d < Dim; ++d)
+        if (!std::isfinite(x_[d][i]) || !std::isfinite(v_[d][i])) return static_cast<std::int64_t>(i);
+    return -1;
+  }
+  [[noreturn]] void fail_state(std::int64_t i) const {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "step %lld: grain id %lld has a non-finite position or velocity (NaN/Inf); the time step is "
+                  "too large for the contact stiffness or an overlap ran away: use a smaller dt (dt_over_tcol)",
+                  static_cast<long long>(step_), static_cast<long long>(id_[static_cast<std::size_t>(i)]));
+    throw RunError(buf);
+  }
+
+  void check_box() const {
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (int d = 0; d < Dim; ++d) {
+        const double x = x_[d][i];
+        if (!std::isfinite(x)) fail_state(static_cast<std::int64_t>(i));
+        bool out = d == V ? (x > hi_[d] || x < lo_[d] - radius_[i])
+                          : (!periodic_[d] && (x < lo_[d] - radius_[i] || x > hi_[d] + radius_[i]));
+        if (out) {
+          static const char* axis = "xyz";
+          char buf[512];
+          std::snprintf(buf, sizeof buf,
+                        "step %lld: grain id %lld left the box (%c = %.6g m, box %.6g to %.6g m); raise [box] %s or "
+                        "lower the impact speed or dt",
+                        static_cast<long long>(step_), static_cast<long long>(id_[i]), axis[d], x, lo_[d], hi_[d],
+                        d == V ? "height" : "width");
+          throw RunError(buf);
+        }
+      }
+    }
+  }
+
+  // --- neighbour search ----------------------------------------------------------------
+  // Cell index along d of coordinate x (periodic axes wrap, others clamp).
+  int cell_of(int d, double x) const {
+    int c = static_cast<int>(std::floor((x - lo_[d]) / cell_size_[d]));
+    if (periodic_[d]) { c %= ncell_[d]; if (c < 0) c += ncell_[d]; }
+    else c = std::clamp(c, 0, ncell_[d] - 1);
+    return c;
+  }
+
+  void setup_cells() {
+    const double want = 2.0 * max_radius_ + cfg_.skin;
+    for (int d = 0; d < Dim; ++d) {
+      ncell_[d] = std::max(1, static_cast<int>(std::floor(len_[d] / want)));
+      if (periodic_[d] && ncell_[d] < 3)
+        throw InputError("the periodic box is narrower than 3 cells of (largest diameter + skin) along " +
+                         std::string(1, "xyz"[d]) + "; widen the box");
+      cell_size_[d] = len_[d] / ncell_[d];
+    }
+    ncells_total_ = 1;
+    for (int d = 0; d < Dim; ++d) ncells_total_ *= static_cast<std::size_t>(ncell_[d]);
+  }
+
+  // Wraps periodic coordinates into the box and orders the grains by cell (spatial sort).
+  void resort() {
+    save_history();
+    for (int d = 0; d < Dim; ++d) {
+      if (!periodic_[d]) continue;
+      for (std::size_t i = 0; i < n_; ++i) {
+        double& x = x_[d][i];
+        while (x < lo_[d]) { x += len_[d]; --image_[d][i]; }
+        while (x >= hi_[d]) { x -= len_[d]; ++image_[d][i]; x = std::max(x, lo_[d]); }
+      }
+    }
+    if (ncells_total_ == 0) setup_cells();
+    std::vector<std::size_t> key(n_);
+    for (std::size_t i = 0; i < n_; ++i) key[i] = linear_cell(i);
+    std::vector<std::uint32_t> order(n_);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    auto perm = [&](auto& arr) {
+      using T = typename std::decay_t<decltype(arr)>::value_type;
+      std::vector<T> tmp(arr.size());
+      for (std::size_t i = 0; i < n_; ++i) tmp[i] = arr[order[i]];
+      arr.swap(tmp);
+    };
+    for (int d = 0; d < Dim; ++d) { perm(x_[d]); perm(v_[d]); perm(f_[d]); perm(xref_[d]); perm(image_[d]); }
+    for (int d = 0; d < R; ++d) { perm(w_[d]); perm(t_[d]); }
+    perm(radius_); perm(mass_); perm(id_); perm(dissipated_);
+    build_lists();
+  }
+
+  std::size_t linear_cell(std::size_t i) const {
+    std::size_t c = 0;
+    for (int d = Dim - 1; d >= 0; --d) c = c * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cell_of(d, x_[d][i]));
+    return c;
+  }
+
+  // History of every touching contact, by id pair, before the lists change.
+  void save_history() {
+    if constexpr (Friction) {
+      history_.clear_and_reserve(nbr_j_.size() + wall_grain_.size() + body_grain_.size());
+      if (nbr_start_.size() == n_ + 1)
+        for (std::size_t i = 0; i < n_; ++i)
+          for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+            if (touching_[e]) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
+      for (std::size_t e = 0; e < wall_grain_.size(); ++e)
+        if (wall_touching_[e]) history_.put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
+      for (std::size_t e = 0; e < body_grain_.size(); ++e)
+        if (body_touching_[e]) history_.put(id_[body_grain_[e]], body_.id, &body_shear_[e * H]);
+    }
+  }
+
+  void rebuild() {
+    save_history();
+    build_lists();
+  }
+
+  // Builds the grain list, the wall list and the intruder list from the current positions.
+  void build_lists() {
+    ++rebuilds_;
+    const std::size_t nc = ncells_total_;
+    // bin grains (they are roughly sorted; the bins are exact)
+    cell_start_.assign(nc + 1, 0);
+    cell_of_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) { cell_of_[i] = linear_cell(i); ++cell_start_[cell_of_[i] + 1]; }
+    for (std::size_t c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_items_.resize(n_);
+    {
+      std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+      for (std::size_t i = 0; i < n_; ++i) cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    // count, then fill rows; each row sorted by partner index
+    nbr_start_.assign(n_ + 1, 0);
+    const double skin = cfg_.skin;
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] = visit_neighbours(i, skin, nullptr, nullptr);
+    for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] += nbr_start_[i];
+    const std::size_t m = nbr_start_[n_];
+    nbr_j_.resize(m);
+    nbr_shift_.resize(m * Dim);
+    pair_out_.resize(m);
+    touching_.assign(m, 0);
+    sliding_.assign(m, 0);
+    if constexpr (Friction) shear_.assign(m * H, 0.0);
+    if (ledger_on()) pair_diss_.assign(m, 0.0);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n_; ++i) {
+      std::size_t b = nbr_start_[i];
+      visit_neighbours(i, skin, &nbr_j_[b], &nbr_shift_[b * Dim]);
+      // insertion sort by j (rows are short)
+      for (std::size_t a = b + 1; a < nbr_start_[i + 1]; ++a) {
+        std::uint32_t j = nbr_j_[a];
+        std::int8_t sh[Dim];
+        for (int d = 0; d < Dim; ++d) sh[d] = nbr_shift_[a * Dim + d];
+        std::size_t k = a;
+        while (k > b && nbr_j_[k - 1] > j) {
+          nbr_j_[k] = nbr_j_[k - 1];
+          for (int d = 0; d < Dim; ++d) nbr_shift_[k * Dim + d] = nbr_shift_[(k - 1) * Dim + d];
+          --k;
+        }
+        nbr_j_[k] = j;
+        for (int d = 0; d < Dim; ++d) nbr_shift_[k * Dim + d] = sh[d];
+      }
+      if constexpr (Friction) {
+        for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
+          if (history_.get(id_[i], id_[nbr_j_[e]], &shear_[e * H])) touching_[e] = 1;
+      }
+    }
+    // transpose: for each particle, the entries where it is the partner, in entry order
+    rev_start_.assign(n_ + 1, 0);
+    for (std::size_t e = 0; e < m; ++e) ++rev_start_[nbr_j_[e] + 1];
+    for (std::size_t i = 0; i < n_; ++i) rev_start_[i + 1] += rev_start_[i];
+    rev_entry_.resize(m);
+    {
+      std::vector<std::size_t> fill(rev_start_.begin(), rev_start_.end() - 1);
+      for (std::size_t e = 0; e < m; ++e) rev_entry_[fill[nbr_j_[e]]++] = static_cast<std::uint32_t>(e);
+    }
+    build_wall_list();
+    for (int d = 0; d < Dim; ++d) std::copy(x_[d].begin(), x_[d].end(), xbuild_[d].begin());
+    build_intruder_list();
+  }
+
+  // Neighbours j > i of grain i within radsum + skin. Writes them if out != nullptr;
+  // returns the count.
+  std::size_t visit_neighbours(std::size_t i, double skin, std::uint32_t* out_j, std::int8_t* out_shift) const {
+    int ci[Dim];
+    for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, x_[d][i]);
+    std::size_t count = 0;
+    int off[Dim];
+    const int total = Dim == 2 ? 9 : 27;
+    for (int k = 0; k < total; ++k) {
+      int kk = k;
+      bool skip = false;
+      std::size_t lin = 0;
+      int cc[Dim];
+      for (int d = 0; d < Dim; ++d) { off[d] = kk % 3 - 1; kk /= 3; }
+      for (int d = 0; d < Dim; ++d) {
+        int c = ci[d] + off[d];
+        if (periodic_[d]) { if (c < 0) c += ncell_[d]; else if (c >= ncell_[d]) c -= ncell_[d]; }
+        else if (c < 0 || c >= ncell_[d]) { skip = true; break; }
+        cc[d] = c;
+      }
+      if (skip) continue;
+      // with fewer than 3 cells along a non-periodic axis, offsets can repeat a cell
+      for (int d = 0; d < Dim && !skip; ++d)
+        if (!periodic_[d] && ncell_[d] < 3 && off[d] != 0 && cc[d] == ci[d]) skip = true;
+      if (skip) continue;
+      for (int d = Dim - 1; d >= 0; --d) lin = lin * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cc[d]);
+      for (std::size_t s = cell_start_[lin]; s < cell_start_[lin + 1]; ++s) {
+        std::uint32_t j = cell_items_[s];
+        if (j <= i) continue;
+        double rsq = 0;
+        std::int8_t sh[Dim];
+        for (int d = 0; d < Dim; ++d) {
+          double del = x_[d][i] - x_[d][j];
+          sh[d] = 0;
+          if (periodic_[d]) {
+            double k2 = std::nearbyint(del / len_[d]);
+            sh[d] = static_cast<std::int8_t>(k2);
+            del = x_[d][i] - (x_[d][j] + k2 * len_[d]);
+          }
+          rsq += del * del;
+        }
+        const double cut = radius_[i] + radius_[j] + skin;
+        if (rsq < cut * cut) {
+          if (out_j) {
+            out_j[count] = j;
+            for (int d = 0; d < Dim; ++d) out_shift[count * Dim + d] = sh[d];
+          }
+          ++count;
+        }
+      }
+    }
+    return count;
+  }
+
+  // Walls: 0 the bottom, then 1,2 x lo/hi and 3,4 y lo/hi for non-periodic sides.
+  void build_wall_list() {
+    wall_grain_.clear(); wall_id_.clear();
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double reach = radius_[i] + cfg_.skin;
+      if (x_[V][i] - lo_[V] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(0); }
+      for (int d = 0; d < V; ++d) {
+        if (periodic_[d]) continue;
+        if (x_[d][i] - lo_[d] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(1 + 2 * d); }
+        if (hi_[d] - x_[d][i] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(2 + 2 * d); }
+      }
+    }
+    const std::size_t m = wall_grain_.size();
+    wall_touching_.assign(m, 0);
+    wall_sliding_.assign(m, 0);
+    wall_out_.resize(m);
+    if constexpr (Friction) {
+      wall_shear_.assign(m * H, 0.0);
+      for (std::size_t e = 0; e < m; ++e)
+        if (history_.get(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H])) wall_touching_[e] = 1;
+    }
+  }
+
+  void build_intruder_list() {
+    if (!body_.present) return;
+    if constexpr (Friction) {
+      // keep the intruder's history across its own rebuilds
+      PairHistoryTable<Dim> local;
+      local.clear_and_reserve(body_grain_.size());
+      for (std::size_t e = 0; e < body_grain_.size(); ++e)
+        if (body_touching_[e]) local.put(body_id_of_[e], body_.id, &body_shear_[e * H]);
+      fill_intruder_list();
+      body_shear_.assign(body_grain_.size() * H, 0.0);
+      for (std::size_t e = 0; e < body_grain_.size(); ++e)
+        if (local.get(id_[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
+    } else {
+      fill_intruder_list();
+    }
+  }
+
+  void fill_intruder_list() {
+    body_grain_.clear(); body_shift_.clear(); body_id_of_.clear();
+    for (std::size_t i = 0; i < n_; ++i) {
+      double rsq = 0;
+      std::int8_t sh[Dim];
+      for (int d = 0; d < Dim; ++d) {
+        double del = x_[d][i] - body_.x[d];
+        sh[d] = 0;
+        if (periodic_[d]) {
+          double k2 = std::nearbyint(del / len_[d]);
+          sh[d] = static_cast<std::int8_t>(k2);
+          del = x_[d][i] - (body_.x[d] + k2 * len_[d]);
+        }
+        rsq += del * del;
+      }
+      const double cut = radius_[i] + body_.radius + cfg_.intruder_skin;
+      if (rsq < cut * cut) {
+        body_grain_.push_back(static_cast<std::uint32_t>(i));
+        body_id_of_.push_back(id_[i]);
+        for (int d = 0; d < Dim; ++d) body_shift_.push_back(sh[d]);
+      }
+    }
+    const std::size_t m = body_grain_.size();
+    body_touching_.assign(m, 0);
+    body_sliding_.assign(m, 0);
+    body_out_.resize(m);
+    for (int d = 0; d < Dim; ++d) body_.xbuild[d] = body_.x[d];
+  }
+
+  // --- forces --------------------------------------------------------------------------
+  bool ledger_on() const { return cfg_.ledger; }
+
+  void compute_forces(bool update) {
+    if (ledger_on()) compute_forces_impl<true>(update);
+    else compute_forces_impl<false>(update);
+  }
+
+  template <bool Ledger>
+  void compute_forces_impl(bool update) {
+    const double dt = cfg_.dt;
+    const std::size_t m = nbr_j_.size();
+    (void)m;
+    double worst = 0;
+    std::size_t worst_e = 0;
+    worst_step_fraction_ = 0;
+    bad_frac_ = 0;
+    double dn = 0, dtd = 0, ds = 0;
+#pragma omp parallel
+    {
+      double my_worst = 0;
+      std::size_t my_e = 0;
+      double my_dn = 0, my_dt = 0, my_ds = 0;
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double radi = radius_[i];
+        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+          const std::uint32_t j = nbr_j_[e];
+          ContactInput<Dim> in;
+          in.rsq = 0;
+          for (int d = 0; d < Dim; ++d) {
+            // LAMMPS: delx = xtmp - x[j] with ghost x[j] = x + pbc*prd
+            in.del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                                     : x_[d][i] - x_[d][j];
+          }
+          in.rsq = rsq_of(in.del);
+          const double radj = radius_[j];
+          const double radsum = radi + radj;
+          PairResult& out = pair_out_[e];
+          if (in.rsq >= radsum * radsum) {
+            touching_[e] = 0;
+            if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
+            for (int d = 0; d < Dim; ++d) out.f[d] = 0;
+            for (int d = 0; d < R; ++d) out.tor[d] = 0;
+            if constexpr (Ledger) pair_diss_[e] = 0;
+            continue;
+          }
+          touching_[e] = 1;
+          in.radi = radi;
+          in.radj = radj;
+          for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - v_[d][j];
+          for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = w_[d][j]; }
+          const double mi = mass_[i], mj = mass_[j];
+          in.meff = mi * mj / (mi + mj);
+          ContactOutput<Dim> co;
+          double* sh = Friction ? &shear_[e * H] : nullptr;
+          evaluate_contact<Dim, Law, Friction, false>(law_, in, sh, dt, update, co);
+          sliding_[e] = co.sliding;
+          for (int d = 0; d < Dim; ++d) out.f[d] = co.f[d];
+          for (int d = 0; d < R; ++d) out.tor[d] = co.tor[d];
+          const double frac = co.overlap / (2.0 * std::min(radi, radj));
+          if (frac > my_worst) { my_worst = frac; my_e = e; }
+          if constexpr (Ledger) {
+            double d3[3];
+            account(co, in, dt, update, d3);
+            my_dn += d3[0]; my_dt += d3[1]; my_ds += d3[2];
+            pair_diss_[e] = d3[0] + d3[1] + d3[2];
+          }
+        }
+      }
+#pragma omp critical
+      {
+        if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
+        dn += my_dn; dtd += my_dt; ds += my_ds;
+      }
+#pragma omp barrier
+      // gather in a fixed order: row entries (i as first) then transposed entries
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n_; ++i) {
+        double fi[Dim] = {};
+        double ti[R] = {};
+        double di = 0;
+        const double radi = radius_[i];
+        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+          const PairResult& o = pair_out_[e];
+          for (int d = 0; d < Dim; ++d) fi[d] += o.f[d];
+          for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
+          if constexpr (Ledger) di += 0.5 * pair_diss_[e];
+        }
+        for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) {
+          const std::size_t e = rev_entry_[k];
+          const PairResult& o = pair_out_[e];
+          for (int d = 0; d < Dim; ++d) fi[d] -= o.f[d];
+          for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
+          if constexpr (Ledger) di += 0.5 * pair_diss_[e];
+        }
+        for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
+        for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
+        if constexpr (Ledger) if (update) dissipated_[i] += di;
+      }
+    }
+    if (worst > 0) {
+      // entry -> its row
+      std::size_t i = static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), worst_e) - nbr_start_.begin()) - 1;
+      note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
+    }
+    if constexpr (Ledger) if (update) { ledger_acc_.dissipated_normal_damping += dn; ledger_acc_.dissipated_tangential_damping += dtd; ledger_acc_.dissipated_sliding += ds; }
+
+    intruder_forces<Ledger>(update);
+    wall_forces<Ledger>(update);
+    // gravity (LAMMPS fix gravity: f += m * (-g) along the vertical)
+    const double gacc = -cfg_.gravity;
+    if (gacc != 0.0) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n_; ++i) f_[V][i] += mass_[i] * gacc;
+      if (body_.present) body_.f[V] += body_.mass * gacc;
+    }
+    if (bad_frac_ > cfg_.max_overlap_fraction) fail_overlap();
+  }
+
+  static double rsq_of(const double* del) {
+    double s = 0;
+    for (int d = 0; d < Dim; ++d) s += del[d] * del[d];
+    return s;
+  }
+
+  double shear_energy(const double* sh, double scale) const {
+    if constexpr (!Friction) return 0;
+    double s2 = 0;
+    for (int d = 0; d < Dim; ++d) s2 += sh[d] * sh[d];
+    return 0.5 * law_.k_t * scale * s2;
+  }
+
+  // Energy dissipated by one contact in this step: normal damping, tangential damping,
+  // sliding (J). Damping power is evaluated with the half-step velocities the force used.
+  void account(const ContactOutput<Dim>& co, const ContactInput<Dim>& in, double dt, bool update, double* out) const {
+    out[0] = out[1] = out[2] = 0;
+    if (!update) return;
+    out[0] = dt * co.scale * in.meff * law_.gamma_n * co.vn_rate * co.vn_rate;
+    if constexpr (Friction) {
+      out[1] = dt * co.ft_scale * co.scale * in.meff * law_.gamma_t * co.vtr_sq;
+      out[2] = co.slide_loss;
+    }
+  }
+
+  void note_overlap(double frac, std::int64_t a, std::int64_t b) {
+    worst_step_fraction_ = std::max(worst_step_fraction_, frac);
+    if (frac > worst_.fraction) { worst_.fraction = frac; worst_.step = step_; worst_.id_i = a; worst_.id_j = b; }
+    if (frac > cfg_.max_overlap_fraction) { bad_a_ = a; bad_b_ = b; bad_frac_ = frac; }
+  }
+  [[noreturn]] void fail_overlap() {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "step %lld: overlap of grains %lld and %lld reached %.3g of the smaller diameter (limit %.3g, [guards] "
+                  "max_overlap); the contacts are too soft for this impact or dt is too large: raise k_n, lower V0 or dt",
+                  static_cast<long long>(step_), static_cast<long long>(bad_a_), static_cast<long long>(bad_b_), bad_frac_,
+                  cfg_.max_overlap_fraction);
+    throw RunError(buf);
+  }
+
+  template <bool Ledger>
+  void intruder_forces(bool update) {
+    for (int d = 0; d < Dim; ++d) { body_.f[d] = 0; body_.fc[d] = 0; }
+    for (int d = 0; d < R; ++d) body_.t[d] = 0;
+    if (!body_.present) return;
+    const double dt = cfg_.dt;
+    for (std::size_t e = 0; e < body_grain_.size(); ++e) {
+      const std::uint32_t i = body_grain_[e];
+      ContactInput<Dim> in;
+      for (int d = 0; d < Dim; ++d)
+        in.del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+                                 : x_[d][i] - body_.x[d];
+      in.rsq = rsq_of(in.del);
+      const double radsum = radius_[i] + body_.radius;
+      if (in.rsq >= radsum * radsum) {
+        body_touching_[e] = 0;
+        if constexpr (Friction) for (int d = 0; d < Dim; ++d) body_shear_[e * H + d] = 0.0;
+        continue;
+      }
+      body_touching_[e] = 1;
+      in.radi = radius_[i];
+      in.radj = body_.radius;
+      for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - body_.v[d];
+      for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = body_.w[d]; }
+      in.meff = mass_[i] * body_.mass / (mass_[i] + body_.mass);
+      double* sh = Friction ? &body_shear_[e * H] : nullptr;
+      ContactOutput<Dim> co;
+      evaluate_contact<Dim, Law, Friction, false>(law_, in, sh, dt, update, co);
+      body_sliding_[e] = co.sliding;
+      auto& o = body_out_[e];
+      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; f_[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
+      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; t_[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
+      const double frac = co.overlap / (2.0 * radius_[i]);
+      if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, id_[i], body_.id);
+      if constexpr (Ledger) {
+        double d3[3];
+        account(co, in, dt, update, d3);
+        ledger_acc_.dissipated_normal_damping += d3[0];
+        ledger_acc_.dissipated_tangential_damping += d3[1];
+        ledger_acc_.dissipated_sliding += d3[2];
+        if (update) { dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]); body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]); }
+      }
+    }
+    // the intruder against the bottom wall
+    body_wall_contact<Ledger>(update);
+  }
+
+  template <bool Ledger>
+  void body_wall_contact(bool update) {
+    const double dz = body_.x[V] - lo_[V];
+    if (dz * dz > body_.radius * body_.radius) { body_wall_touching_ = false; for (auto& s : body_wall_shear_) s = 0; return; }
+    body_wall_touching_ = true;
+    ContactInput<Dim> in{};
+    for (int d = 0; d < Dim; ++d) in.del[d] = 0;
+    in.del[V] = dz;
+    in.rsq = rsq_of(in.del);
+    in.radi = body_.radius;
+    in.radj = 0;
+    for (int d = 0; d < Dim; ++d) in.vr[d] = body_.v[d];
+    for (int d = 0; d < R; ++d) { in.wi[d] = body_.w[d]; in.wj[d] = 0; }
+    in.meff = body_.mass;
+    ContactOutput<Dim> co;
+    evaluate_contact<Dim, Law, Friction, true>(law_, in, Friction ? body_wall_shear_ : nullptr, cfg_.dt, update, co);
+    for (int d = 0; d < Dim; ++d) { body_.f[d] += co.f[d]; body_.fc[d] += co.f[d]; wall_force_[d] -= co.f[d]; }
+    for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * co.tor[d];
+    if constexpr (Ledger) {
+      double d3[3];
+      account(co, in, cfg_.dt, update, d3);
+      ledger_acc_.dissipated_normal_damping += d3[0];
+      ledger_acc_.dissipated_tangential_damping += d3[1];
+      ledger_acc_.dissipated_sliding += d3[2];
+    }
+  }
+
+  template <bool Ledger>
+  void wall_forces(bool update) {
+    for (int d = 0; d < Dim; ++d) wall_force_[d] = 0;
+    const double dt = cfg_.dt;
+    for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
+      const std::uint32_t i = wall_grain_[e];
+      const int w = wall_id_[e];
+      ContactInput<Dim> in;
+      for (int d = 0; d < Dim; ++d) in.del[d] = 0;
+      // LAMMPS fix wall/gran: del = x - wall on the wall's axis, 0 elsewhere
+      if (w == 0) in.del[V] = x_[V][i] - lo_[V];
+      else {
+        const int ax = (w - 1) / 2;
+        in.del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
+      }
+      in.rsq = rsq_of(in.del);
+      const double rad = radius_[i];
+      if (in.rsq > rad * rad) {
+        wall_touching_[e] = 0;
+        if constexpr (Friction) for (int d = 0; d < Dim; ++d) wall_shear_[e * H + d] = 0.0;
+        continue;
+      }
+      wall_touching_[e] = 1;
+      in.radi = rad;
+      in.radj = 0;
+      for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i];
+      for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = 0; }
+      in.meff = mass_[i];
+      double* sh = Friction ? &wall_shear_[e * H] : nullptr;
+      ContactOutput<Dim> co;
+      evaluate_contact<Dim, Law, Friction, true>(law_, in, sh, dt, update, co);
+      wall_sliding_[e] = co.sliding;
+      auto& o = wall_out_[e];
+      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; f_[d][i] += co.f[d]; if (w == 0) wall_force_[d] -= co.f[d]; }
+      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; t_[d][i] -= rad * co.tor[d]; }
+      const double frac = co.overlap / (2.0 * rad);
+      if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, id_[i], -1);
+      if constexpr (Ledger) {
+        double d3[3];
+        account(co, in, dt, update, d3);
+        ledger_acc_.dissipated_normal_damping += d3[0];
+        ledger_acc_.dissipated_tangential_damping += d3[1];
+        ledger_acc_.dissipated_sliding += d3[2];
+        if (update) dissipated_[i] += d3[0] + d3[1] + d3[2];
+      }
+    }
+  }
+
+  // --- data ----------------------------------------------------------------------------
+  EngineConfig cfg_;
+  Law law_;
+  double lo_[Dim]{}, hi_[Dim]{}, len_[Dim]{};
+  bool periodic_[Dim]{};
+  std::size_t n_ = 0;
+  std::array<std::vector<double>, Dim> x_, v_, f_, xbuild_, xref_;
+  std::array<std::vector<std::int32_t>, Dim> image_;
+  std::array<std::vector<double>, R> w_, t_;
+  std::vector<double> radius_, mass_, dissipated_;
+  std::vector<std::int64_t> id_;
+  double max_radius_ = 0, min_radius_ = 0;
+  Body body_;
+
+  int ncell_[Dim]{};
+  double cell_size_[Dim]{};
+  std::size_t ncells_total_ = 0;
+  std::vector<std::size_t> cell_start_, cell_of_;
+  std::vector<std::uint32_t> cell_items_;
+
+  std::vector<std::size_t> nbr_start_{0}, rev_start_;
+  std::vector<std::uint32_t> nbr_j_, rev_entry_;
+  std::vector<std::int8_t> nbr_shift_;
+  std::vector<PairResult> pair_out_;
+  std::vector<std::uint8_t> touching_, sliding_;
+  std::vector<double> shear_, pair_diss_;
+
+  std::vector<std::uint32_t> wall_grain_;
+  std::vector<int> wall_id_;
+  std::vector<std::uint8_t> wall_touching_, wall_sliding_;
+  std::vector<double> wall_shear_;
+  std::vector<PairResult> wall_out_;
+
+  std::vector<std::uint32_t> body_grain_;
+  std::vector<std::int64_t> body_id_of_;
+  std::vector<std::int8_t> body_shift_;
+  std::vector<std::uint8_t> body_touching_, body_sliding_;
+  std::vector<double> body_shear_;
+  std::vector<PairResult> body_out_;
+  bool body_wall_touching_ = false;
+  double body_wall_shear_[Dim]{};
+
+  PairHistoryTable<Dim> history_;
+  double wall_force_[Dim]{};
+  EnergyLedger ledger_acc_;
+  OverlapRecord worst_;
+  double worst_step_fraction_ = 0;
+  std::int64_t bad_a_ = -1, bad_b_ = -1;
+  double bad_frac_ = 0;
+  std::int64_t step_ = 0, rebuilds_ = 0;
+  double time_ = 0;
+};
+
+}  // namespace crater
+
+namespace crater {
+
+template <int Dim, class Law, bool Friction>
+EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
+  EnergyLedger e = ledger_acc_;
+  double kt = 0, kr = 0, pg = 0;
+  const double g = cfg_.gravity;
+  for (std::size_t i = 0; i < n_; ++i) {
+    double v2 = 0, w2 = 0;
+    for (int d = 0; d < Dim; ++d) v2 += v_[d][i] * v_[d][i];
+    for (int d = 0; d < R; ++d) w2 += w_[d][i] * w_[d][i];
+    kt += 0.5 * mass_[i] * v2;
+    kr += 0.5 * cfg_.inertia_factor * mass_[i] * radius_[i] * radius_[i] * w2;
+    pg += mass_[i] * g * (x_[V][i] - lo_[V]);
+  }
+  if (body_.present) {
+    double v2 = 0, w2 = 0;
+    for (int d = 0; d < Dim; ++d) v2 += body_.v[d] * body_.v[d];
+    for (int d = 0; d < R; ++d) w2 += body_.w[d] * body_.w[d];
+    kt += 0.5 * body_.mass * v2;
+    kr += 0.5 * cfg_.inertia_factor * body_.mass * body_.radius * body_.radius * w2;
+    pg += body_.mass * g * (body_.x[V] - lo_[V]);
+  }
+  e.kinetic_translation = kt;
+  e.kinetic_rotation = kr;
+  e.gravitational = pg;
+  double en = 0, et = 0;
+  auto add = [&](double overlap, double reff, double scale, const double* sh) {
+    en += law_.normal_energy(overlap, reff);
+    if constexpr (Friction) et += shear_energy(sh, scale);
+    (void)sh; (void)scale;
+  };
+  for (std::size_t i = 0; i < n_; ++i) {
+    for (std::size_t e2 = nbr_start_[i]; e2 < nbr_start_[i + 1]; ++e2) {
+      if (!touching_[e2]) continue;
+      const std::uint32_t j = nbr_j_[e2];
+      double del[Dim];
+      for (int d = 0; d < Dim; ++d)
+        del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e2 * Dim + d]) * len_[d]) : x_[d][i] - x_[d][j];
+      const double r = std::sqrt(rsq_of(del));
+      const double rs = radius_[i] + radius_[j];
+      if (r >= rs) continue;
+      add(rs - r, radius_[i] * radius_[j] / rs, Law::pair_scale(rs - r, radius_[i], radius_[j], rs), Friction ? &shear_[e2 * H] : nullptr);
+    }
+  }
+  for (std::size_t e2 = 0; e2 < wall_grain_.size(); ++e2) {
+    if (!wall_touching_[e2]) continue;
+    const std::uint32_t i = wall_grain_[e2];
+    const int w = wall_id_[e2];
+    double dist = w == 0 ? x_[V][i] - lo_[V] : ((w % 2 == 1) ? x_[(w - 1) / 2][i] - lo_[(w - 1) / 2] : hi_[(w - 1) / 2] - x_[(w - 1) / 2][i]);
+    const double ov = radius_[i] - std::fabs(dist);
+    if (ov <= 0) continue;
+    add(ov, radius_[i], Law::wall_scale(ov, radius_[i]), Friction ? &wall_shear_[e2 * H] : nullptr);
+  }
+  if (body_.present) {
+    for (std::size_t e2 = 0; e2 < body_grain_.size(); ++e2) {
+      if (!body_touching_[e2]) continue;
+      const std::uint32_t i = body_grain_[e2];
+      double del[Dim];
+      for (int d = 0; d < Dim; ++d)
+        del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e2 * Dim + d]) * len_[d]) : x_[d][i] - body_.x[d];
+      const double r = std::sqrt(rsq_of(del));
+      const double rs = radius_[i] + body_.radius;
+      if (r >= rs) continue;
+      add(rs - r, radius_[i] * body_.radius / rs, Law::pair_scale(rs - r, radius_[i], body_.radius, rs), Friction ? &body_shear_[e2 * H] : nullptr);
+    }
+    if (body_wall_touching_) {
+      const double ov = body_.radius - (body_.x[V] - lo_[V]);
+      if (ov > 0) add(ov, body_.radius, Law::wall_scale(ov, body_.radius), Friction ? body_wall_shear_ : nullptr);
+    }
+  }
+  e.elastic_normal = en;
+  e.elastic_tangential = et;
+  return e;
+}
+
+template <int Dim, class Law, bool Friction>
+void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snapshot& out) const {
+  const std::size_t np = n_ + (body_.present ? 1 : 0);
+  out.dimension = Dim;
+  out.step = step_;
+  out.time = time_;
+  for (int d = 0; d < 3; ++d) {
+    out.box_lo[d] = d < Dim ? lo_[d] : 0;
+    out.box_hi[d] = d < Dim ? hi_[d] : 0;
+    out.periodic[d] = d < Dim ? periodic_[d] : false;
+  }
+  out.id.resize(np);
+  out.kind.resize(np);
+  out.radius.resize(np);
+  out.mass.resize(np);
+  out.position.assign(3 * np, 0.0);
+  auto wrap = [&](int d, double x) {
+    if (!periodic_[d]) return x;
+    double y = std::fmod(x - lo_[d], len_[d]);
+    if (y < 0) y += len_[d];
+    return lo_[d] + y;
+  };
+  for (std::size_t i = 0; i < n_; ++i) {
+    out.id[i] = id_[i];
+    out.kind[i] = ParticleKind::grain;
+    out.radius[i] = radius_[i];
+    out.mass[i] = mass_[i];
+    for (int d = 0; d < Dim; ++d) out.position[3 * i + d] = wrap(d, x_[d][i]);
+  }
+  if (body_.present) {
+    out.id[n_] = body_.id;
+    out.kind[n_] = ParticleKind::intruder;
+    out.radius[n_] = body_.radius;
+    out.mass[n_] = body_.mass;
+    for (int d = 0; d < Dim; ++d) out.position[3 * n_ + d] = wrap(d, body_.x[d]);
+  }
+  auto fill3 = [&](std::vector<double>& dst, auto&& grain, auto&& body, int comps) {
+    dst.assign(3 * np, 0.0);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int d = 0; d < comps; ++d) dst[3 * i + (comps == 1 ? 2 : d)] = grain(d, i);
+    if (body_.present)
+      for (int d = 0; d < comps; ++d) dst[3 * n_ + (comps == 1 ? 2 : d)] = body(d);
+  };
+  if (fields.velocities)
+    fill3(out.velocity, [&](int d, std::size_t i) { return v_[d][i]; }, [&](int d) { return body_.v[d]; }, Dim);
+  else out.velocity.clear();
+  if (fields.spins)
+    fill3(out.omega, [&](int d, std::size_t i) { return w_[d][i]; }, [&](int d) { return body_.w[d]; }, R);
+  else out.omega.clear();
+  if (fields.displacements)
+    fill3(out.displacement, [&](int d, std::size_t i) { return unwrapped(d, i) - xref_[d][i]; },
+          [&](int d) { return body_.x[d] - body_.xref[d]; }, Dim);
+  else out.displacement.clear();
+  if (fields.dissipation) {
+    out.dissipated.assign(np, 0.0);
+    for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = dissipated_[i];
+    if (body_.present) out.dissipated[n_] = body_.dissipated;
+  } else out.dissipated.clear();
+
+  out.contact_i.clear(); out.contact_j.clear(); out.force_normal.clear(); out.force_tangential.clear();
+  out.overlap.clear(); out.sliding.clear();
+  if (!fields.contacts) return;
+  auto push = [&](std::int32_t a, std::int32_t b, const double* del, const double* f, double overlap, bool slid) {
+    double rsq = rsq_of(del);
+    double fdot = 0;
+    for (int d = 0; d < Dim; ++d) fdot += f[d] * del[d];
+    out.contact_i.push_back(a);
+    out.contact_j.push_back(b);
+    for (int d = 0; d < 3; ++d) {
+      double fn = d < Dim ? fdot / rsq * del[d] : 0.0;
+      out.force_normal.push_back(fn);
+      out.force_tangential.push_back(d < Dim ? f[d] - fn : 0.0);
+    }
+    out.overlap.push_back(overlap);
+    out.sliding.push_back(slid ? 1 : 0);
+  };
+  for (std::size_t i = 0; i < n_; ++i) {
+    for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+      if (!touching_[e]) continue;
+      const std::uint32_t j = nbr_j_[e];
+      double del[Dim];
+      for (int d = 0; d < Dim; ++d)
+        del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d]) : x_[d][i] - x_[d][j];
+      double ov = radius_[i] + radius_[j] - std::sqrt(rsq_of(del));
+      if (ov <= 0) continue;
+      push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), del, pair_out_[e].f, ov, sliding_[e]);
+    }
+  }
+  for (std::size_t e = 0; e < body_grain_.size(); ++e) {
+    if (!body_touching_[e]) continue;
+    const std::uint32_t i = body_grain_[e];
+    double del[Dim];
+    for (int d = 0; d < Dim; ++d)
+      del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d]) : x_[d][i] - body_.x[d];
+    double ov = radius_[i] + body_.radius - std::sqrt(rsq_of(del));
+    if (ov <= 0) continue;
+    push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(n_), del, body_out_[e].f, ov, body_sliding_[e]);
+  }
+  for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
+    if (!wall_touching_[e] || wall_id_[e] != 0) continue;
+    const std::uint32_t i = wall_grain_[e];
+    double del[Dim] = {};
+    del[V] = x_[V][i] - lo_[V];
+    double ov = radius_[i] - del[V];
+    if (ov <= 0) continue;
+    push(static_cast<std::int32_t>(i), kWallIndex, del, wall_out_[e].f, ov, wall_sliding_[e]);
+  }
+}
+
+template <int Dim, class Law, bool Friction>
+CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
+  CheckpointState s;
+  s.dimension = Dim;
+  s.step = step_;
+  s.time = time_;
+  const std::size_t np = n_ + (body_.present ? 1 : 0);
+  s.id.resize(np); s.kind.resize(np); s.radius.resize(np); s.mass.resize(np);
+  s.position.resize(np * Dim); s.velocity.resize(np * Dim); s.force.resize(np * Dim);
+  s.omega.resize(np * R); s.torque.resize(np * R); s.reference_position.resize(np * Dim);
+  for (std::size_t i = 0; i < n_; ++i) {
+    s.id[i] = id_[i]; s.kind[i] = 0; s.radius[i] = radius_[i]; s.mass[i] = mass_[i];
+    for (int d = 0; d < Dim; ++d) {
+      s.position[i * Dim + d] = x_[d][i];
+      s.velocity[i * Dim + d] = v_[d][i];
+      s.force[i * Dim + d] = f_[d][i];
+      s.reference_position[i * Dim + d] = xref_[d][i] - (periodic_[d] ? static_cast<double>(image_[d][i]) * len_[d] : 0.0);
+    }
+    for (int d = 0; d < R; ++d) { s.omega[i * R + d] = w_[d][i]; s.torque[i * R + d] = t_[d][i]; }
+  }
+  if (body_.present) {
+    const std::size_t i = n_;
+    s.id[i] = body_.id; s.kind[i] = 1; s.radius[i] = body_.radius; s.mass[i] = body_.mass;
+    for (int d = 0; d < Dim; ++d) {
+      s.position[i * Dim + d] = body_.x[d]; s.velocity[i * Dim + d] = body_.v[d]; s.force[i * Dim + d] = body_.f[d];
+      s.reference_position[i * Dim + d] = body_.xref[d];
+    }
+    for (int d = 0; d < R; ++d) { s.omega[i * R + d] = body_.w[d]; s.torque[i * R + d] = body_.t[d]; }
+  }
+  if constexpr (Friction) {
+    auto put = [&](std::int64_t a, std::int64_t b, const double* sh) {
+      s.history_id_i.push_back(a); s.history_id_j.push_back(b);
+      for (int d = 0; d < Dim; ++d) s.history_shear.push_back(sh[d]);
+    };
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+        if (touching_[e]) put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
+    for (std::size_t e = 0; e < wall_grain_.size(); ++e)
+      if (wall_touching_[e]) put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
+    for (std::size_t e = 0; e < body_grain_.size(); ++e)
+      if (body_touching_[e]) put(id_[body_grain_[e]], body_.id, &body_shear_[e * H]);
+    if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
+  }
+  const EnergyLedger& l = ledger_acc_;
+  s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, l.dissipated_sliding};
+  return s;
+}
+
+template <int Dim, class Law, bool Friction>
+void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
+  if (s.dimension != Dim) throw InputError("checkpoint is " + std::to_string(s.dimension) + "D, the scene " + std::to_string(Dim) + "D");
+  const std::size_t np = s.id.size();
+  std::size_t ng = 0;
+  for (auto k : s.kind) ng += k == 0;
+  resize(ng);
+  body_ = Body{};
+  std::size_t g = 0;
+  for (std::size_t k = 0; k < np; ++k) {
+    if (s.kind[k] == 1) {
+      body_.present = true; body_.id = s.id[k]; body_.radius = s.radius[k]; body_.mass = s.mass[k];
+      for (int d = 0; d < Dim; ++d) {
+        body_.x[d] = s.position[k * Dim + d]; body_.v[d] = s.velocity[k * Dim + d]; body_.f[d] = s.force[k * Dim + d];
+        body_.xref[d] = s.reference_position.empty() ? body_.x[d] : s.reference_position[k * Dim + d];
+      }
+      for (int d = 0; d < R; ++d) { body_.w[d] = s.omega[k * R + d]; body_.t[d] = s.torque[k * R + d]; }
+      continue;
+    }
+    id_[g] = s.id[k]; radius_[g] = s.radius[k]; mass_[g] = s.mass[k];
+    for (int d = 0; d < Dim; ++d) {
+      x_[d][g] = s.position[k * Dim + d]; v_[d][g] = s.velocity[k * Dim + d]; f_[d][g] = s.force[k * Dim + d];
+      xref_[d][g] = s.reference_position.empty() ? x_[d][g] : s.reference_position[k * Dim + d];
+      image_[d][g] = 0;
+    }
+    for (int d = 0; d < R; ++d) { w_[d][g] = s.omega[k * R + d]; t_[d][g] = s.torque[k * R + d]; }
+    ++g;
+  }
+  max_radius_ = 0;
+  for (double r : radius_) max_radius_ = std::max(max_radius_, r);
+  step_ = s.step;
+  time_ = s.time;
+  if (s.ledger.size() == 3) {
+    ledger_acc_.dissipated_normal_damping = s.ledger[0];
+    ledger_acc_.dissipated_tangential_damping = s.ledger[1];
+    ledger_acc_.dissipated_sliding = s.ledger[2];
+  }
+  ncells_total_ = 0;
+  setup_cells();
+  if constexpr (Friction) {
+    history_.clear_and_reserve(s.history_id_i.size());
+    for (std::size_t k = 0; k < s.history_id_i.size(); ++k) {
+      if (body_.present && s.history_id_i[k] == body_.id && s.history_id_j[k] == -2) {
+        for (int d = 0; d < Dim; ++d) body_wall_shear_[d] = s.history_shear[k * Dim + d];
+        body_wall_touching_ = true;
+        continue;
+      }
+      history_.put(s.history_id_i[k], s.history_id_j[k], &s.history_shear[k * Dim]);
+    }
+  }
+  // lists without re-sorting: the order stays as saved, so the continuation is bitwise
+  body_grain_.clear(); body_touching_.clear(); body_id_of_.clear();
+  build_lists();
+  if constexpr (Friction) {
+    if (body_.present) {
+      body_shear_.assign(body_grain_.size() * H, 0.0);
+      for (std::size_t e = 0; e < body_grain_.size(); ++e)
+        if (history_.get(id_[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
+    }
+  }
+}
+
+}  // namespace crater

@@ -1,0 +1,156 @@
+#pragma once
+// The contact kernel shared by grain-grain, grain-intruder and grain-wall contacts: the
+// arithmetic of LAMMPS pair gran/hooke/history (and hertz) and fix wall/gran, in the same
+// operation order so that results agree to round-off. Generic in the law (a value type
+// supplying pair_scale / wall_scale) and in the dimension; Friction = false compiles the
+// tangential part and the history away.
+#include <cmath>
+
+namespace crater {
+
+// Components of the spin (and torque) vector: z only in 2D.
+template <int Dim>
+inline constexpr int kSpinComponents = Dim == 2 ? 1 : 3;
+
+// Input of one contact evaluation. del = r_i - r_j (or r_i - wall point), rsq = |del|^2.
+template <int Dim>
+struct ContactInput {
+  double del[Dim];
+  double rsq;
+  double radi, radj;          // radj = 0 for a wall
+  double vr[Dim];             // v_i - v_j
+  double wi[kSpinComponents<Dim>], wj[kSpinComponents<Dim>];  // spins (wj = 0 for a wall)
+  double meff;
+};
+
+// Output: force on i (on j it is the opposite), the torque factor tor (torque_i -= radi*tor,
+// torque_j -= radj*tor), and what the energy ledger needs.
+template <int Dim>
+struct ContactOutput {
+  double f[Dim];
+  double tor[kSpinComponents<Dim>];
+  double overlap;
+  double scale;               // 1 (Hooke) or the Hertz factor
+  double vn_rate;             // vnnr / r = relative normal speed (m/s), > 0 separating
+  double vtr_sq;              // |v_t|^2 at the contact (m^2/s^2)
+  double ft_scale;            // mu|F_n|/|F_t| when sliding, else 1
+  double slide_loss;          // J: shear-spring energy removed by the Coulomb rewind
+  bool sliding;
+};
+
+// Evaluates a touching contact (rsq < radsum^2 checked by the caller). `shear` points at
+// Dim history components (ignored when !Friction). `is_wall` selects the wall form of the
+// Hertz factor and radsum = radi. `update` is false during set-up (LAMMPS setupflag).
+template <int Dim, class Law, bool Friction, bool IsWall>
+inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double* shear, double dt,
+                             bool update, ContactOutput<Dim>& out) {
+  const double r = std::sqrt(in.rsq);
+  const double rinv = 1.0 / r;
+  const double rsqinv = 1.0 / in.rsq;
+  const double radsum = IsWall ? in.radi : in.radi + in.radj;
+
+  // normal component of the relative velocity
+  double vnnr = 0;
+  for (int d = 0; d < Dim; ++d) vnnr += in.vr[d] * in.del[d];
+  // LAMMPS sums vr1*delx + vr2*dely + vr3*delz left to right; the loop above does the same.
+
+  // normal force = contact + damping (times the Hertz factor)
+  const double damp = in.meff * law.gamma_n * vnnr * rsqinv;
+  double ccel = law.k_n * (radsum - r) * rinv - damp;
+  const double poly = IsWall ? Law::wall_scale(radsum - r, in.radi)
+                             : Law::pair_scale(radsum - r, in.radi, in.radj, radsum);
+  if constexpr (Law::is_hertz) ccel *= poly;
+
+  out.overlap = radsum - r;
+  out.scale = poly;
+  out.vn_rate = vnnr * rinv;
+  out.sliding = false;
+  out.ft_scale = 1.0;
+  out.vtr_sq = 0;
+  out.slide_loss = 0;
+
+  if constexpr (!Friction) {
+    for (int d = 0; d < Dim; ++d) out.f[d] = in.del[d] * ccel;
+    for (int d = 0; d < kSpinComponents<Dim>; ++d) out.tor[d] = 0;
+    return;
+  } else {
+    double vn[Dim], vt[Dim];
+    for (int d = 0; d < Dim; ++d) {
+      vn[d] = in.del[d] * vnnr * rsqinv;
+      vt[d] = in.vr[d] - vn[d];
+    }
+    // relative rotational velocity and tangential velocity at the contact
+    double vtr[Dim];
+    if constexpr (Dim == 2) {
+      // only wr3 is non-zero: vtr1 = vt1 - (delz*wr2 - dely*wr3) = vt1 - (0 - dely*wr3)
+      const double wr3 = IsWall ? in.radi * in.wi[0] * rinv : (in.radi * in.wi[0] + in.radj * in.wj[0]) * rinv;
+      vtr[0] = vt[0] - (0.0 - in.del[1] * wr3);
+      vtr[1] = vt[1] - (in.del[0] * wr3 - 0.0);
+    } else {
+      double wr[3];
+      for (int d = 0; d < 3; ++d)
+        wr[d] = IsWall ? in.radi * in.wi[d] * rinv : (in.radi * in.wi[d] + in.radj * in.wj[d]) * rinv;
+      vtr[0] = vt[0] - (in.del[2] * wr[1] - in.del[1] * wr[2]);
+      vtr[1] = vt[1] - (in.del[0] * wr[2] - in.del[2] * wr[0]);
+      vtr[2] = vt[2] - (in.del[1] * wr[0] - in.del[0] * wr[1]);
+    }
+
+    if (update)
+      for (int d = 0; d < Dim; ++d) shear[d] += vtr[d] * dt;
+    double shrmag2 = 0;
+    for (int d = 0; d < Dim; ++d) shrmag2 += shear[d] * shear[d];
+    const double shrmag = std::sqrt(shrmag2);
+
+    // rotate the shear displacement into the tangent plane
+    double rsht = 0;
+    for (int d = 0; d < Dim; ++d) rsht += shear[d] * in.del[d];
+    rsht *= rsqinv;
+    if (update)
+      for (int d = 0; d < Dim; ++d) shear[d] -= rsht * in.del[d];
+
+    // tangential force = shear spring + damping (times the Hertz factor)
+    double fs[Dim];
+    for (int d = 0; d < Dim; ++d) {
+      if constexpr (Law::is_hertz) fs[d] = -poly * (law.k_t * shear[d] + in.meff * law.gamma_t * vtr[d]);
+      else fs[d] = -(law.k_t * shear[d] + in.meff * law.gamma_t * vtr[d]);
+    }
+    double fs2 = 0;
+    for (int d = 0; d < Dim; ++d) fs2 += fs[d] * fs[d];
+    const double fsm = std::sqrt(fs2);
+    const double fn = law.mu * std::fabs(ccel * r);
+
+    if (fsm > fn) {
+      out.sliding = true;
+      if (shrmag != 0.0) {
+        const double ratio = fn / fsm;
+        double pre = 0, post = 0;
+        for (int d = 0; d < Dim; ++d) pre += shear[d] * shear[d];
+        for (int d = 0; d < Dim; ++d) {
+          shear[d] = (fn / fsm) * (shear[d] + in.meff * law.gamma_t * vtr[d] / law.k_t) -
+                     in.meff * law.gamma_t * vtr[d] / law.k_t;
+          fs[d] *= fn / fsm;
+        }
+        for (int d = 0; d < Dim; ++d) post += shear[d] * shear[d];
+        out.slide_loss = 0.5 * law.k_t * poly * (pre - post);
+        out.ft_scale = ratio;
+      } else {
+        for (int d = 0; d < Dim; ++d) fs[d] = 0.0;
+        out.ft_scale = 0.0;
+      }
+    }
+
+    for (int d = 0; d < Dim; ++d) out.f[d] = in.del[d] * ccel + fs[d];
+    if constexpr (Dim == 2) {
+      out.tor[0] = rinv * (in.del[0] * fs[1] - in.del[1] * fs[0]);
+    } else {
+      out.tor[0] = rinv * (in.del[1] * fs[2] - in.del[2] * fs[1]);
+      out.tor[1] = rinv * (in.del[2] * fs[0] - in.del[0] * fs[2]);
+      out.tor[2] = rinv * (in.del[0] * fs[1] - in.del[1] * fs[0]);
+    }
+    double v2 = 0;
+    for (int d = 0; d < Dim; ++d) v2 += vtr[d] * vtr[d];
+    out.vtr_sq = v2;
+  }
+}
+
+}  // namespace crater

@@ -1,0 +1,43 @@
+#pragma once
+// Runs the Debian `lmp` on a LAMMPS data file with crater's contact parameters, for parity
+// tests and benchmarks: writes the input script, runs it, reads the final dump back.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/engine_config.hpp"
+#include "sim/scene.hpp"
+
+namespace crater::testing {
+
+struct LammpsRun {
+  int dimension = 2;
+  ContactLaw law = ContactLaw::hooke;
+  MassModel mass_model = MassModel::sphere;
+  double disc_density = 0;        // for MassModel::disc: LAMMPS set density/disc value
+  EngineConfig config;            // k, gamma, mu, dt, gravity, box, skin
+  std::string data_file;
+  std::string work_dir;
+  long steps = 1000;
+  int ranks = 1;                  // mpirun -np
+  std::string extra;              // appended to the input before `run`
+};
+
+struct LammpsAtom {
+  double x[3], v[3], w[3], f[3];
+};
+
+struct LammpsResult {
+  std::map<long long, LammpsAtom> atoms;  // by id, at the last step
+  std::array<double, 3> wall_force{};     // force of the grains on the bottom wall, N
+  double loop_seconds = 0;                // LAMMPS "Loop time"
+  std::string log;
+};
+
+bool lammps_available();
+// Throws std::runtime_error with LAMMPS's output if it fails.
+LammpsResult run_lammps(const LammpsRun& run);
+std::string lammps_input(const LammpsRun& run);
+
+}  // namespace crater::testing
