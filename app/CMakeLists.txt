@@ -2,5 +2,8 @@ add_executable(crater
   main.cpp
   cmd_info.cpp
   cmd_keys.cpp
+  cmd_run.cpp
+  cmd_prepare.cpp
+  run_directory.cpp
 )
 target_link_libraries(crater PRIVATE crater_sim)

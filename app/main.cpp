@@ -21,6 +21,27 @@ const std::vector<Command>& commands() {
        "two-grain collision at V0, the grain count, the box and an estimate of the memory.\n"
        "Writes nothing. Exit status 2 on a bad scene, with one line naming the key.\n",
        cmd_info},
+      {"prepare", "pour and settle a scene's bed, verify it is static, save it",
+       "usage: crater prepare SCENE.toml -o DIR [--threads N] [--quiet]\n\n"
+       "Pours the scene's grains in [bed] layers under gravity, settles them (damped relaxation,\n"
+       "then the real contact law alone), and checks the bed: 10000 undisturbed steps with the\n"
+       "real law in which no grain may move more than 1e-6 D_p. Reports the bed height (D_p),\n"
+       "packing fraction, mean force and torque per grain relative to its weight, kinetic\n"
+       "energy and the preparation time. Writes DIR/log.txt, DIR/scene.toml, DIR/bed.data.\n"
+       "Exit status 1 if the check fails.\n",
+       cmd_prepare},
+      {"run", "run a scene into a run directory",
+       "usage: crater run SCENE.toml -o DIR [--threads N] [--quiet]\n\n"
+       "Runs SCENE for its [time] steps or duration, or, with an [intruder], until the intruder\n"
+       "rests or max_time. Writes into DIR: log.txt, scene.toml, intruder.csv, wall.csv,\n"
+       "energy.csv, summary.csv (see docs/run-directory.md). Progress goes to stderr: redrawn\n"
+       "on a terminal, a plain line every 10 s otherwise.\n\n"
+       "  -o DIR        run directory (created; files in it are overwritten)\n"
+       "  --threads N   OpenMP threads (default: OMP_NUM_THREADS or all cores); results are\n"
+       "                bitwise the same for any N\n"
+       "  --quiet       nothing on the terminal (log.txt still written)\n\n"
+       "Exit status 0 done, 1 a guard stopped the run (DIR/FAILED says why), 2 bad input.\n",
+       cmd_run},
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
        cmd_keys},

@@ -5,5 +5,9 @@ add_library(crater_sim
   two_grain_collision.cpp
   engine.cpp
   lammps_data.cpp
+  run_setup.cpp
+  run_log.cpp
+  impact_run.cpp
+  bed_preparation.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

@@ -21,6 +21,9 @@ struct BodyState {
   bool present = false;
   std::array<double, 3> position{}, velocity{}, force{};  // m, m/s, N (contact force only)
   double radius = 0, mass = 0;
+  double peak_force = 0;       // largest upward (against gravity) contact force so far, N
+  double peak_time = 0;        // s
+  double lowest = 0;           // lowest centre height reached so far, m
 };
 
 // Largest overlap seen, relative to the smaller diameter of the pair.
@@ -59,6 +62,11 @@ class Engine {
   virtual void freeze_grains() = 0;
   // Scales every grain velocity and spin by factor (bed preparation damping).
   virtual void scale_grain_velocities(double factor) = 0;
+  // Bed preparation only: Cundall's local non-viscous damping, each grain's force (and
+  // torque) component scaled by 1 - alpha sign(f v) before it is applied. alpha = 0 is
+  // none (the default, and LAMMPS's integrator); it vanishes with the net force, so the
+  // packing it relaxes to is static under the real law.
+  virtual void set_local_damping(double alpha) = 0;
   // Largest grain speed (m/s) and the sum of |F| and |torque|/r over grains (N).
   virtual std::array<double, 3> grain_motion_stats() const = 0;
 

@@ -29,6 +29,8 @@ class EngineImpl final : public Engine {
   static constexpr int V = Dim - 1;  // vertical axis
   static constexpr int H = Friction ? Dim : 0;  // history components per entry
   static constexpr std::int64_t kSortInterval = 1000;
+  // Below this many grains a step is too short for threads to pay for their start-up.
+  static constexpr std::size_t kParallelMin = 4000;
 
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
@@ -90,6 +92,9 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d) { b.position[d] = body_.x[d]; b.velocity[d] = body_.v[d]; b.force[d] = body_.fc[d]; }
     b.radius = body_.radius;
     b.mass = body_.mass;
+    b.peak_force = body_.peak_force;
+    b.peak_time = body_.peak_time;
+    b.lowest = body_.lowest;
     return b;
   }
   std::array<double, 3> wall_force() const override {
@@ -118,6 +123,7 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d) std::fill(v_[d].begin(), v_[d].end(), 0.0);
     for (int d = 0; d < R; ++d) std::fill(w_[d].begin(), w_[d].end(), 0.0);
   }
+  void set_local_damping(double alpha) override { local_damping_ = alpha; }
   void scale_grain_velocities(double s) override {
     for (int d = 0; d < Dim; ++d) for (auto& x : v_[d]) x *= s;
     for (int d = 0; d < R; ++d) for (auto& x : w_[d]) x *= s;
@@ -146,6 +152,7 @@ class EngineImpl final : public Engine {
     std::int64_t id = -1;
     double x[Dim]{}, v[Dim]{}, f[Dim]{}, fc[Dim]{}, w[R]{}, t[R]{}, xbuild[Dim]{}, xref[Dim]{};
     double radius = 0, mass = 0, dissipated = 0;
+    double peak_force = 0, peak_time = 0, lowest = 0;
   };
 
   // One neighbour-list entry's contact result (written by the pair loop, read by the gather).
@@ -173,6 +180,7 @@ class EngineImpl final : public Engine {
     body_.radius = radius;
     body_.mass = mass;
     for (int d = 0; d < Dim; ++d) { body_.x[d] = x[d]; body_.v[d] = v[d]; body_.xref[d] = x[d]; }
+    body_.lowest = body_.x[V];
   }
 
   double unwrapped(int d, std::size_t i) const {
@@ -186,7 +194,7 @@ class EngineImpl final : public Engine {
     const double dtfrotate = dtf / cfg_.inertia_factor;
     double maxdisp2 = 0;
     std::int64_t bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : maxdisp2)
+#pragma omp parallel for schedule(static) reduction(max : maxdisp2) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       const double dtfm = dtf / mass_[i];
       double disp2 = 0;
@@ -224,7 +232,7 @@ class EngineImpl final : public Engine {
     }
     compute_forces(true);
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       const double dtfm = dtf / mass_[i];
       for (int d = 0; d < Dim; ++d) v_[d][i] += dtfm * f_[d][i];
@@ -369,7 +377,7 @@ class EngineImpl final : public Engine {
     // count, then fill rows; each row sorted by partner index
     nbr_start_.assign(n_ + 1, 0);
     const double skin = cfg_.skin;
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] = visit_neighbours(i, skin, nullptr, nullptr);
     for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] += nbr_start_[i];
     const std::size_t m = nbr_start_[n_];
@@ -380,7 +388,7 @@ class EngineImpl final : public Engine {
     sliding_.assign(m, 0);
     if constexpr (Friction) shear_.assign(m * H, 0.0);
     if (ledger_on()) pair_diss_.assign(m, 0.0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       std::size_t b = nbr_start_[i];
       visit_neighbours(i, skin, &nbr_j_[b], &nbr_shift_[b * Dim]);
@@ -558,7 +566,7 @@ class EngineImpl final : public Engine {
     worst_step_fraction_ = 0;
     bad_frac_ = 0;
     double dn = 0, dtd = 0, ds = 0;
-#pragma omp parallel
+#pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
       std::size_t my_e = 0;
@@ -653,11 +661,28 @@ class EngineImpl final : public Engine {
     // gravity (LAMMPS fix gravity: f += m * (-g) along the vertical)
     const double gacc = -cfg_.gravity;
     if (gacc != 0.0) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
       for (std::size_t i = 0; i < n_; ++i) f_[V][i] += mass_[i] * gacc;
       if (body_.present) body_.f[V] += body_.mass * gacc;
     }
     if (bad_frac_ > cfg_.max_overlap_fraction) fail_overlap();
+    if (local_damping_ > 0) apply_local_damping();
+  }
+
+  void apply_local_damping() {
+    const double a = local_damping_;
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (int d = 0; d < Dim; ++d) {
+        const double fv = f_[d][i] * v_[d][i];
+        if (fv > 0) f_[d][i] *= 1.0 - a;
+        else if (fv < 0) f_[d][i] *= 1.0 + a;
+      }
+      for (int d = 0; d < R; ++d) {
+        const double tw = t_[d][i] * w_[d][i];
+        if (tw > 0) t_[d][i] *= 1.0 - a;
+        else if (tw < 0) t_[d][i] *= 1.0 + a;
+      }
+    }
   }
 
   static double rsq_of(const double* del) {
@@ -745,6 +770,10 @@ class EngineImpl final : public Engine {
     }
     // the intruder against the bottom wall
     body_wall_contact<Ledger>(update);
+    if (update) {
+      if (body_.fc[V] > body_.peak_force) { body_.peak_force = body_.fc[V]; body_.peak_time = time_; }
+      body_.lowest = std::min(body_.lowest, body_.x[V]);
+    }
   }
 
   template <bool Ledger>
@@ -873,6 +902,7 @@ class EngineImpl final : public Engine {
   double bad_frac_ = 0;
   std::int64_t step_ = 0, rebuilds_ = 0;
   double time_ = 0;
+  double local_damping_ = 0.0;
 };
 
 }  // namespace crater
@@ -1127,6 +1157,7 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
         body_.xref[d] = s.reference_position.empty() ? body_.x[d] : s.reference_position[k * Dim + d];
       }
       for (int d = 0; d < R; ++d) { body_.w[d] = s.omega[k * R + d]; body_.t[d] = s.torque[k * R + d]; }
+      body_.lowest = body_.x[V];
       continue;
     }
     id_[g] = s.id[k]; radius_[g] = s.radius[k]; mass_[g] = s.mass[k];

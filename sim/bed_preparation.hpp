@@ -1,0 +1,39 @@
+#pragma once
+// The study's protocol for a bed: pour the grains layer by layer under gravity, settle them
+// to a static packing under the real contact law, and verify it.
+#include <cstdint>
+#include <memory>
+
+#include "sim/checkpoint_state.hpp"
+#include "sim/derived_parameters.hpp"
+#include "sim/engine.hpp"
+#include "sim/run_log.hpp"
+#include "sim/scene.hpp"
+
+namespace crater {
+
+struct BedReport {
+  double height_over_dp = 0;        // mean free-surface height / D_p
+  double packing_fraction = 0;      // below the free surface
+  double mean_force_ratio = 0;      // mean |F_i| / (m_i g)
+  double mean_torque_ratio = 0;     // mean |tau_i| / (r_i m_i g)
+  double kinetic_energy = 0;        // J
+  double max_check_move_over_dp = 0;  // largest move in the undisturbed check / D_p
+  std::int64_t check_steps = 0;
+  std::int64_t steps = 0;           // pour + settle steps
+  double seconds = 0;               // computer time
+};
+
+// The grains of a scene, before pouring: ids 1..N, diameters by the scene's fractions in a
+// seeded random order.
+ParticleInit grains_of_scene(const Scene& scene, const DerivedParameters& p);
+
+// Pours, settles and checks; returns the engine holding the settled bed (no intruder).
+std::unique_ptr<Engine> prepare_bed(const Scene& scene, const DerivedParameters& p, RunLog& log, BedReport& report);
+
+// Height (mean top of the surface grains, m) and packing fraction below it.
+void measure_bed(const Scene& scene, const Snapshot& bed, double& height, double& packing);
+
+std::string describe(const BedReport& r);
+
+}  // namespace crater
