@@ -1,1 +1,10 @@
-# crater_io arrives with its issue
+# crater_io: run archive (run.h5), VTU + PVD for ParaView, readers (run.h5, LAMMPS
+# dumps), checkpoints. HDF5 through its C API; VTK only for the XML VTU writer/reader.
+add_library(crater_io
+  hdf5_file.cpp
+  derived_attributes.cpp
+  hdf5_archive_sink.cpp
+  hdf5_archive_source.cpp
+  open_snapshots.cpp
+)
+target_link_libraries(crater_io PUBLIC crater_sim HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -1,0 +1,114 @@
+// Writes run.h5 frame by frame; layout in docs/output.md.
+#include "io/hdf5_archive_sink.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "io/derived_attributes.hpp"
+#include "io/run_archive_layout.hpp"
+
+namespace crater {
+
+namespace {
+
+// Writes `values` as `rows` x `columns` when present; an empty vector means the engine did
+// not gather that field for this sink, so the dataset is left out.
+template <class T>
+void write_if_present(hid_t group, const char* name, const std::vector<T>& values, std::size_t rows,
+                      std::size_t columns, const hdf5::DatasetOptions& options) {
+  if (values.empty() && rows > 0) return;
+  if (values.size() != rows * columns)
+    throw std::invalid_argument(std::string("Hdf5ArchiveSink: frame field '") + name + "' has " +
+                                std::to_string(values.size()) + " values, expected " + std::to_string(rows * columns));
+  hdf5::write_dataset(group, name, values.data(), rows, columns, options);
+}
+
+}  // namespace
+
+Hdf5ArchiveSink::Hdf5ArchiveSink(std::int64_t interval, std::string path, hdf5::DatasetOptions options)
+    : interval_(interval), path_(std::move(path)), options_(options) {
+  if (interval_ < 1) throw std::invalid_argument("Hdf5ArchiveSink: interval must be >= 1 step");
+}
+
+Hdf5ArchiveSink::~Hdf5ArchiveSink() { end(); }
+
+SnapshotFields Hdf5ArchiveSink::fields() const {
+  SnapshotFields f;
+  f.velocities = f.spins = f.displacements = f.contacts = f.dissipation = true;
+  return f;
+}
+
+void Hdf5ArchiveSink::open_file() {
+  if (path_.empty()) throw std::invalid_argument("Hdf5ArchiveSink: no path and no run directory");
+  const auto parent = std::filesystem::path(path_).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  hdf5::QuietErrors quiet;
+  file_ = hdf5::create_crash_safe_file(path_);
+  hdf5::write_attribute(file_.get(), "format", std::string(run_archive::kFormat));
+  hdf5::write_attribute(file_.get(), "format_version", run_archive::kFormatVersion);
+  frames_ = hdf5::create_group(file_.get(), run_archive::kFramesGroup);
+}
+
+void Hdf5ArchiveSink::begin(const RunInfo& info) {
+  if (path_.empty() && !info.run_dir.empty()) path_ = (std::filesystem::path(info.run_dir) / "run.h5").string();
+  open_file();
+  hdf5::QuietErrors quiet;
+  if (info.scene) {
+    hdf5::write_attribute(file_.get(), "scene_toml", info.scene->source_text);
+    hdf5::write_attribute(file_.get(), "scene_path", info.scene->path);
+    if (info.derived) hdf5::write_attribute(file_.get(), "derived_parameters", describe(*info.scene, *info.derived));
+  }
+  if (info.derived) write_derived_attributes(file_.get(), *info.derived);
+  H5Fflush(file_.get(), H5F_SCOPE_LOCAL);
+}
+
+void Hdf5ArchiveSink::write(const Snapshot& s) {
+  if (!file_.valid()) open_file();
+  hdf5::QuietErrors quiet;
+  const std::size_t n = s.particle_count(), m = s.contact_count();
+  hdf5::Handle g = hdf5::create_group(frames_.get(), run_archive::frame_group_name(frames_written_));
+  hdf5::write_attribute(g.get(), "step", s.step);
+  hdf5::write_attribute(g.get(), "time", s.time);
+  hdf5::write_attribute(g.get(), "dimension", static_cast<std::int64_t>(s.dimension));
+  hdf5::write_attribute(g.get(), "box_lo", std::vector<double>(s.box_lo.begin(), s.box_lo.end()));
+  hdf5::write_attribute(g.get(), "box_hi", std::vector<double>(s.box_hi.begin(), s.box_hi.end()));
+  hdf5::write_attribute(g.get(), "periodic", std::vector<double>{double(s.periodic[0]), double(s.periodic[1]), double(s.periodic[2])});
+
+  write_if_present(g.get(), "id", s.id, n, 1, options_);
+  static_assert(sizeof(ParticleKind) == 1);
+  const auto* kind = reinterpret_cast<const std::uint8_t*>(s.kind.data());
+  if (s.kind.size() != n) throw std::invalid_argument("Hdf5ArchiveSink: frame has kind.size() != particle count");
+  hdf5::write_dataset(g.get(), "kind", kind, n, 1, options_);
+  write_if_present(g.get(), "radius", s.radius, n, 1, options_);
+  write_if_present(g.get(), "mass", s.mass, n, 1, options_);
+  write_if_present(g.get(), "position", s.position, n, 3, options_);
+  write_if_present(g.get(), "velocity", s.velocity, n, 3, options_);
+  write_if_present(g.get(), "omega", s.omega, n, 3, options_);
+  write_if_present(g.get(), "displacement", s.displacement, n, 3, options_);
+  write_if_present(g.get(), "dissipated", s.dissipated, n, 1, options_);
+
+  write_if_present(g.get(), "contact_i", s.contact_i, m, 1, options_);
+  write_if_present(g.get(), "contact_j", s.contact_j, m, 1, options_);
+  write_if_present(g.get(), "force_normal", s.force_normal, m, 3, options_);
+  write_if_present(g.get(), "force_tangential", s.force_tangential, m, 3, options_);
+  write_if_present(g.get(), "overlap", s.overlap, m, 1, options_);
+  write_if_present(g.get(), "sliding", s.sliding, m, 1, options_);
+
+  hdf5::write_attribute(g.get(), run_archive::kCompleteAttribute, std::int64_t{1});
+  g.close();
+  if (H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0)
+    throw std::runtime_error(path_ + ": HDF5 flush failed: " + hdf5::innermost_error());
+  ++frames_written_;
+  if (hdf5::metadata_cache_full(file_.get())) {
+    end();
+    file_ = hdf5::reopen_crash_safe_file(path_);
+    frames_ = hdf5::open_group(file_.get(), run_archive::kFramesGroup);
+  }
+}
+
+void Hdf5ArchiveSink::end() {
+  frames_.close();
+  file_.close();
+}
+
+}  // namespace crater

@@ -1,0 +1,32 @@
+#pragma once
+// Reads run.h5 back: the frames whose `complete` attribute is set (a frame being written
+// when the run stopped is skipped), the scene TOML and the derived parameters.
+#include <string>
+#include <vector>
+
+#include "io/hdf5_file.hpp"
+#include "io/snapshot_source.hpp"
+#include "sim/derived_parameters.hpp"
+
+namespace crater {
+
+class Hdf5ArchiveSource : public SnapshotSource {
+ public:
+  // Throws InputError naming the file: not HDF5, truncated, not a crater run archive.
+  explicit Hdf5ArchiveSource(const std::string& path);
+
+  std::size_t frame_count() const override { return frame_names_.size(); }
+  Snapshot read(std::size_t frame) const override;
+  // The scene TOML followed by the derived parameters as TOML comments.
+  std::string scene_text() const override;
+  // Absent (empty optional-like: has_derived() false) for archives written without them.
+  bool has_derived() const;
+  DerivedParameters derived() const;
+
+ private:
+  std::string path_;
+  hdf5::Handle file_;
+  std::vector<std::string> frame_names_;   // completed frames, in order
+};
+
+}  // namespace crater

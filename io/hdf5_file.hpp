@@ -1,0 +1,99 @@
+#pragma once
+// Thin RAII and typed helpers over the HDF5 C API, shared by the run archive (run.h5),
+// its reader and the checkpoint. Errors become InputError (reading) or std::runtime_error
+// (writing) with one line: the file, the object and HDF5's own innermost message.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crater::hdf5 {
+
+// An owned HDF5 identifier closed with the right H5?close for its type.
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(hid_t id) : id_(id) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)) {}
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) { close(); id_ = std::exchange(o.id_, H5I_INVALID_HID); }
+    return *this;
+  }
+  ~Handle() { close(); }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void close();
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+};
+
+// While alive, HDF5 prints nothing to stderr; failures are reported through
+// innermost_error() instead. Restores the previous handler when destroyed.
+class QuietErrors {
+ public:
+  QuietErrors();
+  ~QuietErrors();
+  QuietErrors(const QuietErrors&) = delete;
+  QuietErrors& operator=(const QuietErrors&) = delete;
+
+ private:
+  H5E_auto2_t old_func_ = nullptr;
+  void* old_data_ = nullptr;
+};
+
+// The most specific message on HDF5's current error stack (e.g. "truncated file: eof =
+// 1000, sblock->base_addr = 0, stored_eof = 4096"), or "unknown HDF5 error".
+std::string innermost_error();
+
+// Options of a file that must stay readable if the writer is killed: metadata reaches the
+// disk only at flush or close (no cache evictions in between), and freed file space is
+// never reused (so nothing the last flushed state points to is overwritten). File locking
+// off so readers can open the file while the run writes it.
+Handle create_crash_safe_file(const std::string& path);
+// Opens such a file again for writing, with the same cache settings.
+Handle reopen_crash_safe_file(const std::string& path);
+// With evictions off the metadata cache only grows (about 40 kB per archive frame); past
+// its nominal size the writer closes and reopens the file to empty it.
+bool metadata_cache_full(hid_t file);
+Handle open_read_only(const std::string& path);  // throws InputError naming the file
+Handle create_group(hid_t loc, const std::string& name);
+Handle open_group(hid_t loc, const std::string& name);  // invalid Handle if absent
+bool has_link(hid_t loc, const std::string& name);
+
+// Datasets of `rows` x `columns` (columns 1: a 1-D dataset), chunked, shuffled and
+// deflated. Empty data gives a dataset of 0 rows (chunked with unlimited rows).
+struct DatasetOptions {
+  int deflate_level = 1;        // 0: no compression
+  bool checksum = false;        // Fletcher32 per chunk: detects corrupted chunks on read
+  std::size_t chunk_bytes = 1 << 20;
+};
+void write_dataset(hid_t loc, const std::string& name, const double* data, std::size_t rows, std::size_t columns, const DatasetOptions& options);
+void write_dataset(hid_t loc, const std::string& name, const std::int64_t* data, std::size_t rows, std::size_t columns, const DatasetOptions& options);
+void write_dataset(hid_t loc, const std::string& name, const std::int32_t* data, std::size_t rows, std::size_t columns, const DatasetOptions& options);
+void write_dataset(hid_t loc, const std::string& name, const std::uint8_t* data, std::size_t rows, std::size_t columns, const DatasetOptions& options);
+
+// Reads a whole dataset into `out` (resized); returns {rows, columns}. Throws InputError
+// "FILE: OBJECT/NAME: what" when it is absent, of another rank, or unreadable.
+struct Shape { std::size_t rows = 0, columns = 0; };
+Shape read_dataset(hid_t loc, const std::string& name, std::vector<double>& out, const std::string& where);
+Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::int64_t>& out, const std::string& where);
+Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::int32_t>& out, const std::string& where);
+Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::uint8_t>& out, const std::string& where);
+
+// Attributes: scalars, small arrays and text (fixed-length strings).
+void write_attribute(hid_t loc, const std::string& name, double value);
+void write_attribute(hid_t loc, const std::string& name, std::int64_t value);
+void write_attribute(hid_t loc, const std::string& name, const std::vector<double>& values);
+void write_attribute(hid_t loc, const std::string& name, const std::string& text);
+bool has_attribute(hid_t loc, const std::string& name);
+double read_double_attribute(hid_t loc, const std::string& name, const std::string& where);
+std::int64_t read_int_attribute(hid_t loc, const std::string& name, const std::string& where);
+std::vector<double> read_double_array_attribute(hid_t loc, const std::string& name, const std::string& where);
+std::string read_text_attribute(hid_t loc, const std::string& name, const std::string& where);
+
+}  // namespace crater::hdf5
