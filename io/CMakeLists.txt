@@ -6,5 +6,6 @@ add_library(crater_io
   hdf5_archive_sink.cpp
   hdf5_archive_source.cpp
   open_snapshots.cpp
+  checkpoint.cpp
 )
 target_link_libraries(crater_io PUBLIC crater_sim HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

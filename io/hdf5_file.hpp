@@ -26,7 +26,7 @@ class Handle {
   ~Handle() { close(); }
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
-  void close();
+  herr_t close();   // the H5?close status (0 if nothing was open)
 
  private:
   hid_t id_ = H5I_INVALID_HID;

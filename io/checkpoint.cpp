@@ -1,0 +1,140 @@
+// Checkpoints (sim/checkpoint_state.hpp) as HDF5: every field, checksummed chunks,
+// written to a temporary file, synced and renamed so that a file with the final name is
+// always whole. Layout in docs/output.md.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "io/hdf5_file.hpp"
+#include "sim/checkpoint_state.hpp"
+#include "sim/scene.hpp"
+
+namespace crater {
+
+namespace {
+
+constexpr const char* kFormat = "crater checkpoint";
+constexpr std::int64_t kFormatVersion = 1;
+
+hdf5::DatasetOptions checkpoint_options() {
+  hdf5::DatasetOptions o;
+  o.checksum = true;   // a flipped bit anywhere in the data makes the read fail
+  o.deflate_level = 1;
+  return o;
+}
+
+// Reads `name` and checks it is rows x columns (a 1-column dataset is rank 1).
+template <class T>
+void read_exact(hid_t file, const char* name, std::vector<T>& out, std::size_t rows, std::size_t columns, const std::string& where) {
+  const hdf5::Shape shape = hdf5::read_dataset(file, name, out, where);
+  if (shape.rows != rows || shape.columns != columns)
+    throw InputError(where + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
+                     ", expected " + std::to_string(rows) + " x " + std::to_string(columns));
+}
+
+template <class T>
+void write_rows(hid_t file, const char* name, const std::vector<T>& values, std::size_t rows, std::size_t columns) {
+  if (values.size() != rows * columns)
+    throw std::invalid_argument(std::string("write_checkpoint: '") + name + "' has " + std::to_string(values.size()) +
+                                " values, expected " + std::to_string(rows) + " x " + std::to_string(columns));
+  hdf5::write_dataset(file, name, values.data(), rows, columns, checkpoint_options());
+}
+
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) throw std::runtime_error(path + ": cannot reopen to sync");
+  const int rc = ::fsync(fd);
+  ::close(fd);
+  if (rc != 0) throw std::runtime_error(path + ": fsync failed");
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const CheckpointState& s) {
+  if (s.dimension != 2 && s.dimension != 3) throw std::invalid_argument("write_checkpoint: dimension must be 2 or 3");
+  const std::size_t n = s.id.size(), h = s.history_id_i.size();
+  const std::size_t dim = static_cast<std::size_t>(s.dimension), spin = s.dimension == 2 ? 1 : 3;
+  const std::string temp = path + ".tmp" + std::to_string(::getpid());
+  {
+    hdf5::QuietErrors quiet;
+    hdf5::Handle file(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    if (!file.valid()) throw std::runtime_error(temp + ": cannot create checkpoint: " + hdf5::innermost_error());
+    const hid_t f = file.get();
+    hdf5::write_attribute(f, "format", std::string(kFormat));
+    hdf5::write_attribute(f, "format_version", kFormatVersion);
+    hdf5::write_attribute(f, "dimension", static_cast<std::int64_t>(s.dimension));
+    hdf5::write_attribute(f, "step", s.step);
+    hdf5::write_attribute(f, "time", s.time);
+    hdf5::write_attribute(f, "bed_hash", s.bed_hash);
+    hdf5::write_attribute(f, "scene_text", s.scene_text);
+    hdf5::write_attribute(f, "derived_text", s.derived_text);
+    hdf5::write_attribute(f, "particle_count", static_cast<std::int64_t>(n));
+    hdf5::write_attribute(f, "history_count", static_cast<std::int64_t>(h));
+    write_rows(f, "id", s.id, n, 1);
+    write_rows(f, "kind", s.kind, n, 1);
+    write_rows(f, "radius", s.radius, n, 1);
+    write_rows(f, "mass", s.mass, n, 1);
+    write_rows(f, "position", s.position, n, dim);
+    write_rows(f, "velocity", s.velocity, n, dim);
+    write_rows(f, "omega", s.omega, n, spin);
+    write_rows(f, "reference_position", s.reference_position, s.reference_position.empty() ? 0 : n, dim);
+    write_rows(f, "history_id_i", s.history_id_i, h, 1);
+    write_rows(f, "history_id_j", s.history_id_j, h, 1);
+    write_rows(f, "history_shear", s.history_shear, h, dim);
+    write_rows(f, "ledger", s.ledger, s.ledger.size(), 1);
+    hdf5::write_attribute(f, "complete", std::int64_t{1});
+    if (file.close() < 0) throw std::runtime_error(temp + ": closing the checkpoint failed: " + hdf5::innermost_error());
+  }
+  sync_file(temp);
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot move the checkpoint into place: " + ec.message());
+}
+
+CheckpointState read_checkpoint(const std::string& path, const std::string& expected_hash) {
+  hdf5::QuietErrors quiet;
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint file");
+  hdf5::Handle file = hdf5::open_read_only(path);
+  const hid_t f = file.get();
+  if (!hdf5::has_attribute(f, "format") || hdf5::read_text_attribute(f, "format", path) != kFormat)
+    throw InputError(path + ": not a crater checkpoint (no 'format' attribute \"" + std::string(kFormat) + "\")");
+  if (const auto v = hdf5::read_int_attribute(f, "format_version", path); v != kFormatVersion)
+    throw InputError(path + ": checkpoint format version " + std::to_string(v) + ", this crater reads " + std::to_string(kFormatVersion));
+  if (!hdf5::has_attribute(f, "complete")) throw InputError(path + ": incomplete checkpoint (written by a run that stopped)");
+
+  CheckpointState s;
+  s.bed_hash = hdf5::read_text_attribute(f, "bed_hash", path);
+  if (!expected_hash.empty() && s.bed_hash != expected_hash)
+    throw InputError(path + ": checkpoint is of bed hash " + s.bed_hash + ", the scene's bed hash is " + expected_hash +
+                     " (the bed parameters changed)");
+  s.dimension = static_cast<int>(hdf5::read_int_attribute(f, "dimension", path));
+  if (s.dimension != 2 && s.dimension != 3) throw InputError(path + ": dimension " + std::to_string(s.dimension) + ", expected 2 or 3");
+  s.step = hdf5::read_int_attribute(f, "step", path);
+  s.time = hdf5::read_double_attribute(f, "time", path);
+  s.scene_text = hdf5::read_text_attribute(f, "scene_text", path);
+  s.derived_text = hdf5::read_text_attribute(f, "derived_text", path);
+  const auto n = static_cast<std::size_t>(hdf5::read_int_attribute(f, "particle_count", path));
+  const auto h = static_cast<std::size_t>(hdf5::read_int_attribute(f, "history_count", path));
+  const std::size_t dim = static_cast<std::size_t>(s.dimension), spin = s.dimension == 2 ? 1 : 3;
+
+  read_exact(f, "id", s.id, n, 1, path);
+  read_exact(f, "kind", s.kind, n, 1, path);
+  read_exact(f, "radius", s.radius, n, 1, path);
+  read_exact(f, "mass", s.mass, n, 1, path);
+  read_exact(f, "position", s.position, n, dim, path);
+  read_exact(f, "velocity", s.velocity, n, dim, path);
+  read_exact(f, "omega", s.omega, n, spin, path);
+  const hdf5::Shape reference = hdf5::read_dataset(f, "reference_position", s.reference_position, path);
+  if (reference.rows != 0 && (reference.rows != n || reference.columns != dim))
+    throw InputError(path + ": dataset 'reference_position' does not match the particle count");
+  read_exact(f, "history_id_i", s.history_id_i, h, 1, path);
+  read_exact(f, "history_id_j", s.history_id_j, h, 1, path);
+  read_exact(f, "history_shear", s.history_shear, h, dim, path);
+  hdf5::read_dataset(f, "ledger", s.ledger, path);
+  return s;
+}
+
+}  // namespace crater

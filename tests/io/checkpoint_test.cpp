@@ -1,0 +1,195 @@
+// Checkpoints: bitwise round trip in 2D and 3D; truncated, corrupted, foreign files and a
+// wrong bed hash are refused with one line naming the file; no temporary is left behind.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+
+#include "sim/checkpoint_state.hpp"
+#include "sim/scene.hpp"
+#include "tests/io/scratch_dir.hpp"
+
+namespace fs = std::filesystem;
+using namespace crater;
+using crater::testing::ScratchDir;
+
+namespace {
+
+CheckpointState make_state(int dimension, std::size_t n, std::size_t h) {
+  std::mt19937_64 rng(42 + dimension);
+  std::normal_distribution<double> x(0.0, 1.0);
+  const std::size_t spin = dimension == 2 ? 1 : 3, dim = static_cast<std::size_t>(dimension);
+  CheckpointState s;
+  s.dimension = dimension;
+  s.step = 123456789012;
+  s.time = 0.1234567890123;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.id.push_back(static_cast<std::int64_t>(i) * 7 + 1);
+    s.kind.push_back(i == n - 1 ? 1 : 0);
+    s.radius.push_back(0.1 + 0.04 * static_cast<double>(i % 2));
+    s.mass.push_back(0.133 * (1 + x(rng) * 1e-3));
+    for (std::size_t a = 0; a < dim; ++a) {
+      s.position.push_back(x(rng));
+      s.velocity.push_back(x(rng));
+      s.reference_position.push_back(x(rng));
+    }
+    for (std::size_t a = 0; a < spin; ++a) s.omega.push_back(x(rng));
+  }
+  // Values that only a bitwise copy keeps.
+  s.velocity[0] = -0.0;
+  s.velocity[1] = std::numeric_limits<double>::denorm_min();
+  s.position[0] = std::nextafter(1.0, 2.0);
+  for (std::size_t c = 0; c < h; ++c) {
+    s.history_id_i.push_back(s.id[c % n]);
+    s.history_id_j.push_back(c % 5 == 0 ? -1 : s.id[(c + 1) % n]);
+    for (std::size_t a = 0; a < dim; ++a) s.history_shear.push_back(1e-6 * x(rng));
+  }
+  s.ledger = {1.5, 2.25, -3.0, 1e-300, 0.0, 7.0, 8.0, 9.0};
+  s.scene_text = "[scene]\ndimension = " + std::to_string(dimension) + "\n";
+  s.bed_hash = "9f86d081884c7d65";
+  s.derived_text = "dt  1e-05 s\n";
+  return s;
+}
+
+bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+void expect_same_state(const CheckpointState& a, const CheckpointState& b) {
+  EXPECT_EQ(a.dimension, b.dimension);
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_TRUE(bitwise_equal({a.time}, {b.time}));
+  EXPECT_EQ(a.id, b.id);
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_TRUE(bitwise_equal(a.radius, b.radius));
+  EXPECT_TRUE(bitwise_equal(a.mass, b.mass));
+  EXPECT_TRUE(bitwise_equal(a.position, b.position));
+  EXPECT_TRUE(bitwise_equal(a.velocity, b.velocity));
+  EXPECT_TRUE(bitwise_equal(a.omega, b.omega));
+  EXPECT_TRUE(bitwise_equal(a.reference_position, b.reference_position));
+  EXPECT_EQ(a.history_id_i, b.history_id_i);
+  EXPECT_EQ(a.history_id_j, b.history_id_j);
+  EXPECT_TRUE(bitwise_equal(a.history_shear, b.history_shear));
+  EXPECT_TRUE(bitwise_equal(a.ledger, b.ledger));
+  EXPECT_EQ(a.scene_text, b.scene_text);
+  EXPECT_EQ(a.bed_hash, b.bed_hash);
+  EXPECT_EQ(a.derived_text, b.derived_text);
+}
+
+// Runs `read` and checks it throws a one-line InputError naming `path` and containing `what`.
+template <class F>
+void expect_refused(F read, const std::string& path, const std::string& what) {
+  try {
+    read();
+    FAIL() << path << " was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path), std::string::npos) << m;
+    EXPECT_NE(m.find(what), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+
+TEST(Checkpoint, RoundTripIsBitwise2D) {
+  ScratchDir dir;
+  const auto state = make_state(2, 3000, 6000);
+  write_checkpoint(dir / "bed.h5", state);
+  expect_same_state(read_checkpoint(dir / "bed.h5", state.bed_hash), state);
+  // Only the checkpoint itself is left: the temporary was renamed.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(Checkpoint, RoundTripIsBitwise3DWithoutReference) {
+  ScratchDir dir;
+  auto state = make_state(3, 2000, 5000);
+  state.reference_position.clear();
+  write_checkpoint(dir / "bed.h5", state);
+  expect_same_state(read_checkpoint(dir / "bed.h5"), state);
+}
+
+TEST(Checkpoint, EmptyStateRoundTrips) {
+  ScratchDir dir;
+  CheckpointState empty;
+  write_checkpoint(dir / "empty.h5", empty);
+  expect_same_state(read_checkpoint(dir / "empty.h5"), empty);
+}
+
+TEST(Checkpoint, OverwritesAtomically) {
+  ScratchDir dir;
+  write_checkpoint(dir / "bed.h5", make_state(2, 10, 10));
+  const auto bigger = make_state(2, 500, 800);
+  write_checkpoint(dir / "bed.h5", bigger);
+  expect_same_state(read_checkpoint(dir / "bed.h5"), bigger);
+}
+
+TEST(Checkpoint, WrongHashIsRefused) {
+  ScratchDir dir;
+  const std::string path = dir / "bed.h5";
+  write_checkpoint(path, make_state(2, 100, 100));
+  expect_refused([&] { read_checkpoint(path, "0000000000000000"); }, path, "bed hash");
+}
+
+TEST(Checkpoint, TruncatedFileIsRefused) {
+  ScratchDir dir;
+  const std::string path = dir / "bed.h5";
+  write_checkpoint(path, make_state(2, 3000, 3000));
+  fs::resize_file(path, fs::file_size(path) * 2 / 3);
+  expect_refused([&] { read_checkpoint(path); }, path, "truncated");
+}
+
+TEST(Checkpoint, CorruptedChunkIsRefused) {
+  ScratchDir dir;
+  const std::string path = dir / "bed.h5";
+  write_checkpoint(path, make_state(2, 3000, 3000));
+  // Find where the position data lies and flip a byte in it.
+  haddr_t offset = 0;
+  hsize_t size = 0;
+  {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t set = H5Dopen2(file, "position", H5P_DEFAULT);
+    hsize_t coords[2] = {0, 0};
+    unsigned mask = 0;
+    hid_t space = H5Dget_space(set);
+    ASSERT_GE(H5Dget_chunk_info(set, space, 0, coords, &mask, &offset, &size), 0);
+    H5Sclose(space);
+    H5Dclose(set);
+    H5Fclose(file);
+  }
+  ASSERT_GT(size, 16u);
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekg(static_cast<std::streamoff>(offset + size / 2));
+  char byte = 0;
+  f.read(&byte, 1);
+  byte = static_cast<char>(byte ^ 0x5a);
+  f.seekp(static_cast<std::streamoff>(offset + size / 2));
+  f.write(&byte, 1);
+  f.close();
+  expect_refused([&] { read_checkpoint(path); }, path, "position");
+}
+
+TEST(Checkpoint, ForeignFilesAreRefused) {
+  ScratchDir dir;
+  const std::string text = dir / "bed.txt";
+  std::ofstream(text) << "not hdf5\n";
+  expect_refused([&] { read_checkpoint(text); }, text, "HDF5");
+  expect_refused([&] { read_checkpoint(dir / "none.h5"); }, (dir / "none.h5").string(), "no such");
+  // An HDF5 file that is not a checkpoint.
+  const std::string other = dir / "other.h5";
+  H5Fclose(H5Fcreate(other.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  expect_refused([&] { read_checkpoint(other); }, other, "not a crater checkpoint");
+}
+
+TEST(Checkpoint, InconsistentStateIsNotWritten) {
+  ScratchDir dir;
+  auto state = make_state(3, 10, 10);
+  state.velocity.pop_back();
+  EXPECT_THROW(write_checkpoint(dir / "bad.h5", state), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir / "bad.h5"));
+}
