@@ -7,5 +7,10 @@ add_library(crater_io
   hdf5_archive_source.cpp
   open_snapshots.cpp
   checkpoint.cpp
+  vtu_grid.cpp
+  pvd_index.cpp
+  paraview_state_script.cpp
+  vtu_sink.cpp
+  vtu_series.cpp
 )
 target_link_libraries(crater_io PUBLIC crater_sim HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -7,6 +7,7 @@ target_link_libraries(archive_kill_helper PRIVATE crater_io crater_synthetic_fra
 add_executable(test_io
   hdf5_archive_test.cpp
   checkpoint_test.cpp
+  vtu_sink_test.cpp
 )
 target_link_libraries(test_io PRIVATE crater_io crater_synthetic_frame GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE
