@@ -12,5 +12,7 @@ add_library(crater_io
   paraview_state_script.cpp
   vtu_sink.cpp
   vtu_series.cpp
+  lammps_dump_file.cpp
+  lammps_snapshot_source.cpp
 )
 target_link_libraries(crater_io PUBLIC crater_sim HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "io/hdf5_archive_source.hpp"
+#include "io/lammps_snapshot_source.hpp"
 #include "io/snapshot_source.hpp"
 #include "sim/scene.hpp"
 
@@ -33,8 +34,8 @@ std::unique_ptr<SnapshotSource> open_snapshots(const std::string& path, const st
   const std::string head = first_bytes(path, 16);
   if (head.rfind("\x89HDF\r\n\x1a\n", 0) == 0 || fs::path(path).extension() == ".h5")
     return std::make_unique<Hdf5ArchiveSource>(path);
-  (void)local_dump;
-  throw InputError(path + ": neither an HDF5 run archive nor a LAMMPS text dump (it does not start with 'ITEM: TIMESTEP')");
+  if (head.rfind("ITEM: ", 0) == 0) return std::make_unique<LammpsSnapshotSource>(path, local_dump);
+  throw InputError(path + ": neither an HDF5 run archive nor a LAMMPS text dump (it does not start with 'ITEM: ')");
 }
 
 }  // namespace crater

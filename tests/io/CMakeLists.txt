@@ -8,6 +8,7 @@ add_executable(test_io
   hdf5_archive_test.cpp
   checkpoint_test.cpp
   vtu_sink_test.cpp
+  lammps_dump_test.cpp
 )
 target_link_libraries(test_io PRIVATE crater_io crater_synthetic_frame GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE
