@@ -12,11 +12,13 @@
 
 #include "sim/checkpoint_state.hpp"
 #include "sim/scene.hpp"
+#include "tests/io/expect_input_error.hpp"
 #include "tests/io/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater;
 using crater::testing::ScratchDir;
+using crater::testing::expect_input_error;
 
 namespace {
 
@@ -81,20 +83,6 @@ void expect_same_state(const CheckpointState& a, const CheckpointState& b) {
   EXPECT_EQ(a.derived_text, b.derived_text);
 }
 
-// Runs `read` and checks it throws a one-line InputError naming `path` and containing `what`.
-template <class F>
-void expect_refused(F read, const std::string& path, const std::string& what) {
-  try {
-    read();
-    FAIL() << path << " was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find(path), std::string::npos) << m;
-    EXPECT_NE(m.find(what), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
-}
-
 }  // namespace
 
 TEST(Checkpoint, RoundTripIsBitwise2D) {
@@ -133,7 +121,7 @@ TEST(Checkpoint, WrongHashIsRefused) {
   ScratchDir dir;
   const std::string path = dir / "bed.h5";
   write_checkpoint(path, make_state(2, 100, 100));
-  expect_refused([&] { read_checkpoint(path, "0000000000000000"); }, path, "bed hash");
+  expect_input_error([&] { read_checkpoint(path, "0000000000000000"); }, {path, "bed hash"});
 }
 
 TEST(Checkpoint, TruncatedFileIsRefused) {
@@ -141,7 +129,7 @@ TEST(Checkpoint, TruncatedFileIsRefused) {
   const std::string path = dir / "bed.h5";
   write_checkpoint(path, make_state(2, 3000, 3000));
   fs::resize_file(path, fs::file_size(path) * 2 / 3);
-  expect_refused([&] { read_checkpoint(path); }, path, "truncated");
+  expect_input_error([&] { read_checkpoint(path); }, {path, "truncated"});
 }
 
 TEST(Checkpoint, CorruptedChunkIsRefused) {
@@ -171,19 +159,19 @@ TEST(Checkpoint, CorruptedChunkIsRefused) {
   f.seekp(static_cast<std::streamoff>(offset + size / 2));
   f.write(&byte, 1);
   f.close();
-  expect_refused([&] { read_checkpoint(path); }, path, "position");
+  expect_input_error([&] { read_checkpoint(path); }, {path, "position"});
 }
 
 TEST(Checkpoint, ForeignFilesAreRefused) {
   ScratchDir dir;
   const std::string text = dir / "bed.txt";
   std::ofstream(text) << "not hdf5\n";
-  expect_refused([&] { read_checkpoint(text); }, text, "HDF5");
-  expect_refused([&] { read_checkpoint(dir / "none.h5"); }, (dir / "none.h5").string(), "no such");
+  expect_input_error([&] { read_checkpoint(text); }, {text, "HDF5"});
+  expect_input_error([&] { read_checkpoint(dir / "none.h5"); }, {(dir / "none.h5").string(), "no such"});
   // An HDF5 file that is not a checkpoint.
   const std::string other = dir / "other.h5";
   H5Fclose(H5Fcreate(other.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-  expect_refused([&] { read_checkpoint(other); }, other, "not a crater checkpoint");
+  expect_input_error([&] { read_checkpoint(other); }, {other, "not a crater checkpoint"});
 }
 
 TEST(Checkpoint, InconsistentStateIsNotWritten) {

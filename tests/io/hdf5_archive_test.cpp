@@ -21,11 +21,13 @@
 #include "sim/derived_parameters.hpp"
 #include "sim/scene.hpp"
 #include "tests/io/frame_compare.hpp"
+#include "tests/io/expect_input_error.hpp"
 #include "tests/io/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater;
 using crater::testing::ScratchDir;
+using crater::testing::expect_input_error;
 
 extern char** environ;
 
@@ -210,16 +212,7 @@ TEST(Hdf5Archive, TruncatedCopyIsRefusedInOneLine) {
   write_archive(path, 3, 2, 2000);
   fs::copy_file(path, cut);
   fs::resize_file(cut, fs::file_size(path) / 2);
-  try {
-    Hdf5ArchiveSource source(cut);
-    for (std::size_t f = 0; f < source.frame_count(); ++f) source.read(f);
-    FAIL() << "a truncated archive was accepted";
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(cut), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_NE(message.find("truncated"), std::string::npos) << message;
-  }
+  expect_input_error([&] { Hdf5ArchiveSource source(cut); }, {cut, "truncated"});
 }
 
 TEST(Hdf5Archive, NotAnArchiveIsRefused) {

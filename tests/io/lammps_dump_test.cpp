@@ -15,11 +15,13 @@
 #include "io/lammps_snapshot_source.hpp"
 #include "io/snapshot_source.hpp"
 #include "sim/scene.hpp"
+#include "tests/io/expect_input_error.hpp"
 #include "tests/io/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater;
 using crater::testing::ScratchDir;
+using crater::testing::expect_input_error;
 
 namespace {
 
@@ -75,18 +77,6 @@ void write_text(const fs::path& path, const std::string& text) { std::ofstream(p
 
 const char* kCustomHeader =
     "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n-0.5 0.5\n";
-
-template <class F>
-void expect_input_error(F open, const std::vector<std::string>& fragments) {
-  try {
-    open();
-    FAIL() << "accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
-}
 
 }  // namespace
 

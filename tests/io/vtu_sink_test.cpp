@@ -22,11 +22,13 @@
 #include "io/vtu_series.hpp"
 #include "io/vtu_sink.hpp"
 #include "sim/scene.hpp"
+#include "tests/io/expect_input_error.hpp"
 #include "tests/io/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace crater;
 using crater::testing::ScratchDir;
+using crater::testing::expect_input_error;
 
 namespace {
 
@@ -168,16 +170,7 @@ TEST(VtuSeries, MissingFrameIsNamed) {
   VtuSink sink(1, dir.path().string());
   for (int f = 0; f < 3; ++f) sink.write(make_synthetic_frame(2, 200, f, f));
   fs::remove(dir / "frame_000001.vtu");
-  try {
-    read_vtu_series(dir.path().string());
-    FAIL() << "a series with a missing frame was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("frame_000001.vtu"), std::string::npos) << m;
-    EXPECT_NE(m.find("missing"), std::string::npos) << m;
-    EXPECT_NE(m.find("run.pvd"), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
+  expect_input_error([&] { read_vtu_series(dir.path().string()); }, {"run.pvd", "frame_000001.vtu", "missing"});
 }
 
 TEST(VtuSeries, BrokenFrameAndIndexAreRefused) {
@@ -186,14 +179,7 @@ TEST(VtuSeries, BrokenFrameAndIndexAreRefused) {
   for (int f = 0; f < 2; ++f) sink.write(make_synthetic_frame(2, 500, f, f));
   const fs::path frame = dir / "frame_000001.vtu";
   fs::resize_file(frame, fs::file_size(frame) / 2);
-  try {
-    read_vtu_series(dir.path().string());
-    FAIL() << "a truncated frame was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("frame_000001.vtu"), std::string::npos) << m;
-    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
-  }
+  expect_input_error([&] { read_vtu_series(dir.path().string()); }, {(dir / "frame_000001.vtu").string(), "unreadable VTU"});
   std::ofstream(dir / "run.pvd") << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"0\"";
   EXPECT_THROW(read_vtu_series(dir.path().string()), InputError);
   EXPECT_THROW(read_vtu_series((dir / "nothing").string()), InputError);

@@ -1,0 +1,25 @@
+#pragma once
+// Checks that `open` throws an InputError of one line containing every fragment (the file
+// name, the column, what is wrong).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "sim/scene.hpp"
+
+namespace crater::testing {
+
+template <class F>
+void expect_input_error(F open, const std::vector<std::string>& fragments) {
+  try {
+    open();
+    ADD_FAILURE() << "accepted; expected an InputError with \"" << fragments.front() << "\"";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "\"" << f << "\" not in: " << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+}  // namespace crater::testing
