@@ -62,7 +62,7 @@ grains_display = Show(grains, view)
 grains_display.SetRepresentationType('Point Gaussian')
 grains_display.ShaderPreset = 'Sphere'
 grains_display.ScaleByArray = 1
-grains_display.ScaleArray = ['POINTS', 'radius']
+grains_display.SetScaleArray = ['POINTS', 'radius']
 grains_display.UseScaleFunction = 0
 grains_display.GaussianRadius = 1.0   # sphere radius = 1.0 x `radius`
 ColorBy(grains_display, ('POINTS', 'speed'))

@@ -198,6 +198,6 @@ TEST(ParaviewState, ScriptRunsAgainstRecordingParaviewSimple) {
   EXPECT_NE(calls.find("\"FileName\": \"" + (dir / "run.pvd").string() + "\""), std::string::npos) << calls;
   EXPECT_NE(calls.find("\"VaryRadius\": \"By Scalar\""), std::string::npos) << calls;
   EXPECT_NE(calls.find("\"Scalars\": [\"POINTS\", \"f_over_mean\"]"), std::string::npos) << calls;
-  EXPECT_NE(calls.find("\"ScaleArray\": [\"POINTS\", \"radius\"]"), std::string::npos) << calls;
+  EXPECT_NE(calls.find("\"SetScaleArray\": [\"POINTS\", \"radius\"]"), std::string::npos) << calls;
   EXPECT_NE(calls.find("Point Gaussian"), std::string::npos) << calls;
 }

@@ -1,28 +1,54 @@
 # Records the paraview.simple calls crater_state.py makes (see __init__.py). Only the
-# functions the script may use exist here, so a misspelt one fails with NameError.
+# functions the script may use exist here, and each proxy accepts only the properties
+# and methods ParaView 5.11 gives it (names as in ParaView's Python traces), so a
+# misspelt function, property or method fails.
 import json
 import os
 
 calls = []
 
+PROPERTIES = {
+    'PVDReader': {'FileName'},
+    'Threshold': {'Scalars', 'LowerThreshold', 'UpperThreshold', 'ThresholdMethod'},
+    'Shrink': {'ShrinkFactor'},
+    'CellDatatoPointData': {'ProcessAllArrays', 'PassCellData'},
+    'ExtractSurface': set(),
+    'Tube': {'Scalars', 'Vectors', 'VaryRadius', 'Radius', 'RadiusFactor', 'NumberofSides', 'Capping'},
+    'Display': {'Representation', 'ShaderPreset', 'ScaleByArray', 'SetScaleArray', 'UseScaleFunction', 'GaussianRadius',
+                'Opacity', 'ColorArrayName', 'LookupTable', 'DiffuseColor'},
+    'RenderView': {'InteractionMode', 'CameraPosition', 'CameraFocalPoint', 'CameraViewUp', 'ViewSize'},
+    'LookupTable': set(),
+    'AnimationScene': set(),
+}
+METHODS = {
+    'Display': {'SetRepresentationType', 'RescaleTransferFunctionToDataRange', 'SetScalarBarVisibility'},
+    'RenderView': {'ResetCamera'},
+    'LookupTable': {'ApplyPreset'},
+    'AnimationScene': {'UpdateAnimationUsingDataTimeSteps'},
+}
+
 
 class Proxy:
     def __init__(self, kind, **properties):
         object.__setattr__(self, 'kind', kind)
-        object.__setattr__(self, 'properties', dict(properties))
+        object.__setattr__(self, 'properties', {})
+        for name, value in properties.items():
+            setattr(self, name, value)
         calls.append(self)
 
     def __setattr__(self, name, value):
+        if name not in PROPERTIES[self.kind] | {'registrationName', 'Input'}:
+            raise AttributeError('%s has no property %s' % (self.kind, name))
         self.properties[name] = value
 
     def __getattr__(self, name):
         if name in self.properties:
             return self.properties[name]
-        if name in ('LowerThreshold', 'UpperThreshold', 'ThresholdMethod'):
-            return None   # ParaView 5.11 Threshold has these
-        if name[0].isupper() and name[:3] in ('Set', 'Res', 'App', 'Upd'):
+        if name in PROPERTIES[self.kind]:
+            return None
+        if name in METHODS.get(self.kind, ()):
             return lambda *args, **kw: self.properties.setdefault('calls', []).append([name, list(map(str, args))])
-        raise AttributeError(name)
+        raise AttributeError('%s has no attribute %s' % (self.kind, name))
 
 
 def _source(kind):
@@ -51,7 +77,7 @@ def GetActiveViewOrCreate(kind):
 
 
 def Show(source, view):
-    return Proxy('Display', source=source.properties.get('registrationName'))
+    return Proxy('Display', registrationName='display of ' + str(source.properties.get('registrationName')))
 
 
 def ColorBy(display, array):
@@ -59,7 +85,7 @@ def ColorBy(display, array):
 
 
 def GetColorTransferFunction(name):
-    return Proxy('LookupTable', array=name)
+    return Proxy('LookupTable', registrationName=name)
 
 
 def SetActiveSource(source):
