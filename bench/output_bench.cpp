@@ -95,11 +95,12 @@ int main(int argc, char** argv) {
                   format, m.bytes_per_frame / 1e6, m.bytes_per_frame / n, 1e3 * m.median_seconds, 1e3 * m.min_seconds, 1e3 * m.max_seconds);
       std::fflush(stdout);
     };
-    for (int level : {1, 4}) {
+    for (int level : {0, 1, 4}) {
       hdf5::DatasetOptions options;
       options.deflate_level = level;
       auto make = [&] { return std::make_unique<Hdf5ArchiveSink>(1, (dir / "run.h5").string(), options); };
-      report(level == 1 ? "hdf5 deflate=1" : "hdf5 deflate=4", measure(make, frame, runs, frames, dir, dir / "run.h5"));
+      const std::string name = level == 0 ? "hdf5 raw" : "hdf5 deflate=" + std::to_string(level);
+      report(name.c_str(), measure(make, frame, runs, frames, dir, dir / "run.h5"));
     }
     for (auto [compression, name] : {std::pair{VtuCompression::lz4, "vtu lz4"}, std::pair{VtuCompression::zlib, "vtu zlib"},
                                      std::pair{VtuCompression::none, "vtu raw"}}) {

@@ -80,6 +80,8 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     write_rows(f, "position", s.position, n, dim);
     write_rows(f, "velocity", s.velocity, n, dim);
     write_rows(f, "omega", s.omega, n, spin);
+    write_rows(f, "force", s.force, n, dim);
+    write_rows(f, "torque", s.torque, n, spin);
     write_rows(f, "reference_position", s.reference_position, s.reference_position.empty() ? 0 : n, dim);
     write_rows(f, "history_id_i", s.history_id_i, h, 1);
     write_rows(f, "history_id_j", s.history_id_j, h, 1);
@@ -127,6 +129,8 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   read_exact(f, "position", s.position, n, dim, path);
   read_exact(f, "velocity", s.velocity, n, dim, path);
   read_exact(f, "omega", s.omega, n, spin, path);
+  read_exact(f, "force", s.force, n, dim, path);
+  read_exact(f, "torque", s.torque, n, spin, path);
   const hdf5::Shape reference = hdf5::read_dataset(f, "reference_position", s.reference_position, path);
   if (reference.rows != 0 && (reference.rows != n || reference.columns != dim))
     throw InputError(path + ": dataset 'reference_position' does not match the particle count");

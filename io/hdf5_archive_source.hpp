@@ -19,7 +19,8 @@ class Hdf5ArchiveSource : public SnapshotSource {
   Snapshot read(std::size_t frame) const override;
   // The scene TOML followed by the derived parameters as TOML comments.
   std::string scene_text() const override;
-  // Absent (empty optional-like: has_derived() false) for archives written without them.
+  // The derived parameters stored as root attributes; has_derived() is false for an
+  // archive written without them (RunInfo::derived was null), and derived() then throws.
   bool has_derived() const;
   DerivedParameters derived() const;
 

@@ -39,8 +39,12 @@ CheckpointState make_state(int dimension, std::size_t n, std::size_t h) {
       s.position.push_back(x(rng));
       s.velocity.push_back(x(rng));
       s.reference_position.push_back(x(rng));
+      s.force.push_back(1e3 * x(rng));
     }
-    for (std::size_t a = 0; a < spin; ++a) s.omega.push_back(x(rng));
+    for (std::size_t a = 0; a < spin; ++a) {
+      s.omega.push_back(x(rng));
+      s.torque.push_back(10 * x(rng));
+    }
   }
   // Values that only a bitwise copy keeps.
   s.velocity[0] = -0.0;
@@ -73,6 +77,8 @@ void expect_same_state(const CheckpointState& a, const CheckpointState& b) {
   EXPECT_TRUE(bitwise_equal(a.position, b.position));
   EXPECT_TRUE(bitwise_equal(a.velocity, b.velocity));
   EXPECT_TRUE(bitwise_equal(a.omega, b.omega));
+  EXPECT_TRUE(bitwise_equal(a.force, b.force));
+  EXPECT_TRUE(bitwise_equal(a.torque, b.torque));
   EXPECT_TRUE(bitwise_equal(a.reference_position, b.reference_position));
   EXPECT_EQ(a.history_id_i, b.history_id_i);
   EXPECT_EQ(a.history_id_j, b.history_id_j);
