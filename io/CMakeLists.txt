@@ -14,5 +14,6 @@ add_library(crater_io
   vtu_series.cpp
   lammps_dump_file.cpp
   lammps_snapshot_source.cpp
+  output_sinks.cpp
 )
 target_link_libraries(crater_io PUBLIC crater_sim HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -8,6 +8,7 @@
 
 #include "io/hdf5_archive_sink.hpp"
 #include "io/hdf5_archive_source.hpp"
+#include "io/output_sinks.hpp"
 #include "io/vtu_series.hpp"
 #include "io/vtu_sink.hpp"
 #include "sim/checkpoint_state.hpp"
@@ -122,23 +123,26 @@ TEST(EngineOutput, FramesThroughArchiveAndVtuUnchanged) {
   auto engine = make_engine(2, ContactLaw::hooke, true, bed.config, bed.particles);
   engine->setup();
   engine->set_reference();
-  Hdf5ArchiveSink archive(100);
-  VtuSink vtu(100);
+  OutputSpec output;
+  output.hdf5_interval = 100;
+  output.vtu_interval = 100;
+  const auto sinks = make_output_sinks(output);
+  ASSERT_EQ(sinks.size(), 2u);
   const RunInfo info{nullptr, nullptr, dir.path().string()};
-  archive.begin(info);
-  vtu.begin(info);
-  SnapshotFields fields = archive.fields();
-  fields |= vtu.fields();
+  SnapshotFields fields;
+  for (const auto& sink : sinks) {
+    sink->begin(info);
+    fields |= sink->fields();
+    EXPECT_EQ(sink->interval(), 100);
+  }
   std::vector<Snapshot> frames;
   for (int f = 0; f < 3; ++f) {
     engine->advance(100);
     frames.emplace_back();
     engine->snapshot(fields, frames.back());
-    archive.write(frames.back());
-    vtu.write(frames.back());
+    for (const auto& sink : sinks) sink->write(frames.back());
   }
-  archive.end();
-  vtu.end();
+  for (const auto& sink : sinks) sink->end();
 
   Hdf5ArchiveSource source((dir / "run.h5").string());
   ASSERT_EQ(source.frame_count(), 3u);
