@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/derived_attributes.hpp"
+#include "io/parallel_chunk_writer.hpp"
 #include "io/run_archive_layout.hpp"
 
 namespace crater {
@@ -14,13 +15,13 @@ namespace {
 // Writes `values` as `rows` x `columns` when present; an empty vector means the engine did
 // not gather that field for this sink, so the dataset is left out.
 template <class T>
-void write_if_present(hid_t group, const char* name, const std::vector<T>& values, std::size_t rows,
-                      std::size_t columns, const hdf5::DatasetOptions& options) {
+void write_if_present(hdf5::ParallelChunkWriter& writer, hid_t group, const char* name, const std::vector<T>& values,
+                      std::size_t rows, std::size_t columns) {
   if (values.empty() && rows > 0) return;
   if (values.size() != rows * columns)
     throw std::invalid_argument(std::string("Hdf5ArchiveSink: frame field '") + name + "' has " +
                                 std::to_string(values.size()) + " values, expected " + std::to_string(rows * columns));
-  hdf5::write_dataset(group, name, values.data(), rows, columns, options);
+  writer.add(group, name, values.data(), rows, columns);
 }
 
 }  // namespace
@@ -74,26 +75,28 @@ void Hdf5ArchiveSink::write(const Snapshot& s) {
   hdf5::write_attribute(g.get(), "box_hi", std::vector<double>(s.box_hi.begin(), s.box_hi.end()));
   hdf5::write_attribute(g.get(), "periodic", std::vector<double>{double(s.periodic[0]), double(s.periodic[1]), double(s.periodic[2])});
 
-  write_if_present(g.get(), "id", s.id, n, 1, options_);
+  hdf5::ParallelChunkWriter writer(options_);
+  write_if_present(writer, g.get(), "id", s.id, n, 1);
   static_assert(sizeof(ParticleKind) == 1);
   const auto* kind = reinterpret_cast<const std::uint8_t*>(s.kind.data());
   if (s.kind.size() != n) throw std::invalid_argument("Hdf5ArchiveSink: frame has kind.size() != particle count");
-  hdf5::write_dataset(g.get(), "kind", kind, n, 1, options_);
-  write_if_present(g.get(), "radius", s.radius, n, 1, options_);
-  write_if_present(g.get(), "mass", s.mass, n, 1, options_);
-  write_if_present(g.get(), "position", s.position, n, 3, options_);
-  write_if_present(g.get(), "velocity", s.velocity, n, 3, options_);
-  write_if_present(g.get(), "omega", s.omega, n, 3, options_);
-  write_if_present(g.get(), "displacement", s.displacement, n, 3, options_);
-  write_if_present(g.get(), "dissipated", s.dissipated, n, 1, options_);
+  writer.add(g.get(), "kind", kind, n, 1);
+  write_if_present(writer, g.get(), "radius", s.radius, n, 1);
+  write_if_present(writer, g.get(), "mass", s.mass, n, 1);
+  write_if_present(writer, g.get(), "position", s.position, n, 3);
+  write_if_present(writer, g.get(), "velocity", s.velocity, n, 3);
+  write_if_present(writer, g.get(), "omega", s.omega, n, 3);
+  write_if_present(writer, g.get(), "displacement", s.displacement, n, 3);
+  write_if_present(writer, g.get(), "dissipated", s.dissipated, n, 1);
 
-  write_if_present(g.get(), "contact_i", s.contact_i, m, 1, options_);
-  write_if_present(g.get(), "contact_j", s.contact_j, m, 1, options_);
-  write_if_present(g.get(), "force_normal", s.force_normal, m, 3, options_);
-  write_if_present(g.get(), "force_tangential", s.force_tangential, m, 3, options_);
-  write_if_present(g.get(), "overlap", s.overlap, m, 1, options_);
-  write_if_present(g.get(), "sliding", s.sliding, m, 1, options_);
+  write_if_present(writer, g.get(), "contact_i", s.contact_i, m, 1);
+  write_if_present(writer, g.get(), "contact_j", s.contact_j, m, 1);
+  write_if_present(writer, g.get(), "force_normal", s.force_normal, m, 3);
+  write_if_present(writer, g.get(), "force_tangential", s.force_tangential, m, 3);
+  write_if_present(writer, g.get(), "overlap", s.overlap, m, 1);
+  write_if_present(writer, g.get(), "sliding", s.sliding, m, 1);
 
+  writer.write();  // the frame's data, compressed on all cores
   hdf5::write_attribute(g.get(), run_archive::kCompleteAttribute, std::int64_t{1});
   g.close();
   if (H5Fflush(file_.get(), H5F_SCOPE_LOCAL) < 0)

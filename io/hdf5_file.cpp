@@ -56,23 +56,8 @@ template <> hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 template <class T>
 void write_dataset_of(hid_t loc, const std::string& name, const T* data, std::size_t rows, std::size_t columns,
                       const DatasetOptions& options) {
-  const int rank = columns == 1 ? 1 : 2;
-  hsize_t dims[2] = {rows, columns};
-  hsize_t max_dims[2] = {H5S_UNLIMITED, columns};
-  Handle space(H5Screate_simple(rank, dims, max_dims));
-  // Chunks of about chunk_bytes, whole rows; never 0 rows (HDF5 needs a positive chunk).
-  const std::size_t row_bytes = columns * sizeof(T);
-  hsize_t chunk[2] = {std::clamp<hsize_t>(rows, 1, std::max<std::size_t>(1, options.chunk_bytes / row_bytes)), columns};
-  Handle plist(H5Pcreate(H5P_DATASET_CREATE));
-  H5Pset_chunk(plist.get(), rank, chunk);
-  if (options.checksum) H5Pset_fletcher32(plist.get());
-  if (options.deflate_level > 0) {
-    if (sizeof(T) > 1) H5Pset_shuffle(plist.get());  // byte planes of doubles deflate far better
-    H5Pset_deflate(plist.get(), static_cast<unsigned>(options.deflate_level));
-  }
-  Handle set(H5Dcreate2(loc, name.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT));
-  if (!set.valid()) fail_write("creating dataset " + name);
-  if (rows > 0 && H5Dwrite(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  const ChunkedDataset set = create_chunked_dataset(loc, name, native_type<T>(), sizeof(T), rows, columns, options);
+  if (rows > 0 && H5Dwrite(set.set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail_write("writing dataset " + name);
 }
 
@@ -119,6 +104,30 @@ T read_scalar_attribute(hid_t loc, const std::string& name, const std::string& w
 }
 
 }  // namespace
+
+ChunkedDataset create_chunked_dataset(hid_t loc, const std::string& name, hid_t type, std::size_t element_bytes,
+                                      std::size_t rows, std::size_t columns, const DatasetOptions& options) {
+  const int rank = columns == 1 ? 1 : 2;
+  hsize_t dims[2] = {rows, columns};
+  hsize_t max_dims[2] = {H5S_UNLIMITED, columns};
+  Handle space(H5Screate_simple(rank, dims, max_dims));
+  // Chunks of about chunk_bytes, whole rows; never 0 rows (HDF5 needs a positive chunk).
+  const std::size_t row_bytes = columns * element_bytes;
+  ChunkedDataset out;
+  out.chunk_rows = std::clamp<std::size_t>(rows, 1, std::max<std::size_t>(1, options.chunk_bytes / row_bytes));
+  hsize_t chunk[2] = {out.chunk_rows, columns};
+  Handle plist(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_chunk(plist.get(), rank, chunk);
+  if (options.checksum) H5Pset_fletcher32(plist.get());
+  if (options.deflate_level > 0) {
+    out.shuffled = element_bytes > 1;
+    if (out.shuffled) H5Pset_shuffle(plist.get());  // byte planes of doubles deflate far better
+    H5Pset_deflate(plist.get(), static_cast<unsigned>(options.deflate_level));
+  }
+  out.set = Handle(H5Dcreate2(loc, name.c_str(), type, space.get(), H5P_DEFAULT, plist.get(), H5P_DEFAULT));
+  if (!out.set.valid()) fail_write("creating dataset " + name);
+  return out;
+}
 
 std::string innermost_error() {
   std::string text;

@@ -77,6 +77,16 @@ void write_dataset(hid_t loc, const std::string& name, const std::int64_t* data,
 void write_dataset(hid_t loc, const std::string& name, const std::int32_t* data, std::size_t rows, std::size_t columns, const DatasetOptions& options);
 void write_dataset(hid_t loc, const std::string& name, const std::uint8_t* data, std::size_t rows, std::size_t columns, const DatasetOptions& options);
 
+// The dataset write_dataset() creates (filters as in `options`), for writers that fill
+// its chunks themselves (ParallelChunkWriter): `chunk_rows` rows per chunk.
+struct ChunkedDataset {
+  Handle set;
+  std::size_t chunk_rows = 1;
+  bool shuffled = false;   // the shuffle filter precedes deflate
+};
+ChunkedDataset create_chunked_dataset(hid_t loc, const std::string& name, hid_t type, std::size_t element_bytes,
+                                      std::size_t rows, std::size_t columns, const DatasetOptions& options);
+
 // Reads a whole dataset into `out` (resized); returns {rows, columns}. Throws InputError
 // "FILE: OBJECT/NAME: what" when it is absent, of another rank, or unreadable.
 struct Shape { std::size_t rows = 0, columns = 0; };

@@ -143,6 +143,25 @@ TEST(Hdf5Archive, SourceRoundTripIsBitwise) {
   EXPECT_EQ(opened->frame_count(), 4u);
 }
 
+// Chunks compressed by crater (ParallelChunkWriter) must decode with HDF5's own filters:
+// many small chunks, edge chunks partly filled, every element size, levels 1 and 9.
+TEST(Hdf5Archive, ManyChunksAndEdgeChunksDecode) {
+  ScratchDir dir;
+  const Snapshot frame = make_synthetic_frame(3, 2000, 3, 300);
+  for (int level : {1, 9}) {
+    const std::string path = dir / ("chunks" + std::to_string(level) + ".h5");
+    hdf5::DatasetOptions options;
+    options.chunk_bytes = 1000;   // 41 rows of 3 doubles: 2000 grains end in a partial chunk
+    options.deflate_level = level;
+    {
+      Hdf5ArchiveSink sink(1, path, options);
+      sink.write(frame);
+    }
+    Hdf5ArchiveSource source(path);
+    crater::testing::expect_same_frame(source.read(0), frame);
+  }
+}
+
 TEST(Hdf5Archive, EmptyFrameAndMissingFieldsRoundTrip) {
   ScratchDir dir;
   const std::string path = dir / "run.h5";
