@@ -10,3 +10,5 @@ target_link_libraries(crater_test_support PUBLIC crater_sim)
 add_executable(test_lammps_parity lammps_parity_test.cpp)
 target_link_libraries(test_lammps_parity PRIVATE crater_sim crater_test_support GTest::gtest_main)
 gtest_discover_tests(test_lammps_parity DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_subdirectory(io)
