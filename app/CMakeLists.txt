@@ -5,5 +5,6 @@ add_executable(crater
   cmd_run.cpp
   cmd_prepare.cpp
   run_directory.cpp
+  bed_source.cpp
 )
-target_link_libraries(crater PRIVATE crater_sim)
+target_link_libraries(crater PRIVATE crater_sim crater_io)

@@ -5,7 +5,12 @@
 #include <cstdlib>
 
 #include "app/command.hpp"
+#include <filesystem>
+
+#include "app/bed_source.hpp"
 #include "app/run_directory.hpp"
+#include "sim/bed_hash.hpp"
+#include "sim/checkpoint_state.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/lammps_data.hpp"
 
@@ -53,6 +58,18 @@ int cmd_prepare(const std::vector<std::string>& args) {
   lo[scene.dimension - 1] = -p.d_max;  // LAMMPS needs the atoms inside its box; the wall stays at 0
   write_lammps_data(dir + "/bed.data", bed, scene.dimension, scene.grains.mass_model, lo, hi);
   log.printf("wrote %s/bed.data (LAMMPS atom_style sphere; the bottom wall is at 0)", dir.c_str());
+  CheckpointState st = engine->checkpoint();
+  st.scene_text = scene.source_text;
+  st.bed_hash = bed_hash(scene, p);
+  st.derived_text = describe(scene, p);
+  write_checkpoint(dir + "/bed.h5", st);
+  log.printf("wrote %s/bed.h5 (checkpoint with contact history, bed hash %s)", dir.c_str(), st.bed_hash.c_str());
+  if (rep.max_check_move_over_dp <= 1e-6) {
+    std::filesystem::create_directories(bed_cache_dir());
+    const std::string cached = bed_cache_dir() + "/" + st.bed_hash + ".h5";
+    write_checkpoint(cached, st);
+    log.printf("cached as %s (crater run of a scene with this bed reuses it)", cached.c_str());
+  }
   return rep.max_check_move_over_dp <= 1e-6 ? kExitOk : kExitRunFailed;
 }
 

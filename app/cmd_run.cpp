@@ -6,7 +6,11 @@
 #include <filesystem>
 
 #include "app/command.hpp"
+#include "app/bed_source.hpp"
 #include "app/run_directory.hpp"
+#include "io/output_sinks.hpp"
+#include "sim/bed_hash.hpp"
+#include "sim/checkpoint_state.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/impact_run.hpp"
 #include "sim/run_setup.hpp"
@@ -50,10 +54,9 @@ int cmd_run(const std::vector<std::string>& args) {
   RunArgs a = parse_run_args(args);
   Scene scene = load_scene(a.scene);
   DerivedParameters p = derive_parameters(scene);
-  if (scene.bed.source == BedSource::pour)
-    throw InputError(scene.where("bed", "source") + " = \"pour\": this build runs beds from [bed] source = \"lammps_data\"");
-  ParticleInit bed = bed_from_lammps_data(scene, p);
   if (a.threads > 0) omp_set_num_threads(a.threads);
+  // sinks are built (and their options checked) before anything is written
+  std::vector<std::unique_ptr<SnapshotSink>> sinks = make_output_sinks(scene.output);
 
   prepare_run_directory(a.dir);
   write_text_file(a.dir + "/scene.toml", scene.source_text);
@@ -61,15 +64,30 @@ int cmd_run(const std::vector<std::string>& args) {
   log.line(describe(scene, p));
   log.printf("threads          %d", omp_get_max_threads());
 
-  auto engine = make_scene_engine(scene, p, bed);
-  engine->setup();
+  std::unique_ptr<Engine> engine;
+  try {
+    engine = obtain_bed(scene, p, log);
+  } catch (const RunError& e) {
+    log.printf("run stopped: %s", e.what());
+    write_text_file(a.dir + "/FAILED", std::string(e.what()) + "\n");
+    std::fprintf(stderr, "crater run: %s\n", e.what());
+    return kExitRunFailed;
+  }
   RunPlan plan;
   plan.dir = a.dir;
+  plan.sinks = std::move(sinks);
   if (p.has_intruder) {
     Snapshot s;
     engine->snapshot(SnapshotFields{}, s);
     IntruderPlacement ip = place_intruder(scene, p, s);
     engine->set_reference();
+    {
+      CheckpointState ref = engine->checkpoint();
+      ref.scene_text = scene.source_text;
+      ref.bed_hash = bed_hash(scene, p);
+      ref.derived_text = describe(scene, p);
+      write_checkpoint(a.dir + "/reference.h5", ref);
+    }
     engine->add_intruder(ip.radius, ip.mass, ip.position, ip.velocity);
     plan.surface_height = ip.surface_height;
     log.printf("intruder placed at height %.6g m (bottom %.4g D_p above first touch), launched at %.6g m/s", ip.position[scene.dimension - 1],

@@ -9,5 +9,6 @@ add_library(crater_sim
   run_log.cpp
   impact_run.cpp
   bed_preparation.cpp
+  bed_hash.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

@@ -1,0 +1,56 @@
+#include "app/bed_source.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "sim/bed_hash.hpp"
+#include "sim/bed_preparation.hpp"
+#include "sim/checkpoint_state.hpp"
+#include "sim/run_setup.hpp"
+
+namespace crater {
+
+std::string bed_cache_dir() {
+  if (const char* c = std::getenv("CRATER_BED_CACHE"); c && *c) return c;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/crater/beds";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/crater/beds";
+  return "/tmp/crater-beds";
+}
+
+std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log) {
+  const std::string hash = bed_hash(s, p);
+  if (s.bed.source == BedSource::lammps_data) {
+    auto e = make_scene_engine(s, p, bed_from_lammps_data(s, p));
+    e->setup();
+    log.printf("bed: %s (LAMMPS data file; no contact history)", s.bed.file.c_str());
+    return e;
+  }
+  std::string path = s.bed.file;
+  if (s.bed.source == BedSource::pour) {
+    path = bed_cache_dir() + "/" + hash + ".h5";
+    if (!std::filesystem::exists(path)) {
+      log.printf("bed: not in the cache (%s); preparing it", path.c_str());
+      BedReport rep;
+      auto e = prepare_bed(s, p, log, rep);
+      log.line(describe(rep));
+      if (rep.max_check_move_over_dp > 1e-6)
+        throw RunError("the prepared bed did not pass the undisturbed check (largest move " + std::to_string(rep.max_check_move_over_dp) +
+                       " D_p > 1e-6); raise [bed] settle_time");
+      CheckpointState st = e->checkpoint();
+      st.scene_text = s.source_text;
+      st.bed_hash = hash;
+      st.derived_text = describe(s, p);
+      std::filesystem::create_directories(bed_cache_dir());
+      write_checkpoint(path, st);
+      log.printf("bed: cached as %s", path.c_str());
+      return e;
+    }
+  }
+  CheckpointState st = read_checkpoint(path, hash);
+  auto e = make_scene_engine(s, p, ParticleInit{});
+  e->restore(st);
+  log.printf("bed: %s (checkpoint, hash %s, %zu particles)", path.c_str(), hash.c_str(), st.id.size());
+  return e;
+}
+
+}  // namespace crater

@@ -1,0 +1,19 @@
+#pragma once
+// The initial bed of a run, from the scene's [bed] source: a LAMMPS data file, a crater
+// checkpoint (its bed hash must match the scene's), or a pour prepared once and cached by
+// its hash under $CRATER_BED_CACHE (default ~/.cache/crater/beds).
+#include <memory>
+#include <string>
+
+#include "sim/derived_parameters.hpp"
+#include "sim/engine.hpp"
+#include "sim/run_log.hpp"
+#include "sim/scene.hpp"
+
+namespace crater {
+
+std::string bed_cache_dir();
+// Returns an engine holding the bed, ready to advance (forces computed).
+std::unique_ptr<Engine> obtain_bed(const Scene& scene, const DerivedParameters& p, RunLog& log);
+
+}  // namespace crater

@@ -1,0 +1,28 @@
+#include "sim/bed_hash.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <sstream>
+
+namespace crater {
+
+std::string bed_hash(const Scene& s, const DerivedParameters& p) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "crater-bed-v1|" << s.dimension << '|' << s.grains.count << '|';
+  for (double d : s.grains.diameters) o << d << ',';
+  o << '|';
+  for (double f : s.grains.fractions) o << f << ',';
+  o << '|' << p.density << '|' << static_cast<int>(s.grains.mass_model) << '|' << s.grains.seed << '|' << s.box.width << '|'
+    << s.box.depth << '|' << s.box.height << '|' << s.box.periodic_x << s.box.periodic_y << '|' << static_cast<int>(s.contact.law)
+    << '|' << p.k_n << '|' << p.k_t << '|' << p.gamma_n << '|' << p.gamma_t << '|' << p.mu << '|' << s.contact.clip_normal_force << '|'
+    << s.gravity << '|' << p.dt << '|' << s.bed.layers << '|' << s.bed.settle_time;
+  // FNV-1a, 64 bit
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : o.str()) { h ^= c; h *= 1099511628211ull; }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace crater
