@@ -6,5 +6,7 @@ add_executable(crater
   cmd_prepare.cpp
   run_directory.cpp
   bed_source.cpp
+  impact.cpp
+  cmd_sweep.cpp
 )
 target_link_libraries(crater PRIVATE crater_sim crater_io)

@@ -7,6 +7,7 @@
 
 #include "app/command.hpp"
 #include "app/bed_source.hpp"
+#include "app/impact.hpp"
 #include "app/run_directory.hpp"
 #include "io/output_sinks.hpp"
 #include "sim/bed_hash.hpp"
@@ -73,46 +74,12 @@ int cmd_run(const std::vector<std::string>& args) {
     std::fprintf(stderr, "crater run: %s\n", e.what());
     return kExitRunFailed;
   }
-  RunPlan plan;
-  plan.dir = a.dir;
-  plan.sinks = std::move(sinks);
-  if (p.has_intruder) {
-    Snapshot s;
-    engine->snapshot(SnapshotFields{}, s);
-    IntruderPlacement ip = place_intruder(scene, p, s);
-    engine->set_reference();
-    {
-      CheckpointState ref = engine->checkpoint();
-      ref.scene_text = scene.source_text;
-      ref.bed_hash = bed_hash(scene, p);
-      ref.derived_text = describe(scene, p);
-      write_checkpoint(a.dir + "/reference.h5", ref);
-    }
-    engine->add_intruder(ip.radius, ip.mass, ip.position, ip.velocity);
-    plan.surface_height = ip.surface_height;
-    log.printf("intruder placed at height %.6g m (bottom %.4g D_p above first touch), launched at %.6g m/s", ip.position[scene.dimension - 1],
-               scene.intruder.gap_over_dp, p.v0);
-  }
-  RunSummary sum;
   try {
-    sum = run_to_end(scene, p, *engine, plan, log);
+    run_impact(scene, p, *engine, a.dir, std::move(sinks), log);
   } catch (const RunError& e) {
-    log.printf("run stopped: %s", e.what());
-    log.printf("largest overlap %.4g of the smaller diameter (grains %lld and %lld, step %lld)", engine->largest_overlap().fraction,
-               static_cast<long long>(engine->largest_overlap().id_i), static_cast<long long>(engine->largest_overlap().id_j),
-               static_cast<long long>(engine->largest_overlap().step));
-    write_text_file(a.dir + "/FAILED", std::string(e.what()) + "\n");
     std::fprintf(stderr, "crater run: %s\n", e.what());
     return kExitRunFailed;
   }
-  log.line(summary_line(sum));
-  auto ov = engine->largest_overlap();
-  log.printf("largest overlap %.4g of the smaller diameter (grains %lld and %lld, step %lld)%s", ov.fraction,
-             static_cast<long long>(ov.id_i), static_cast<long long>(ov.id_j), static_cast<long long>(ov.step),
-             ov.fraction > 0.1 ? " - overlaps are no longer small: consider a stiffer k_n" : "");
-  log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial, sum.energy_final,
-             (sum.energy_final - sum.energy_initial) / sum.energy_initial);
-  if (p.has_intruder) write_text_file(a.dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
   return kExitOk;
 }
 

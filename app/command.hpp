@@ -23,5 +23,6 @@ int cmd_info(const std::vector<std::string>& args);
 int cmd_keys(const std::vector<std::string>& args);
 int cmd_run(const std::vector<std::string>& args);
 int cmd_prepare(const std::vector<std::string>& args);
+int cmd_sweep(const std::vector<std::string>& args);
 
 }  // namespace crater

@@ -42,6 +42,16 @@ const std::vector<Command>& commands() {
        "  --quiet       nothing on the terminal (log.txt still written)\n\n"
        "Exit status 0 done, 1 a guard stopped the run (DIR/FAILED says why), 2 bad input.\n",
        cmd_run},
+      {"sweep", "impacts at several speeds from one bed, with sweep.csv",
+       "usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR [--jobs N]\n"
+       "       crater sweep SCENE.toml --v0 5,10,20 -o DIR\n\n"
+       "Prepares (or loads) the scene's bed once, then runs one impact per speed, each in\n"
+       "DIR/v0va_X (or DIR/v0_X) with the files of `crater run`, and writes DIR/sweep.csv\n"
+       "(v0_over_va, v0 (m/s), b_study, b_measured, f_max (N), f_max_over_knd, time_to_peak (s),\n"
+       "penetration_depth (m), stop_time (s), max_overlap_over_d, run_time (s)). Both cores are\n"
+       "used: small beds run one impact per core, large ones one at a time on all cores\n"
+       "(--jobs N overrides). For Hertz, t_col and dt are taken at the fastest speed.\n",
+       cmd_sweep},
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
        cmd_keys},

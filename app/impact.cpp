@@ -1,0 +1,56 @@
+#include "app/impact.hpp"
+
+#include "app/run_directory.hpp"
+#include "sim/bed_hash.hpp"
+#include "sim/checkpoint_state.hpp"
+#include "sim/run_setup.hpp"
+
+namespace crater {
+
+namespace {
+void log_overlap(RunLog& log, const Engine& e) {
+  auto ov = e.largest_overlap();
+  log.printf("largest overlap %.4g of the smaller diameter (grains %lld and %lld, step %lld)%s", ov.fraction,
+             static_cast<long long>(ov.id_i), static_cast<long long>(ov.id_j), static_cast<long long>(ov.step),
+             ov.fraction > 0.1 ? " - overlaps are no longer small: consider a stiffer k_n" : "");
+}
+}  // namespace
+
+RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& engine, const std::string& dir,
+                      std::vector<std::unique_ptr<SnapshotSink>> sinks, RunLog& log) {
+  RunPlan plan;
+  plan.dir = dir;
+  plan.sinks = std::move(sinks);
+  if (p.has_intruder) {
+    Snapshot s;
+    engine.snapshot(SnapshotFields{}, s);
+    IntruderPlacement ip = place_intruder(scene, p, s);
+    engine.set_reference();
+    CheckpointState ref = engine.checkpoint();
+    ref.scene_text = scene.source_text;
+    ref.bed_hash = bed_hash(scene, p);
+    ref.derived_text = describe(scene, p);
+    write_checkpoint(dir + "/reference.h5", ref);
+    engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity);
+    plan.surface_height = ip.surface_height;
+    log.printf("intruder placed at height %.6g m (%.4g D_p above first touch), launched at %.6g m/s",
+               ip.position[scene.dimension - 1], scene.intruder.gap_over_dp, p.v0);
+  }
+  RunSummary sum;
+  try {
+    sum = run_to_end(scene, p, engine, plan, log);
+  } catch (const RunError& e) {
+    log.printf("run stopped: %s", e.what());
+    log_overlap(log, engine);
+    write_text_file(dir + "/FAILED", std::string(e.what()) + "\n");
+    throw;
+  }
+  log.line(summary_line(sum));
+  log_overlap(log, engine);
+  log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial, sum.energy_final,
+             (sum.energy_final - sum.energy_initial) / sum.energy_initial);
+  if (p.has_intruder) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
+  return sum;
+}
+
+}  // namespace crater
