@@ -5,3 +5,13 @@ target_link_libraries(crater_synthetic_frame PUBLIC crater_sim)
 # Size and write time of run.h5 and the VTU series (docs/output.md).
 add_executable(output_bench output_bench.cpp)
 target_link_libraries(output_bench PRIVATE crater_io crater_synthetic_frame)
+
+# Writing LAMMPS inputs for crater's parameters and running the Debian `lmp`: the
+# reference of the parity tests and of the speed comparison.
+add_library(crater_lammps_reference STATIC lammps_reference.cpp)
+target_link_libraries(crater_lammps_reference PUBLIC crater_sim)
+
+# crater against LAMMPS on the same data file (BENCHMARKS.md table 1).
+add_executable(lammps_comparison lammps_comparison.cpp)
+target_link_libraries(crater_lammps_reference PUBLIC crater_sim)
+target_link_libraries(lammps_comparison PRIVATE crater_lammps_reference crater_sim)

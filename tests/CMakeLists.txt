@@ -4,11 +4,15 @@ target_link_libraries(test_scene PRIVATE crater_sim GTest::gtest_main)
 target_compile_definitions(test_scene PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
 gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)
 
-add_library(crater_test_support STATIC lammps_reference.cpp)
-target_link_libraries(crater_test_support PUBLIC crater_sim)
 
 add_executable(test_lammps_parity lammps_parity_test.cpp)
-target_link_libraries(test_lammps_parity PRIVATE crater_sim crater_test_support GTest::gtest_main)
+target_link_libraries(test_lammps_parity PRIVATE crater_sim crater_lammps_reference GTest::gtest_main)
 gtest_discover_tests(test_lammps_parity DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 add_subdirectory(io)
+
+add_executable(test_app app/sweep_test.cpp)
+target_link_libraries(test_app PRIVATE GTest::gtest_main)
+target_compile_definitions(test_app PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
+add_dependencies(test_app crater)
+gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

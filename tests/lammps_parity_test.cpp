@@ -10,7 +10,7 @@
 #include "sim/derived_parameters.hpp"
 #include "sim/engine.hpp"
 #include "sim/lammps_data.hpp"
-#include "tests/lammps_reference.hpp"
+#include "bench/lammps_reference.hpp"
 
 using namespace crater;
 using namespace crater::testing;

@@ -22,6 +22,8 @@ struct LammpsRun {
   long steps = 1000;
   int ranks = 1;                  // mpirun -np
   std::string extra;              // appended to the input before `run`
+  bool multi = false;             // neighbor multi: bins per type, for a large intruder
+  bool final_dump = true;         // dump every atom at the last step
 };
 
 struct LammpsAtom {

@@ -1,4 +1,4 @@
-#include "tests/lammps_reference.hpp"
+#include "bench/lammps_reference.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -20,13 +20,13 @@ std::string lammps_input(const LammpsRun& r) {
   o << "units si\ndimension " << r.dimension << "\natom_style sphere\n";
   o << "boundary " << (c.periodic[0] ? "p" : "f") << " " << (d2 ? "f" : (c.periodic[1] ? "p" : "f")) << " "
     << (d2 ? "p" : "f") << "\n";
-  o << "comm_modify vel yes\n";
+  o << (r.multi ? "comm_modify mode multi vel yes\n" : "comm_modify vel yes\n");
   if (r.ranks == 2) o << "processors " << (d2 ? "2 1 1" : "2 1 1") << "\n";
   o << "read_data " << r.data_file << "\n";
   if (r.mass_model == MassModel::disc) o << "set group all density/disc " << r.disc_density << "\n";
   o << "pair_style gran/" << style << " " << c.k_n << " " << c.k_t << " " << c.gamma_n << " " << c.gamma_t << " "
     << c.mu << " 1\npair_coeff * *\n";
-  o << "neighbor " << c.skin << " bin\nneigh_modify delay 0 every 1 check yes\n";
+  o << "neighbor " << c.skin << (r.multi ? " multi" : " bin") << "\nneigh_modify delay 0 every 1 check yes\n";
   o << "timestep " << c.dt << "\n";
   o << "fix integ all nve/sphere" << (r.mass_model == MassModel::disc ? " disc" : "") << "\n";
   if (c.gravity > 0) o << "fix grav all gravity " << c.gravity << " vector 0 " << (d2 ? "-1 0" : "0 -1") << "\n";
@@ -35,8 +35,10 @@ std::string lammps_input(const LammpsRun& r) {
   if (d2) o << "fix e2d all enforce2d\n";
   o << "compute wf all reduce sum f_wall[2] f_wall[3] f_wall[4]\n";
   o << "thermo_style custom step atoms c_wf[1] c_wf[2] c_wf[3]\nthermo_modify format float %.17g\nthermo " << r.steps << "\n";
-  o << "dump out all custom " << r.steps << " final.dump id x y z vx vy vz omegax omegay omegaz fx fy fz\n";
-  o << "dump_modify out format float %.17g sort id\n";
+  if (r.final_dump) {
+    o << "dump out all custom " << r.steps << " final.dump id x y z vx vy vz omegax omegay omegaz fx fy fz\n";
+    o << "dump_modify out format float %.17g sort id\n";
+  }
   o << r.extra;
   o << "run " << r.steps << "\n";
   return o.str();
@@ -98,7 +100,7 @@ LammpsResult run_lammps(const LammpsRun& r) {
       }
     }
   }
-  if (res.atoms.empty()) throw std::runtime_error("no final dump from lmp:\n" + res.log);
+  if (res.atoms.empty() && r.final_dump) throw std::runtime_error("no final dump from lmp:\n" + res.log);
   return res;
 }
 

@@ -1,0 +1,138 @@
+// crater against LAMMPS on the same work (BENCHMARKS.md, table 1): one impact scene, its
+// bed from a LAMMPS data file, the intruder placed and launched by crater and written into
+// a second data file that both codes start from; same parameters, same skin; LAMMPS and
+// crater alternate, at 1 and 2 cores, `--repeats` times. Prints a Markdown table of
+// medians (min, max) of atom-steps per second and the ratio, and the largest position
+// difference between the two codes at the end.
+//
+// usage: lammps_comparison SCENE.toml BED.data [--steps N] [--repeats R] [--work DIR]
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/lammps_reference.hpp"
+#include "sim/derived_parameters.hpp"
+#include "sim/lammps_data.hpp"
+#include "sim/run_setup.hpp"
+
+using namespace crater;
+
+namespace {
+struct Stat {
+  double median, min, max;
+};
+Stat stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v.front(), v.back()};
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s SCENE.toml BED.data [--steps N] [--repeats R] [--work DIR]\n", argv[0]);
+    return 2;
+  }
+  std::string scene_path = argv[1], bed_path = argv[2], work = "/tmp/crater_lammps_comparison";
+  long steps = 10000;
+  int repeats = 5;
+  for (int k = 3; k + 1 < argc; k += 2) {
+    std::string o = argv[k];
+    if (o == "--steps") steps = std::atol(argv[k + 1]);
+    else if (o == "--repeats") repeats = std::atoi(argv[k + 1]);
+    else if (o == "--work") work = argv[k + 1];
+    else { std::fprintf(stderr, "unknown option %s\n", o.c_str()); return 2; }
+  }
+  try {
+    Scene scene = load_scene(scene_path);
+    scene.bed.source = BedSource::lammps_data;
+    scene.bed.file = bed_path;
+    DerivedParameters p = derive_parameters(scene);
+    EngineConfig cfg = engine_config(scene, p);
+    cfg.ledger = false;  // LAMMPS keeps no energy ledger either
+    ParticleInit bed = bed_from_lammps_data(scene, p);
+    std::filesystem::create_directories(work);
+
+    // Place and launch the intruder as crater run does, then write the common start.
+    auto e0 = make_scene_engine(scene, p, bed);
+    e0->setup();
+    Snapshot snap;
+    e0->snapshot(SnapshotFields{}, snap);
+    IntruderPlacement ip = place_intruder(scene, p, snap);
+    ParticleInit start = bed;
+    std::int64_t next_id = 0;
+    for (auto id : start.id) next_id = std::max(next_id, id + 1);
+    start.add(next_id, ParticleKind::intruder, ip.radius, ip.mass, ip.position.data(), ip.velocity.data());
+    std::array<double, 3> lo = {0, 0, 0}, hi = {scene.box.width, scene.dimension == 3 ? scene.box.depth : scene.box.height, 0};
+    const int v = scene.dimension - 1;
+    hi[v] = scene.box.height;
+    lo[v] = -p.d_max;
+    if (scene.dimension == 2) { lo[2] = -0.5 * p.d_max; hi[2] = 0.5 * p.d_max; }
+    const std::string start_file = work + "/start.data";
+    write_lammps_data(start_file, start, scene.dimension, scene.grains.mass_model, lo, hi);
+    LammpsData start_read = read_lammps_data(start_file, scene.dimension, scene.grains.mass_model);
+
+    testing::LammpsRun lr;
+    lr.dimension = scene.dimension;
+    lr.law = scene.contact.law;
+    lr.mass_model = scene.grains.mass_model;
+    lr.disc_density = p.density;
+    lr.config = cfg;
+    lr.data_file = start_file;
+    lr.steps = steps;
+    lr.multi = true;
+    lr.final_dump = true;
+
+    const double atoms = static_cast<double>(start_read.particles.size());
+    std::vector<double> lmp_rate[3], crater_rate[3];
+    double worst_diff = 0;
+    for (int rep = 0; rep < repeats; ++rep) {
+      for (int cores : {1, 2}) {
+        lr.ranks = cores;
+        lr.work_dir = work + "/lammps_" + std::to_string(cores);
+        testing::LammpsResult ref = testing::run_lammps(lr);
+        lmp_rate[cores].push_back(atoms * static_cast<double>(steps) / ref.loop_seconds);
+
+        omp_set_num_threads(cores);
+        auto e = make_scene_engine(scene, p, start_read.particles);
+        e->setup();
+        auto t0 = std::chrono::steady_clock::now();
+        e->advance(steps);
+        double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        crater_rate[cores].push_back(atoms * static_cast<double>(steps) / sec);
+        std::fprintf(stderr, "repeat %d, %d core(s): LAMMPS %.3g s, crater %.3g s\n", rep + 1, cores, ref.loop_seconds, sec);
+
+        Snapshot s;
+        e->snapshot(SnapshotFields{}, s);
+        for (std::size_t k = 0; k < s.particle_count(); ++k) {
+          auto it = ref.atoms.find(s.id[k]);
+          if (it == ref.atoms.end()) continue;
+          for (int d = 0; d < scene.dimension; ++d) {
+            double diff = s.position[3 * k + d] - it->second.x[d];
+            if (s.periodic[d]) { double len = s.box_hi[d] - s.box_lo[d]; diff -= len * std::nearbyint(diff / len); }
+            worst_diff = std::max(worst_diff, std::fabs(diff));
+          }
+        }
+      }
+    }
+    std::printf("| cores | LAMMPS atom-steps/s (median [min, max]) | crater atom-steps/s (median [min, max]) | crater / LAMMPS (medians) |\n");
+    std::printf("|---|---|---|---|\n");
+    for (int cores : {1, 2}) {
+      Stat l = stats(lmp_rate[cores]), c = stats(crater_rate[cores]);
+      std::printf("| %d | %.3e [%.3e, %.3e] | %.3e [%.3e, %.3e] | %.2f |\n", cores, l.median, l.min, l.max, c.median, c.min, c.max,
+                  c.median / l.median);
+    }
+    std::printf("\n%.0f atoms, %ld steps, %d repeats; largest position difference between the codes at the end: %.3g m (%.3g D_p)\n",
+                atoms, steps, repeats, worst_diff, worst_diff / p.d_p);
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "lammps_comparison: %s\n", ex.what());
+    return 1;
+  }
+  return 0;
+}
