@@ -40,6 +40,7 @@ add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(analysis)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

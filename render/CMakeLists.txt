@@ -2,6 +2,25 @@
 add_library(crater_render STATIC
   headless_context.cpp
   glew_without_glx.cpp
+  render_options.cpp
+  frame_geometry.cpp
+  colour_scale.cpp
+  layer_arrays.cpp
+  sphere_layer.cpp
+  stick_layer.cpp
+  arrow_glyph.cpp
+  view_camera.cpp
+  scale_bar.cpp
+  grain_quantities.cpp
+  view.cpp
+  force_chain_view.cpp
+  displacement_view.cpp
+  velocity_view.cpp
+  quantity_view.cpp
+  photoelastic_view.cpp
+  frame_labels.cpp
+  frame_renderer.cpp
+  png_still.cpp
 )
 find_library(CRATER_EGL_LIBRARY EGL REQUIRED)
 target_link_libraries(crater_render PUBLIC crater_sim ${VTK_LIBRARIES} ${CRATER_EGL_LIBRARY} ${CMAKE_DL_LIBS})

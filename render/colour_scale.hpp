@@ -1,0 +1,22 @@
+#pragma once
+// Colour maps shared by the views and their colour bars, so that a drawn colour and the
+// bar beside it come from one vtkLookupTable.
+#include <string>
+
+#include <vtkLookupTable.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+
+namespace crater {
+
+enum class ColourMap { inferno, viridis, grey, coolwarm };
+
+// 256-entry table; range set later with SetTableRange (or SetScaleToLog10 for log).
+vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map);
+// One-colour table (all scalars map to rgb), for faint grains and solid sticks.
+vtkSmartPointer<vtkLookupTable> make_solid_table(double r, double g, double b);
+// Vertical bar at the right edge of its viewport; title carries the units, e.g. "|f| (N)".
+vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const std::string& title,
+                                                   bool dark_background);
+
+}  // namespace crater

@@ -1,0 +1,108 @@
+// Force chains: every contact as a stick between the two grain centres (or from the centre
+// to the wall), radius proportional to f/<f> of the frame, coloured by |f| in newtons,
+// above faint grains. 3D: the whole bed (grains omitted: they would hide the chains) or the
+// slab through the intruder axis (grains of the slab beneath).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/colour_scale.hpp"
+#include "render/stick_layer.hpp"
+#include "render/view.hpp"
+
+namespace crater {
+
+namespace {
+
+// Stick radius = kRadiusPerMean * D_p * f/<f>, so a chain at the mean force is 0.3 D_p wide;
+// f/<f> above kMaxRatio is drawn at kMaxRatio (a few huge contacts at the intruder would
+// otherwise cover the picture).
+constexpr double kRadiusPerMean = 0.15;
+constexpr double kMaxRatio = 8.0;
+// Colour range: 0 .. kColourTop <f> N.
+constexpr double kColourTop = 4.0;
+
+double contact_force(const Snapshot& s, std::size_t c) {
+  double f2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double f = s.force_normal[3 * c + k] + s.force_tangential[3 * c + k];
+    f2 += f * f;
+  }
+  return std::sqrt(f2);
+}
+
+class ForceChainView final : public View {
+ public:
+  ForceChainView(const RenderOptions& o, int dimension)
+      : View(o, dimension, false, "force chains"),
+        table_(make_lookup_table(ColourMap::inferno)),
+        grains_(make_solid_table(0.86, 0.86, 0.86), dimension == 2),
+        chains_(table_, dimension == 2) {
+    // Reverse inferno so that weak contacts are light (near the faint grains) and strong dark.
+    table_->SetRampToLinear();
+    const int n = table_->GetNumberOfTableValues();
+    for (int i = 0; i < n / 2; ++i) {
+      double a[4], b[4];
+      table_->GetTableValue(i, a);
+      table_->GetTableValue(n - 1 - i, b);
+      table_->SetTableValue(i, b);
+      table_->SetTableValue(n - 1 - i, a);
+    }
+    draw_grains_ = !(dimension == 3 && o.slab <= 0);
+    if (draw_grains_) renderer_->AddActor(grains_.actor());
+    renderer_->AddActor(chains_.actor());
+    add_colour_bar(table_, "|f| (N)");
+  }
+
+ private:
+  void draw(const Snapshot& s, const FrameGeometry& g) override {
+    if (draw_grains_) fill_grains(grains_, s, g, nullptr);
+    const std::size_t m = s.contact_count();
+    double sum = 0;
+    for (std::size_t c = 0; c < m; ++c) sum += contact_force(s, c);
+    const double mean = m ? sum / static_cast<double>(m) : 0.0;
+    table_->SetTableRange(0, mean > 0 ? kColourTop * mean : 1.0);
+
+    double lift[3];
+    toward_camera(g, 2.5 * g.d_p, lift);
+    chains_.set_offset(lift[0], lift[1], lift[2]);
+    chains_.clear();
+    chains_.reserve(m);
+    if (mean > 0) {
+      for (std::size_t c = 0; c < m; ++c) {
+        const double f = contact_force(s, c);
+        const double ratio = f / mean;
+        if (ratio < options_.threshold || !(f > 0)) continue;
+        const auto i = static_cast<std::size_t>(s.contact_i[c]);
+        const double* a = &s.position[3 * i];
+        double b[3];
+        if (s.contact_j[c] == kWallIndex) {
+          b[0] = a[0]; b[1] = a[1]; b[2] = a[2];
+          b[g.vertical] = g.wall;
+          if (!g.visible[i]) continue;
+        } else {
+          const auto j = static_cast<std::size_t>(s.contact_j[c]);
+          if (!g.visible[i] || !g.visible[j]) continue;
+          double d[3];
+          g.minimum_image(s, a, &s.position[3 * j], d);
+          for (int k = 0; k < 3; ++k) b[k] = a[k] + d[k];
+        }
+        chains_.add(a, b, kRadiusPerMean * g.d_p * std::min(ratio, kMaxRatio), f);
+      }
+    }
+    chains_.commit();
+  }
+
+  vtkSmartPointer<vtkLookupTable> table_;
+  SphereLayer grains_;
+  StickLayer chains_;
+  bool draw_grains_ = true;
+};
+
+}  // namespace
+
+std::unique_ptr<View> make_force_chain_view(const RenderOptions& o, int dimension) {
+  return std::make_unique<ForceChainView>(o, dimension);
+}
+
+}  // namespace crater

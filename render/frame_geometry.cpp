@@ -1,0 +1,57 @@
+#include "render/frame_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crater {
+
+void FrameGeometry::minimum_image(const Snapshot& s, const double* a, const double* b, double out[3]) const {
+  for (int k = 0; k < 3; ++k) {
+    double d = b[k] - a[k];
+    const double length = s.box_hi[k] - s.box_lo[k];
+    if (s.periodic[k] && length > 0) d -= length * std::round(d / length);
+    out[k] = d;
+  }
+}
+
+void compute_frame_geometry(const Snapshot& s, double slab, FrameGeometry& g) {
+  const std::size_t n = s.particle_count();
+  g.horizontal = 0;
+  g.vertical = s.dimension == 3 ? 2 : 1;
+  g.depth = s.dimension == 3 ? 1 : 2;
+  g.wall = s.box_lo[g.vertical];
+  g.intruder = -1;
+  double r_min = std::numeric_limits<double>::infinity(), r_sum = 0, top = g.wall;
+  std::size_t grains = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] == ParticleKind::intruder) {
+      g.intruder = static_cast<std::int64_t>(i);
+      continue;
+    }
+    r_min = std::min(r_min, s.radius[i]);
+    r_sum += s.radius[i];
+    ++grains;
+    top = std::max(top, s.position[3 * i + g.vertical] + s.radius[i]);
+  }
+  g.d_p = grains ? 2 * r_min : 1.0;
+  g.mean_radius = grains ? r_sum / static_cast<double>(grains) : 0.5;
+  g.bed_top = top;
+  for (int k = 0; k < 3; ++k) g.axis_point[k] = 0.5 * (s.box_lo[k] + s.box_hi[k]);
+  if (g.intruder >= 0)
+    for (int k = 0; k < 3; ++k) g.axis_point[k] = s.position[3 * static_cast<std::size_t>(g.intruder) + k];
+
+  g.visible.assign(n, 1);
+  if (s.dimension == 3 && slab > 0) {
+    const double half = 0.5 * slab * g.d_p;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (static_cast<std::int64_t>(i) == g.intruder) continue;
+      double d = s.position[3 * i + g.depth] - g.axis_point[g.depth];
+      const double length = s.box_hi[g.depth] - s.box_lo[g.depth];
+      if (s.periodic[g.depth] && length > 0) d -= length * std::round(d / length);
+      g.visible[i] = std::abs(d) <= half;
+    }
+  }
+}
+
+}  // namespace crater

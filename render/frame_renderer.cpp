@@ -1,0 +1,79 @@
+#include "render/frame_renderer.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include <vtkTextProperty.h>
+
+namespace crater {
+
+FrameRenderer::FrameRenderer(const RenderOptions& options, const FrameLabels& labels)
+    : options_(options), labels_(labels), context_(options.width, options.height) {}
+
+FrameRenderer::~FrameRenderer() {
+  // Views hold GL resources: release them while the context is current.
+  context_.make_current();
+  views_.clear();
+}
+
+void FrameRenderer::build(int dimension) {
+  dimension_ = dimension;
+  vtkGenericOpenGLRenderWindow* window = context_.window();
+  window->SetNumberOfLayers(2);
+  const auto n = static_cast<double>(options_.views.size());
+  for (std::size_t k = 0; k < options_.views.size(); ++k) {
+    auto view = make_view(options_.views[k], options_, dimension);
+    view->renderer()->SetViewport(static_cast<double>(k) / n, 0.0, static_cast<double>(k + 1) / n, 1.0);
+    view->renderer()->SetLayer(0);
+    window->AddRenderer(view->renderer());
+    views_.push_back(std::move(view));
+  }
+  // Overlay: transparent, on top, text only.
+  overlay_ = vtkSmartPointer<vtkRenderer>::New();
+  overlay_->SetLayer(1);
+  overlay_->InteractiveOff();
+  overlay_->SetViewport(0, 0, 1, 1);
+  overlay_->PreserveColorBufferOn();
+  overlay_->PreserveDepthBufferOff();
+  const bool dark = options_.views.size() == 1 && options_.views[0] == ViewKind::photoelastic;
+  const double c = dark ? 1.0 : 0.0;
+  title_ = vtkSmartPointer<vtkTextActor>::New();
+  title_->SetInput(labels_.title.c_str());
+  title_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  title_->GetPositionCoordinate()->SetValue(0.5, 0.965);
+  title_->GetTextProperty()->SetJustificationToCentered();
+  title_->GetTextProperty()->SetVerticalJustificationToCentered();
+  title_->GetTextProperty()->SetFontSize(28);
+  title_->GetTextProperty()->BoldOn();
+  title_->GetTextProperty()->SetColor(c, c, c);
+  clock_ = vtkSmartPointer<vtkTextActor>::New();
+  clock_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  clock_->GetPositionCoordinate()->SetValue(0.5, 0.02);
+  clock_->GetTextProperty()->SetJustificationToCentered();
+  clock_->GetTextProperty()->SetFontSize(24);
+  clock_->GetTextProperty()->SetColor(c, c, c);
+  overlay_->AddActor2D(title_);
+  overlay_->AddActor2D(clock_);
+  window->AddRenderer(overlay_);
+}
+
+void FrameRenderer::render(const Snapshot& s) {
+  if (s.dimension != 2 && s.dimension != 3) throw std::runtime_error("render: snapshot dimension must be 2 or 3");
+  context_.make_current();
+  if (!dimension_) build(s.dimension);
+  if (s.dimension != dimension_) throw std::runtime_error("render: snapshot dimension changed between frames");
+  compute_frame_geometry(s, options_.slab, geometry_);
+  const double aspect =
+      static_cast<double>(options_.width) / static_cast<double>(options_.views.size()) / options_.height;
+  for (auto& view : views_) view->update(s, geometry_, aspect);
+  if (labels_.has_impact)
+    std::snprintf(clock_text_, sizeof clock_text_, "t = %.4g ms    V0/V_a = %.4g    B = %.3g", s.time * 1e3,
+                  labels_.v0_over_va, labels_.b);
+  else
+    std::snprintf(clock_text_, sizeof clock_text_, "t = %.4g ms", s.time * 1e3);
+  clock_->SetInput(clock_text_);
+  context_.window()->Render();
+  context_.read_rgb(rgb_);
+}
+
+}  // namespace crater
