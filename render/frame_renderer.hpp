@@ -29,6 +29,9 @@ class FrameRenderer {
   int width() const { return options_.width; }
   int height() const { return options_.height; }
   HeadlessContext& context() { return context_; }
+  // The k-th view (left to right), after the first render(); for tests and tools that
+  // map world points to pixels (vtkCoordinate with view(k).renderer()).
+  const View& view(std::size_t k) const { return *views_.at(k); }
 
  private:
   void build(int dimension);

@@ -36,6 +36,10 @@ void View::add_colour_bar(vtkLookupTable* table, const std::string& title) {
   renderer_->AddActor2D(colour_bar_);
 }
 
+vtkLookupTable* View::colour_table() const {
+  return colour_bar_ ? vtkLookupTable::SafeDownCast(colour_bar_->GetLookupTable()) : nullptr;
+}
+
 void View::toward_camera(const FrameGeometry& g, double distance, double out[3]) const {
   out[0] = out[1] = out[2] = 0;
   const bool perspective = dimension_ == 3 && options_.slab <= 0;

@@ -26,6 +26,8 @@ class View {
   View& operator=(const View&) = delete;
 
   vtkRenderer* renderer() const { return renderer_; }
+  // The table the view colours by (the one its colour bar shows); null if none.
+  vtkLookupTable* colour_table() const;
   // Draws the frame; aspect = viewport width / height in pixels.
   void update(const Snapshot& s, const FrameGeometry& g, double aspect);
 

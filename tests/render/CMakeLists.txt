@@ -1,4 +1,7 @@
-add_executable(test_render headless_context_test.cpp)
+add_executable(test_render
+  headless_context_test.cpp
+  force_chain_pixels_test.cpp
+)
 target_link_libraries(test_render PRIVATE crater_render GTest::gtest_main)
 # Tests run with DISPLAY unset: no X server is involved in rendering.
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")

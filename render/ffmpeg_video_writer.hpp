@@ -1,0 +1,39 @@
+#pragma once
+// MP4 (H.264, yuv420p) from rgb24 frames, through the `ffmpeg` program: frames go to its
+// stdin as rawvideo, its stderr goes to a temporary file that is quoted in the error if
+// it fails. close() waits for it and throws unless it exited with status 0.
+// SIGPIPE is ignored process-wide once a writer opens, so a dead ffmpeg shows up as a
+// write error (EPIPE) with its message, not as the death of the caller.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace crater {
+
+class FfmpegVideoWriter {
+ public:
+  // width, height even (H.264 yuv420p); fps >= 1. Throws std::runtime_error if ffmpeg
+  // cannot be started.
+  FfmpegVideoWriter(const std::string& path, int width, int height, int fps);
+  ~FfmpegVideoWriter();  // closes without throwing (errors are lost: call close())
+  FfmpegVideoWriter(const FfmpegVideoWriter&) = delete;
+  FfmpegVideoWriter& operator=(const FfmpegVideoWriter&) = delete;
+
+  // One frame, width*height*3 bytes, top row first.
+  void write(const std::vector<std::uint8_t>& rgb);
+  // Finishes the file; throws std::runtime_error with ffmpeg's stderr if it failed.
+  void close();
+  std::int64_t frames() const { return frames_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string stderr_tail() const;
+  std::string path_;
+  int width_, height_;
+  int stdin_fd_ = -1;
+  int pid_ = -1;
+  std::string stderr_path_;
+  std::int64_t frames_ = 0;
+};
+
+}  // namespace crater
