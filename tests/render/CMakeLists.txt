@@ -1,6 +1,11 @@
 add_executable(test_render
   headless_context_test.cpp
   force_chain_pixels_test.cpp
+  displacement_pixels_test.cpp
+  quantity_colour_test.cpp
+  photoelastic_test.cpp
+  video_sink_test.cpp
+  render_options_test.cpp
 )
 target_link_libraries(test_render PRIVATE crater_render GTest::gtest_main)
 # Tests run with DISPLAY unset: no X server is involved in rendering.

@@ -1,0 +1,88 @@
+// VideoSink writes an MP4 that ffprobe reads as H.264, yuv420p, N frames, the asked size.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "pixel_probe.hpp"
+#include "render/video_sink.hpp"
+
+using namespace crater;
+using namespace crater::test;
+
+namespace {
+
+std::map<std::string, std::string> ffprobe(const std::string& path) {
+  const std::string command =
+      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" + path + "'";
+  std::map<std::string, std::string> fields;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return fields;
+  std::array<char, 256> line;
+  while (std::fgets(line.data(), line.size(), pipe)) {
+    std::string l = line.data();
+    while (!l.empty() && (l.back() == '\n' || l.back() == '\r')) l.pop_back();
+    const auto eq = l.find('=');
+    if (eq != std::string::npos) fields[l.substr(0, eq)] = l.substr(eq + 1);
+  }
+  pclose(pipe);
+  return fields;
+}
+
+}  // namespace
+
+TEST(VideoSink, WritesH264Yuv420pWithEveryFrame) {
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-video-test-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  RenderOptions o;
+  o.views = {ViewKind::force_chains, ViewKind::velocity};
+  o.width = 320;
+  o.height = 240;
+  o.fps = 10;
+  VideoSink sink(o, "test.mp4", 1);
+  EXPECT_TRUE(sink.fields().contacts);
+  EXPECT_TRUE(sink.fields().velocities);
+  RunInfo info;
+  info.run_dir = dir.string();
+  sink.begin(info);
+  const int frames = 12;
+  Snapshot s = empty_2d(10, 10);
+  const auto a = add_grain(s, 4, 5, 0.5), b = add_grain(s, 5, 5, 0.5);
+  add_contact(s, a, b, 1.0);
+  for (int k = 0; k < frames; ++k) {
+    s.time = k * 1e-4;
+    s.position[3 * a + 1] = 5 + 0.1 * k;
+    s.velocity[3 * a + 1] = 0.1 * k;
+    sink.write(s);
+  }
+  sink.end();
+  EXPECT_EQ(sink.frames(), frames);
+  const std::string path = (dir / "videos" / "test.mp4").string();
+  ASSERT_EQ(sink.output_path(), path);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  const auto info_fields = ffprobe(path);
+  EXPECT_EQ(info_fields.at("codec_name"), "h264");
+  EXPECT_EQ(info_fields.at("pix_fmt"), "yuv420p");
+  EXPECT_EQ(info_fields.at("width"), "320");
+  EXPECT_EQ(info_fields.at("height"), "240");
+  EXPECT_EQ(info_fields.at("nb_read_frames"), std::to_string(frames));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FfmpegVideoWriter, ReportsFfmpegFailureWithItsMessage) {
+  // A directory that does not exist: ffmpeg fails to open the output, close() says why.
+  FfmpegVideoWriter writer("/nonexistent-dir-crater/x.mp4", 64, 64, 10);
+  std::vector<std::uint8_t> frame(64 * 64 * 3, 0);
+  try {
+    for (int k = 0; k < 200; ++k) writer.write(frame);
+    writer.close();
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ffmpeg"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nonexistent-dir-crater"), std::string::npos) << e.what();
+  }
+}
