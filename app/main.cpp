@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "app/command.hpp"
+#ifdef CRATER_HAVE_RENDER_COMMAND
+#include "app/render_arguments.hpp"
+#endif
 #include "crater_version.hpp"
 #include "sim/scene.hpp"
 
@@ -24,6 +27,10 @@ const std::vector<Command>& commands() {
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
        cmd_keys},
+#ifdef CRATER_HAVE_RENDER_COMMAND
+      {"render", "draw runs off-screen into videos (force chains, displacement, velocity, ...)",
+       kRenderHelp, cmd_render},
+#endif
   };
   return k;
 }

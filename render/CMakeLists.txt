@@ -23,6 +23,7 @@ add_library(crater_render STATIC
   png_still.cpp
   ffmpeg_video_writer.cpp
   video_sink.cpp
+  render_job.cpp
 )
 find_library(CRATER_EGL_LIBRARY EGL REQUIRED)
 target_link_libraries(crater_render PUBLIC crater_sim ${VTK_LIBRARIES} ${CRATER_EGL_LIBRARY} ${CMAKE_DL_LIBS})

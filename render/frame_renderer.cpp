@@ -60,7 +60,17 @@ void FrameRenderer::build(int dimension) {
 void FrameRenderer::render(const Snapshot& s) {
   if (s.dimension != 2 && s.dimension != 3) throw std::runtime_error("render: snapshot dimension must be 2 or 3");
   context_.make_current();
-  if (!dimension_) build(s.dimension);
+  if (!dimension_) {
+    if (options_.bottom_fraction > 0) {
+      // Resolve "the bottom of the bed" once, from the first frame, into a fixed region.
+      compute_frame_geometry(s, options_.slab, geometry_);
+      options_.region_h0 = s.box_lo[geometry_.horizontal];
+      options_.region_h1 = s.box_hi[geometry_.horizontal];
+      options_.region_v0 = geometry_.wall;
+      options_.region_v1 = geometry_.wall + options_.bottom_fraction * (geometry_.bed_top - geometry_.wall);
+    }
+    build(s.dimension);
+  }
   if (s.dimension != dimension_) throw std::runtime_error("render: snapshot dimension changed between frames");
   compute_frame_geometry(s, options_.slab, geometry_);
   const double aspect =

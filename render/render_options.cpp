@@ -78,6 +78,10 @@ void RenderOptions::validate() const {
     throw InputError("--quantity: unknown quantity '" + quantity + "'; allowed: speed, dissipated, pressure");
   if (!(slab >= 0)) throw InputError("--slab: must be >= 0 grain diameters (0 = whole bed)");
   if (!(follow_height > 0)) throw InputError("--follow-height: must be > 0 grain diameters");
+  if (!(bottom_fraction >= 0 && bottom_fraction <= 1))
+    throw InputError("--bottom: must be a fraction of the bed height in 0..1 (0 = off)");
+  if (region_h1 < region_h0 || region_v1 < region_v0)
+    throw InputError("--region: H0,H1,V0,V1 must have H0 < H1 and V0 < V1 (metres)");
   if (!(fringe > 0)) throw InputError("--fringe: must be > 0 (in units of the mean <sigma1 - sigma2>)");
 }
 

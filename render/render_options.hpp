@@ -36,6 +36,9 @@ struct RenderOptions {
   // empty (lo >= hi) = whole bed. Displacement arrows are drawn only inside it and the
   // camera frames it.
   double region_h0 = 0, region_h1 = 0, region_v0 = 0, region_v1 = 0;
+  // If > 0: the region is the full bed width from the wall up to this fraction of the bed
+  // height, fixed at the first frame (the study's "near the bottom"), 0..1.
+  double bottom_fraction = 0.0;
   double fringe = 2.0;               // photoelastic: fringe stress in units of <sigma1 - sigma2>, > 0
   std::string title;                 // shown top-left of the frame; empty = run name or none
 

@@ -6,7 +6,8 @@ add_executable(test_render
   photoelastic_test.cpp
   video_sink_test.cpp
   render_options_test.cpp
+  render_arguments_test.cpp
 )
-target_link_libraries(test_render PRIVATE crater_render GTest::gtest_main)
+target_link_libraries(test_render PRIVATE crater_render crater_render_cli GTest::gtest_main)
 # Tests run with DISPLAY unset: no X server is involved in rendering.
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")

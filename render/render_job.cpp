@@ -1,0 +1,51 @@
+#include "render/render_job.hpp"
+
+#include "render/ffmpeg_video_writer.hpp"
+#include "render/frame_renderer.hpp"
+#include "render/png_still.hpp"
+#include "sim/derived_parameters.hpp"
+#include "sim/scene.hpp"
+
+namespace crater {
+
+FrameLabels labels_for_source(const SnapshotSource& source, const std::string& fallback_title) {
+  const std::string text = source.scene_text();
+  if (!text.empty()) {
+    try {
+      const Scene scene = parse_scene(text, "scene in " + fallback_title);
+      const DerivedParameters derived = derive_parameters(scene);
+      return labels_from(scene.name.empty() ? fallback_title : scene.name, &derived);
+    } catch (const std::exception&) {
+      // Not a scene we can parse (other version, other tool): the title alone is still right.
+    }
+  }
+  return labels_from(fallback_title, nullptr);
+}
+
+std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, const FrameProgress& progress) {
+  const std::size_t total = source.frame_count();
+  FrameLabels labels = labels_for_source(source, job.label);
+  if (!job.options.title.empty()) labels.title = job.options.title;
+  FrameRenderer renderer(job.options, labels);
+  if (job.still >= 0) {
+    const auto frame = static_cast<std::size_t>(job.still);
+    if (frame >= total)
+      throw InputError("--still: frame " + std::to_string(job.still) + " does not exist; " + job.input + " has " +
+                       std::to_string(total) + " frames (0.." + std::to_string(total ? total - 1 : 0) + ")");
+    renderer.render(source.read(frame));
+    write_png(job.output, renderer.rgb(), renderer.width(), renderer.height());
+    if (progress) progress(1, 1);
+    return 1;
+  }
+  if (total == 0) throw InputError(job.input + ": has no frames to render");
+  FfmpegVideoWriter writer(job.output, job.options.width, job.options.height, job.options.fps);
+  for (std::size_t k = 0; k < total; ++k) {
+    renderer.render(source.read(k));
+    writer.write(renderer.rgb());
+    if (progress) progress(k + 1, total);
+  }
+  writer.close();
+  return total;
+}
+
+}  // namespace crater
