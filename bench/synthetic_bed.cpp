@@ -36,6 +36,21 @@ void add_contact(Snapshot& s, std::size_t i, std::size_t j, std::mt19937& rng) {
   s.sliding.push_back(0);
 }
 
+// Displacements pushed away from the intruder, decaying over 5 m: a field with visible
+// arrows at x40 (up to ~4 D_p long near the intruder).
+void radial_displacement(Snapshot& s) {
+  const std::size_t n = s.particle_count(), intruder = n - 1;
+  for (std::size_t i = 0; i < intruder; ++i) {
+    double d[3], r2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      d[k] = s.position[3 * i + k] - s.position[3 * intruder + k];
+      r2 += d[k] * d[k];
+    }
+    const double r = std::sqrt(r2);
+    for (int k = 0; k < 3; ++k) s.displacement[3 * i + k] += 0.02 * std::exp(-r / 5.0) * d[k] / r;
+  }
+}
+
 }  // namespace
 
 Snapshot synthetic_bed_2d(std::size_t grains, unsigned seed) {
@@ -60,6 +75,7 @@ Snapshot synthetic_bed_2d(std::size_t grains, unsigned seed) {
   }
   const double top = 0.14 + static_cast<double>(rows) * pitch * 0.866;
   add_particle(s, ParticleKind::intruder, 1.0, 0.5 * columns * pitch, top + 1.0, 0.0, rng);
+  radial_displacement(s);
   return s;
 }
 
@@ -84,6 +100,7 @@ Snapshot synthetic_bed_3d(std::size_t grains, unsigned seed) {
   }
   add_particle(s, ParticleKind::intruder, 1.0, 0.5 * side * pitch, 0.5 * side * pitch,
                static_cast<double>(layers) * pitch + 1.0, rng);
+  radial_displacement(s);
   return s;
 }
 

@@ -52,6 +52,12 @@ void FrameRenderer::build(int dimension) {
   clock_->GetTextProperty()->SetJustificationToCentered();
   clock_->GetTextProperty()->SetFontSize(24);
   clock_->GetTextProperty()->SetColor(c, c, c);
+  // Views may differ in background (photoelastic is black): a translucent box behind the
+  // overlay text keeps it readable on either.
+  for (vtkTextActor* t : {title_.Get(), clock_.Get()}) {
+    t->GetTextProperty()->SetBackgroundColor(1 - c, 1 - c, 1 - c);
+    t->GetTextProperty()->SetBackgroundOpacity(0.75);
+  }
   overlay_->AddActor2D(title_);
   overlay_->AddActor2D(clock_);
   window->AddRenderer(overlay_);

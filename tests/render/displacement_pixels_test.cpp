@@ -31,12 +31,8 @@ TEST(DisplacementView, ArrowPointsAlongDisplacementWithMagnifiedLength) {
   s.displacement[3 * right + 0] = 0.05;
   s.displacement[3 * down + 1] = -0.05;
 
-  RenderOptions o;
-  o.views = {ViewKind::displacement};
-  o.width = 800;
-  o.height = 800;
+  RenderOptions o = framed_options(ViewKind::displacement, 800, 800, 10, 10);
   o.magnify = 40;
-  o.region_h0 = 0; o.region_h1 = 10; o.region_v0 = 0; o.region_v1 = 10;
   FrameRenderer r(o, FrameLabels{});
   r.render(s);
   vtkLookupTable* table = r.view(0).colour_table();

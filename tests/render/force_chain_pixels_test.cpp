@@ -26,22 +26,21 @@ PixelRun chain_run(const FrameRenderer& r, int column, int row_from, int row_to,
   return run;
 }
 
-}  // namespace
-
-TEST(ForceChainView, WidthFollowsForceAndColourFollowsBar) {
+// Grains of radius 0.5 (D_p = 1 m) touching in pairs at y = 3 (1 N) and y = 7 (3 N).
+Snapshot two_contacts() {
   Snapshot s = empty_2d(7, 10);
-  // Grains of radius 0.5 (D_p = 1 m) touching in pairs at y = 3 and y = 7.
   const auto a = add_grain(s, 3, 3, 0.5), b = add_grain(s, 4, 3, 0.5);
   const auto c = add_grain(s, 3, 7, 0.5), d = add_grain(s, 4, 7, 0.5);
   add_contact(s, a, b, 1.0);
   add_contact(s, c, d, 3.0);
+  return s;
+}
 
-  RenderOptions o;
-  o.views = {ViewKind::force_chains};
-  o.width = 800;
-  o.height = 800;
-  o.region_h0 = 0; o.region_h1 = 7; o.region_v0 = 0; o.region_v1 = 10;
-  FrameRenderer r(o, FrameLabels{});
+}  // namespace
+
+TEST(ForceChainView, WidthFollowsForceAndColourFollowsBar) {
+  const Snapshot s = two_contacts();
+  FrameRenderer r(framed_options(ViewKind::force_chains, 800, 800, 7, 10), FrameLabels{});
   r.render(s);
   vtkLookupTable* table = r.view(0).colour_table();
   ASSERT_NE(table, nullptr);
@@ -67,16 +66,9 @@ TEST(ForceChainView, WidthFollowsForceAndColourFollowsBar) {
 }
 
 TEST(ForceChainView, ThresholdHidesWeakContacts) {
-  Snapshot s = empty_2d(7, 10);
-  const auto a = add_grain(s, 3, 3, 0.5), b = add_grain(s, 4, 3, 0.5);
-  const auto c = add_grain(s, 3, 7, 0.5), d = add_grain(s, 4, 7, 0.5);
-  add_contact(s, a, b, 1.0);
-  add_contact(s, c, d, 3.0);
-  RenderOptions o;
-  o.width = 400;
-  o.height = 400;
+  const Snapshot s = two_contacts();
+  RenderOptions o = framed_options(ViewKind::force_chains, 400, 400, 7, 10);
   o.threshold = 1.0;  // f/<f> >= 1: only the 3 N contact
-  o.region_h0 = 0; o.region_h1 = 7; o.region_v0 = 0; o.region_v1 = 10;
   FrameRenderer r(o, FrameLabels{});
   r.render(s);
   vtkLookupTable* table = r.view(0).colour_table();

@@ -45,6 +45,20 @@ inline bool near(const Rgb& a, const Rgb& b, int tolerance) {
   return true;
 }
 
+// Options for one view of size w x h framing the region [0, region_w] x [0, region_h] (m),
+// so that tests know where world points land.
+inline RenderOptions framed_options(ViewKind view, int w, int h, double region_w, double region_h) {
+  RenderOptions o;
+  o.views = {view};
+  o.width = w;
+  o.height = h;
+  o.region_h0 = 0;
+  o.region_h1 = region_w;
+  o.region_v0 = 0;
+  o.region_v1 = region_h;
+  return o;
+}
+
 // A 2D snapshot with a box [0, w] x [0, h], no grains yet.
 inline Snapshot empty_2d(double w, double h) {
   Snapshot s;

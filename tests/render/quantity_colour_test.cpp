@@ -15,12 +15,8 @@ TEST(QuantityView, GrainColoursFollowTheColourBar) {
     grains.push_back(add_grain(s, 1 + 2 * k, 5, 0.6));
     s.velocity[3 * grains.back()] = 0.5 * k;  // 0 .. 2 m/s
   }
-  RenderOptions o;
-  o.views = {ViewKind::quantity};
+  RenderOptions o = framed_options(ViewKind::quantity, 640, 480, 10, 10);
   o.quantity = "speed";
-  o.width = 640;
-  o.height = 480;
-  o.region_h0 = 0; o.region_h1 = 10; o.region_v0 = 0; o.region_v1 = 10;
   FrameRenderer r(o, FrameLabels{});
   r.render(s);
   vtkLookupTable* table = r.view(0).colour_table();
