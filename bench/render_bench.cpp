@@ -27,6 +27,14 @@ void run_case(const char* name, const crater::Snapshot& s, crater::RenderOptions
   auto t0 = clock::now();
   renderer.render(s);
   const double first = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+  static bool reported = false;
+  if (!reported) {
+    reported = true;
+    const std::string caps = renderer.context().capabilities();
+    const auto line = caps.find("OpenGL renderer string:");
+    std::printf("OpenGL %d.%d, %s\n", renderer.context().gl_major(), renderer.context().gl_minor(),
+                line == std::string::npos ? "?" : caps.substr(line, caps.find('\n', line) - line).c_str());
+  }
   std::vector<double> ms;
   for (int r = 0; r < runs; ++r) {
     t0 = clock::now();

@@ -151,7 +151,7 @@ int HeadlessContext::gl_minor() const {
   window_->GetOpenGLVersion(major, minor);
   return minor;
 }
-std::string HeadlessContext::gl_renderer() const {
+std::string HeadlessContext::capabilities() const {
   const char* s = window_->ReportCapabilities();
   return s ? s : "";
 }

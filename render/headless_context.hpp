@@ -37,10 +37,11 @@ class HeadlessContext {
   void make_current() const;
   // True once VTK has initialised its OpenGL state on this context (GLEW included).
   bool initialised() const;
-  // "major.minor" of the context and the renderer string, after the first Render().
+  // OpenGL version of the context and VTK's capability report (vendor, renderer, version),
+  // after the first Render().
   int gl_major() const;
   int gl_minor() const;
-  std::string gl_renderer() const;
+  std::string capabilities() const;
 
   // The last rendered frame as rgb24, rows top to bottom (the order video and PNG want);
   // resizes `rgb` to width*height*3 (no allocation once it has that size).

@@ -21,6 +21,7 @@ TEST(HeadlessContext, InitialisesWithoutDisplay) {
   EXPECT_TRUE(ctx.initialised());
   const int version = ctx.gl_major() * 10 + ctx.gl_minor();
   EXPECT_GE(version, 32) << ctx.gl_major() << "." << ctx.gl_minor();
+  EXPECT_NE(ctx.capabilities().find("llvmpipe"), std::string::npos) << ctx.capabilities();
   RecordProperty("opengl", std::to_string(ctx.gl_major()) + "." + std::to_string(ctx.gl_minor()));
   std::vector<std::uint8_t> rgb;
   ctx.read_rgb(rgb);
