@@ -1,5 +1,7 @@
 #include "render/render_job.hpp"
 
+#include <filesystem>
+
 #include "render/ffmpeg_video_writer.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/png_still.hpp"
@@ -24,6 +26,9 @@ FrameLabels labels_for_source(const SnapshotSource& source, const std::string& f
 
 std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, const FrameProgress& progress) {
   const std::size_t total = source.frame_count();
+  // The command line checked that this directory can be made and written.
+  const std::filesystem::path parent = std::filesystem::path(job.output).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
   FrameLabels labels = labels_for_source(source, job.label);
   if (!job.options.title.empty()) labels.title = job.options.title;
   FrameRenderer renderer(job.options, labels);
