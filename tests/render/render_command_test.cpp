@@ -1,0 +1,53 @@
+// `crater render` with bad options: exit status 2 and one line naming the option, before
+// any work (built only when the command is, i.e. with crater_io).
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+struct Result {
+  int status = -1;
+  std::string output;
+};
+Result run(const std::string& args) {
+  Result r;
+  FILE* p = popen((std::string(CRATER_BINARY) + " render " + args + " 2>&1").c_str(), "r");
+  std::array<char, 512> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int status = pclose(p);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+}  // namespace
+
+TEST(RenderCommand, BadOptionsExitWithStatus2AndOneLine) {
+  // A run directory that is never read: the options fail first.
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-render-cmd-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "run.h5") << "";
+  const std::string run_dir = dir.string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {run_dir + " --view chains -o /tmp/x.mp4", "--view"},
+      {run_dir + " --size 1921x1080 -o /tmp/x.mp4", "--size"},
+      {run_dir + " -o /proc/x.mp4", "-o"}};
+  for (const auto& [args, option] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.output;
+    EXPECT_EQ(lines(r.output), 1) << args << ": " << r.output;
+    EXPECT_NE(r.output.find("error: " + option), std::string::npos) << args << ": " << r.output;
+  }
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,51 @@
+// The follow camera keeps the intruder in the middle of the picture area; the bed camera
+// shows the wall at the bottom of it, the whole box width inside it.
+#include <gtest/gtest.h>
+
+#include "pixel_probe.hpp"
+#include "render/view_camera.hpp"
+
+using namespace crater;
+using namespace crater::test;
+
+namespace {
+Snapshot bed_with_intruder(double intruder_y) {
+  Snapshot s = empty_2d(40, 200);
+  for (int k = 0; k < 40; ++k) add_grain(s, 0.5 + k, 0.5, 0.5);
+  add_grain(s, 20, intruder_y, 5, ParticleKind::intruder);
+  return s;
+}
+}  // namespace
+
+TEST(ViewCamera, FollowKeepsTheIntruderCentred) {
+  RenderOptions o;
+  o.views = {ViewKind::quantity};
+  o.width = 640;
+  o.height = 480;
+  o.camera = CameraMode::follow;
+  FrameRenderer r(o, FrameLabels{});
+  const double picture_x = 0.5 * (1 - ViewCamera::kColourBarMargin) * o.width;
+  const double picture_y = (1 - 0.5 * (ViewCamera::kBottomBand + ViewCamera::kTopBand)) * o.height;
+  for (double y : {120.0, 60.0, 10.0}) {
+    Snapshot s = bed_with_intruder(y);
+    r.render(s);
+    const auto p = pixel_of(r, 0, 20, y);
+    EXPECT_NEAR(p[0], picture_x, 2) << "intruder at y = " << y;
+    EXPECT_NEAR(p[1], picture_y, 2) << "intruder at y = " << y;
+  }
+}
+
+TEST(ViewCamera, BedCameraFramesTheBoxWidthAboveTheBottomBand) {
+  RenderOptions o;
+  o.views = {ViewKind::quantity};
+  o.width = 640;
+  o.height = 480;
+  FrameRenderer r(o, FrameLabels{});
+  r.render(bed_with_intruder(8));
+  const auto left = pixel_of(r, 0, 0, 0), right = pixel_of(r, 0, 40, 0);
+  EXPECT_GE(left[0], 0);
+  EXPECT_LE(right[0], (1 - ViewCamera::kColourBarMargin) * o.width);
+  EXPECT_LE(left[1], (1 - ViewCamera::kBottomBand) * o.height + 1);  // wall above the bottom band
+  const auto top = pixel_of(r, 0, 20, 13);  // top of the intruder
+  EXPECT_GE(top[1], (1 - ViewCamera::kTopBand) * o.height - 1);
+}
