@@ -6,10 +6,17 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <vtkAutoInit.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
+
+// Register VTK's OpenGL implementations (render window, text, 2D context device for
+// charts) for every program that makes a HeadlessContext, whatever its own CMake says.
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
+VTK_MODULE_INIT(vtkRenderingContextOpenGL2);
 
 namespace crater {
 

@@ -8,6 +8,7 @@
 //   ctx.window()->AddRenderer(renderer);          // or a vtkContextView's renderer
 //   ctx.window()->Render();
 //   ctx.read_rgb(pixels);                         // width*height*3 bytes, top row first
+// Charts: vtkContextView::SetRenderWindow(ctx.window()), then Render() and read_rgb().
 //
 // One context per thread; the window lives as long as the HeadlessContext. Throws
 // std::runtime_error naming the EGL/GL step that failed.

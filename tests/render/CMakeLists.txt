@@ -8,6 +8,7 @@ add_executable(test_render
   render_options_test.cpp
   render_arguments_test.cpp
   view_camera_test.cpp
+  headless_chart_test.cpp
 )
 target_link_libraries(test_render PRIVATE crater_render crater_render_cli GTest::gtest_main)
 # Tests run with DISPLAY unset: no X server is involved in rendering.
