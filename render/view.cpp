@@ -25,8 +25,8 @@ View::View(const RenderOptions& options, int dimension, bool dark_background, co
   label_->GetTextProperty()->SetColor(1 - bg, 1 - bg, 1 - bg);
   renderer_->AddActor2D(label_);
   // The intruder: one mid-grey sphere, whatever the view colours grains by.
-  static const auto grey = make_solid_table(0.45, 0.45, 0.5);
-  intruder_ = std::make_unique<SphereLayer>(grey, dimension == 2);
+  intruder_table_ = make_solid_table(0.45, 0.45, 0.5);
+  intruder_ = std::make_unique<SphereLayer>(intruder_table_, dimension == 2);
   renderer_->AddActor(intruder_->actor());
 }
 

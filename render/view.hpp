@@ -51,6 +51,7 @@ class View {
   std::unique_ptr<ScaleBar> scale_bar_;
   vtkSmartPointer<vtkTextActor> label_;
   vtkSmartPointer<vtkScalarBarActor> colour_bar_;
+  vtkSmartPointer<vtkLookupTable> intruder_table_;
   std::unique_ptr<SphereLayer> intruder_;
 };
 
