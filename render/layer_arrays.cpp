@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkProperty.h>
 
 namespace crater {
@@ -23,6 +25,31 @@ void view_buffer(vtkFloatArray* array, std::vector<float>& buffer, std::size_t c
   ensure_tuples(buffer, count, components);
   array->SetArray(buffer.data(), static_cast<vtkIdType>(count) * components, /*save=*/1);
   array->Modified();
+}
+
+vtkSmartPointer<vtkPolyData> make_point_cloud(vtkFloatArray* points, std::initializer_list<vtkFloatArray*> arrays) {
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> p;
+  p->SetData(points);
+  data->SetPoints(p);
+  for (vtkFloatArray* a : arrays) data->GetPointData()->AddArray(a);
+  return data;
+}
+
+vtkSmartPointer<vtkActor> make_layer_actor(vtkMapper* mapper, vtkPolyData* data, vtkLookupTable* table, bool flat) {
+  mapper->SetInputDataObject(data);
+  colour_by_scalar(mapper, table);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  set_look(actor, flat);
+  return actor;
+}
+
+void publish(vtkPolyData* data, std::initializer_list<std::pair<vtkFloatArray*, std::vector<float>*>> arrays,
+             std::size_t count) {
+  for (const auto& [array, buffer] : arrays) view_buffer(array, *buffer, count);
+  data->GetPoints()->Modified();
+  data->Modified();
 }
 
 void colour_by_scalar(vtkMapper* mapper, vtkLookupTable* table) {

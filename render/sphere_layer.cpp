@@ -1,8 +1,5 @@
 #include "render/sphere_layer.hpp"
 
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-
 #include "render/layer_arrays.hpp"
 
 namespace crater {
@@ -11,19 +8,10 @@ SphereLayer::SphereLayer(vtkLookupTable* table, bool flat) {
   position_array_ = make_float_array("position", 3);
   radius_array_ = make_float_array("radius", 1);
   scalar_array_ = make_float_array("scalar", 1);
-  data_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetData(position_array_);
-  data_->SetPoints(points);
-  data_->GetPointData()->AddArray(radius_array_);
-  data_->GetPointData()->AddArray(scalar_array_);
+  data_ = make_point_cloud(position_array_, {radius_array_, scalar_array_});
   mapper_ = vtkSmartPointer<vtkOpenGLSphereMapper>::New();
-  mapper_->SetInputData(data_);
   mapper_->SetScaleArray("radius");
-  colour_by_scalar(mapper_, table);
-  actor_ = vtkSmartPointer<vtkActor>::New();
-  actor_->SetMapper(mapper_);
-  set_look(actor_, flat);
+  actor_ = make_layer_actor(mapper_, data_, table, flat);
   resize(0);
   commit();
 }
@@ -38,11 +26,7 @@ void SphereLayer::resize(std::size_t count) {
 }
 
 void SphereLayer::commit() {
-  view_buffer(position_array_, position_, count_);
-  view_buffer(radius_array_, radius_, count_);
-  view_buffer(scalar_array_, scalar_, count_);
-  data_->GetPoints()->Modified();
-  data_->Modified();
+  publish(data_, {{position_array_, &position_}, {radius_array_, &radius_}, {scalar_array_, &scalar_}}, count_);
 }
 
 }  // namespace crater

@@ -1,8 +1,5 @@
 #include "render/stick_layer.hpp"
 
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-
 #include "render/layer_arrays.hpp"
 
 namespace crater {
@@ -12,22 +9,12 @@ StickLayer::StickLayer(vtkLookupTable* table, bool flat) {
   orientation_array_ = make_float_array("orientation", 3);
   scale_array_ = make_float_array("scale", 3);
   scalar_array_ = make_float_array("scalar", 1);
-  data_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetData(centre_array_);
-  data_->SetPoints(points);
-  data_->GetPointData()->AddArray(orientation_array_);
-  data_->GetPointData()->AddArray(scale_array_);
-  data_->GetPointData()->AddArray(scalar_array_);
+  data_ = make_point_cloud(centre_array_, {orientation_array_, scale_array_, scalar_array_});
   mapper_ = vtkSmartPointer<vtkOpenGLStickMapper>::New();
-  mapper_->SetInputData(data_);
   // The stick mapper reads orientation as a unit vector and scale as (length, radius, -).
   mapper_->SetOrientationArray("orientation");
   mapper_->SetScaleArray("scale");
-  colour_by_scalar(mapper_, table);
-  actor_ = vtkSmartPointer<vtkActor>::New();
-  actor_->SetMapper(mapper_);
-  set_look(actor_, flat);
+  actor_ = make_layer_actor(mapper_, data_, table, flat);
   reserve(0);
   commit();
 }
@@ -58,12 +45,9 @@ void StickLayer::add(const double* a, const double* b, double radius, double sca
 }
 
 void StickLayer::commit() {
-  view_buffer(centre_array_, centre_, count_);
-  view_buffer(orientation_array_, orientation_, count_);
-  view_buffer(scale_array_, scale_, count_);
-  view_buffer(scalar_array_, scalar_, count_);
-  data_->GetPoints()->Modified();
-  data_->Modified();
+  publish(data_, {{centre_array_, &centre_}, {orientation_array_, &orientation_}, {scale_array_, &scale_},
+                 {scalar_array_, &scalar_}},
+          count_);
 }
 
 }  // namespace crater
