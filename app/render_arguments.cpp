@@ -66,7 +66,8 @@ void require_writable_dir(const fs::path& dir, const std::string& option, const 
   std::string temp = (probe / ".crater-write-probe-XXXXXX").string();
   const int fd = mkstemp(temp.data());
   if (fd < 0)
-    throw InputError(option + ": cannot write " + what + ": directory " + probe.string() + " is not writable");
+    throw InputError(option + ": cannot write " + what + ": directory " + probe.string() +
+                     " is not writable (give a path in a writable directory)");
   ::close(fd);
   ::unlink(temp.c_str());
 }
