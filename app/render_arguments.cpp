@@ -20,7 +20,7 @@ const char* const kRenderHelp =
     "rendered in turn, two at a time). Several views are drawn side by side.\n\n"
     "  --view NAME        force-chains | displacement | velocity | quantity | photoelastic\n"
     "                     (repeatable; default force-chains)\n"
-    "  --size WxH         frame size in pixels, even, 16..8192 (default 1920x1080)\n"
+    "  --size WxH         frame size in pixels, even, up to 7680x4320 (default 1920x1080)\n"
     "  --fps N            video frame rate, 1..240 (default 30)\n"
     "  --magnify X        displacement arrows: length = X |u| (default 40, as the study)\n"
     "  --threshold X      force chains: hide contacts with f/<f> < X (default 0)\n"

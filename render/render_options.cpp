@@ -9,7 +9,8 @@ namespace crater {
 
 namespace {
 constexpr const char* kViewNames = "force-chains, displacement, velocity, quantity, photoelastic";
-constexpr int kMinSide = 16, kMaxSide = 8192;  // pixels
+// Pixels; the same limits as a scene's [[video]] width/height (sim/scene_schema.cpp): 8K UHD.
+constexpr int kMinSide = 16, kMaxWidth = 7680, kMaxHeight = 4320;
 }  // namespace
 
 ViewKind parse_view_kind(const std::string& name, const std::string& option) {
@@ -65,9 +66,9 @@ void RenderOptions::validate() const {
   auto size_error = [&](const std::string& why) {
     return InputError("--size: " + std::to_string(width) + "x" + std::to_string(height) + " " + why);
   };
-  if (width < kMinSide || height < kMinSide || width > kMaxSide || height > kMaxSide)
-    throw size_error("is out of range; each side must be " + std::to_string(kMinSide) + ".." +
-                     std::to_string(kMaxSide) + " pixels");
+  if (width < kMinSide || height < kMinSide || width > kMaxWidth || height > kMaxHeight)
+    throw size_error("is out of range; width must be " + std::to_string(kMinSide) + ".." + std::to_string(kMaxWidth) +
+                     " and height " + std::to_string(kMinSide) + ".." + std::to_string(kMaxHeight) + " pixels");
   if (width % 2 || height % 2)
     throw size_error("has an odd side; H.264 yuv420p needs even width and height");
   if (views.empty()) throw InputError(std::string("--view: at least one view is needed; allowed: ") + kViewNames);

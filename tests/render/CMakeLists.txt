@@ -11,6 +11,7 @@ add_executable(test_render
   headless_chart_test.cpp
 )
 target_link_libraries(test_render PRIVATE crater_render crater_render_cli GTest::gtest_main)
+target_compile_definitions(test_render PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Tests run with DISPLAY unset: no X server is involved in rendering.
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
 

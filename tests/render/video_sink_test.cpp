@@ -2,6 +2,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <string>
 
@@ -9,6 +11,7 @@
 
 #include "pixel_probe.hpp"
 #include "render/video_sink.hpp"
+#include "sim/scene.hpp"
 
 using namespace crater;
 using namespace crater::test;
@@ -85,4 +88,22 @@ TEST(FfmpegVideoWriter, ReportsFfmpegFailureWithItsMessage) {
     EXPECT_NE(std::string(e.what()).find("ffmpeg"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("nonexistent-dir-crater"), std::string::npos) << e.what();
   }
+}
+
+TEST(VideoSink, FromASceneVideoTable) {
+  std::ifstream in(CRATER_SOURCE_DIR "/scenes/demo_2d_1000.toml");
+  std::stringstream text;
+  text << in.rdbuf()
+       << "\n[[video]]\nview = \"displacement\"\nfile = \"d.mp4\"\ninterval = 50\nwidth = 640\nheight = 360\n"
+          "magnify = 20\ncamera = \"follow\"\n";
+  const Scene scene = parse_scene(text.str(), "demo+video.toml");
+  ASSERT_EQ(scene.videos.size(), 1u);
+  const auto sink = VideoSink::from_spec(scene.videos[0]);
+  EXPECT_EQ(sink->interval(), 50);
+  EXPECT_TRUE(sink->fields().displacements);
+  EXPECT_FALSE(sink->fields().contacts);
+  const RenderOptions o = render_options_from(scene.videos[0]);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.magnify, 20.0);
+  EXPECT_EQ(o.camera, CameraMode::follow);
 }
