@@ -43,7 +43,7 @@ VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const Fr
     focal[v] = 0.5 * (r.v0 + r.v1);
     const double size = std::max({r.h1 - r.h0, r.v1 - r.v0, o.camera == CameraMode::follow ? 0.0 : bed_depth_});
     const double view_angle = 30.0;
-    const double distance = 1.35 * size / (2 * std::tan(view_angle * M_PI / 360.0));
+    const double distance = 1.6 * size / (2 * std::tan(view_angle * M_PI / 360.0));
     double dir[3];
     dir[h] = 0.45;
     dir[d] = -0.8;
@@ -57,7 +57,14 @@ VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const Fr
     double up[3] = {0, 0, 0};
     up[v] = 1;
     camera->SetViewUp(up);
-    renderer->ResetCameraClippingRange();
+    // Put the focal point in the middle of the picture area (left of the colour bar,
+    // between the text bands): the window centre is in normalised device units.
+    camera->SetWindowCenter(kColourBarMargin, 1 - (kTopBand + kBottomBand));
+    // Layers are cell-less point clouds without bounds, so VTK cannot derive the clipping
+    // range from the props: take it from the box around the focal point.
+    const double extent = std::sqrt((r.h1 - r.h0) * (r.h1 - r.h0) + (r.v1 - r.v0) * (r.v1 - r.v0) +
+                                    bed_depth_ * bed_depth_) + 2 * g.d_p * 10;  // + intruder
+    camera->SetClippingRange(std::max(0.01 * distance, distance - extent), distance + extent);
     r.orthographic = false;
     return r;
   }

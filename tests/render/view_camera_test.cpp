@@ -49,3 +49,36 @@ TEST(ViewCamera, BedCameraFramesTheBoxWidthAboveTheBottomBand) {
   const auto top = pixel_of(r, 0, 20, 13);  // top of the intruder
   EXPECT_GE(top[1], (1 - ViewCamera::kTopBand) * o.height - 1);
 }
+
+TEST(ViewCamera, PerspectiveBedIsNotClipped) {
+  // 3D whole bed: 10 x 10 x 20 grains and the intruder above; the near/far planes must
+  // keep the corners of the bed and the intruder (layers carry no bounds for VTK to use).
+  Snapshot s;
+  s.dimension = 3;
+  s.box_lo = {0, 0, 0};
+  s.box_hi = {2, 2, 20};
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 10; ++x) {
+        const auto i = add_grain(s, 0.1 + 0.2 * x, 0.1 + 0.2 * y, 0.1);
+        s.position[3 * i + 2] = 0.1 + 0.2 * z;
+      }
+  const auto intruder = add_grain(s, 1, 1, 0.5, ParticleKind::intruder);
+  s.position[3 * intruder + 2] = 4.5;
+  RenderOptions o;
+  o.views = {ViewKind::quantity};
+  o.width = 640;
+  o.height = 480;
+  FrameRenderer r(o, FrameLabels{});
+  r.render(s);
+  const Rgb white{255, 255, 255};
+  const auto top = pixel_of(r, 0, 1, 1, 4.5);
+  const Rgb at_intruder = pixel(r, top[0], top[1]);
+  EXPECT_FALSE(near(at_intruder, white, 10)) << "intruder clipped";
+  EXPECT_NEAR(at_intruder[0], at_intruder[1], 25) << "intruder is grey";
+  for (double x : {0.1, 1.9})
+    for (double z : {0.1, 3.9}) {
+      const auto p = pixel_of(r, 0, x, 0.0, z);  // front face corners (y = 0 side faces the camera)
+      EXPECT_FALSE(near(pixel(r, p[0], p[1]), white, 10)) << "corner " << x << "," << z << " clipped";
+    }
+}
