@@ -4,9 +4,13 @@ add_executable(crater
   cmd_keys.cpp
   cmd_run.cpp
   cmd_prepare.cpp
+  cmd_render.cpp
   run_directory.cpp
   bed_source.cpp
   impact.cpp
   cmd_sweep.cpp
 )
-target_link_libraries(crater PRIVATE crater_sim crater_io)
+# `crater render`'s argument parsing is a library of its own so tests can use it.
+add_library(crater_render_cli STATIC render_arguments.cpp)
+target_link_libraries(crater_render_cli PUBLIC crater_render)
+target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/command.hpp"
+#include "app/render_arguments.hpp"
 #include "crater_version.hpp"
 #include "sim/scene.hpp"
 
@@ -55,6 +56,8 @@ const std::vector<Command>& commands() {
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
        cmd_keys},
+      {"render", "draw runs off-screen into videos (force chains, displacement, velocity, ...)",
+       kRenderHelp, cmd_render},
   };
   return k;
 }

@@ -1,3 +1,9 @@
+# Benchmarks: not run by CTest (timings belong in reports, not in unit tests).
+add_library(crater_bench_support STATIC synthetic_bed.cpp)
+target_link_libraries(crater_bench_support PUBLIC crater_sim)
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE crater_render crater_bench_support)
+
 # Synthetic frames shared by the output tests and the output benchmark.
 add_library(crater_synthetic_frame STATIC synthetic_frame.cpp)
 target_link_libraries(crater_synthetic_frame PUBLIC crater_sim)
