@@ -1,1 +1,22 @@
-# crater_analysis arrives with its issue
+# crater_analysis: the observables of DESIGN.md section 1 (docs/analysis.md), fits and
+# the tables and plots of `crater analyze`.
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_library(crater_analysis
+  statistics.cpp
+  linear_fit.cpp
+  power_law_fit.cpp
+  fabric_tensor.cpp
+  time_series.cpp
+  arrival_detection.cpp
+  drag_law_test.cpp
+  energy_budget.cpp
+  dissipation_map.cpp
+  csv_table.cpp
+  run_directory.cpp
+  intruder_motion.cpp
+  analysis_output.cpp
+  frame_analysis.cpp
+  analyze_run.cpp
+  analyze_sweep.cpp
+)
+target_link_libraries(crater_analysis PUBLIC crater_sim Eigen3::Eigen)

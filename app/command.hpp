@@ -21,5 +21,6 @@ inline constexpr int kExitBadInput = 2;
 
 int cmd_info(const std::vector<std::string>& args);
 int cmd_keys(const std::vector<std::string>& args);
+int cmd_analyze(const std::vector<std::string>& args);
 
 }  // namespace crater

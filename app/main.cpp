@@ -24,6 +24,26 @@ const std::vector<Command>& commands() {
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
        cmd_keys},
+      {"analyze", "tables and plots of the observables of a run or sweep directory",
+       "usage: crater analyze DIR [options]\n\n"
+       "DIR is a run directory (intruder.csv, scene.toml; wall.csv, energy.csv, run.h5 when\n"
+       "present) or a sweep directory (sweep.csv and one run directory per speed). Writes tidy\n"
+       "CSV tables (units in the headers) and PNG plots into DIR/plots/ (and each run's plots/\n"
+       "for a sweep), a report.txt, and prints the measured numbers. docs/analysis.md defines\n"
+       "every quantity.\n\n"
+       "options:\n"
+       "  --bins N            2D orientation bins over [0, 2 pi) for the anisotropy (36)\n"
+       "  --polar-bins N      3D: bands of equal solid angle (12)\n"
+       "  --azimuthal-bins N  3D: azimuthal sectors (24)\n"
+       "  --sigmas K          wall arrival: departure from the baseline in noise sigmas (5)\n"
+       "  --depths A,B,...    drag-law depths in m below the launch height (default: 4 depths\n"
+       "                      over 20-80% of the shallowest run's final depth)\n"
+       "  --depth-count N     number of default depths (4)\n"
+       "  --smooth N          velocity moving-average half width in samples before a = dv/dt (5)\n"
+       "  --fit-min X, --fit-max X   V0/V_a range of the peak-force power-law fit (all)\n"
+       "  --confidence C      confidence level of the exponent interval (0.95)\n"
+       "  --map-cells N       dissipation map cells across the box (60)\n",
+       cmd_analyze},
   };
   return k;
 }

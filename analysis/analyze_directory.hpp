@@ -1,0 +1,42 @@
+#pragma once
+// `crater analyze DIR`: every observable of DESIGN.md section 1 that a run or sweep
+// directory holds, as tidy CSV under DIR/plots/ plus the plots to draw. docs/analysis.md
+// defines each quantity.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis_output.hpp"
+#include "analysis/arrival_detection.hpp"
+#include "analysis/fabric_tensor.hpp"
+#include "analysis/run_directory.hpp"
+#include "io/snapshot_source.hpp"
+
+namespace crater::analysis {
+
+struct AnalysisOptions {
+  OrientationBins bins;
+  ArrivalSettings arrival;
+  std::vector<double> depths;          // m, drag-law depths; empty = default_depths
+  int depth_count = 4;
+  std::size_t smoothing_half_width = 5;  // samples, velocity smoothing before a = dv/dt
+  double confidence = 0.95;
+  double fit_lo = 0, fit_hi = 1e300;   // V0/V_a range of the power-law fit
+  std::size_t map_cells = 60;          // dissipation map cells across the box
+};
+
+// Opens the frames of a run directory; returns null with a reason when there are none
+// (no run.h5, or crater built without the frame reader).
+using FrameOpener = std::function<std::unique_ptr<SnapshotSource>(const std::string& dir, std::string& why_not)>;
+
+// Analyses one run directory into run.path/plots.
+AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& options, const FrameOpener& open_frames);
+
+// Analyses a sweep: every run into its own plots/ (returned first), then the sweep-level
+// observables into DIR/plots (returned last).
+std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const AnalysisOptions& options,
+                                          const FrameOpener& open_frames);
+
+}  // namespace crater::analysis
