@@ -1,0 +1,18 @@
+add_executable(test_analysis
+  statistics_test.cpp
+  fabric_tensor_test.cpp
+  power_law_fit_test.cpp
+  arrival_detection_test.cpp
+  drag_law_test_test.cpp
+  energy_budget_test.cpp
+  time_series_test.cpp
+  analyze_test.cpp
+  synthetic_run.cpp
+)
+target_link_libraries(test_analysis PRIVATE crater_analysis GTest::gtest_main)
+target_compile_definitions(test_analysis PRIVATE
+  CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CRATER_BINARY="$<TARGET_FILE:crater>"
+  CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_analysis crater)
+gtest_discover_tests(test_analysis DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,146 @@
+// `crater analyze` end to end on synthetic run and sweep directories with known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "analysis/analyze_directory.hpp"
+#include "analysis/csv_table.hpp"
+#include "synthetic_run.hpp"
+
+using namespace crater;
+using namespace crater::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path p = fs::path(CRATER_TEST_OUTPUT_DIR) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+int run_command(const std::string& cmd, std::string* output) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (p && fgets(buf, sizeof buf, p)) *output += buf;
+  return WEXITSTATUS(pclose(p));
+}
+
+double cell(const fs::path& csv, const std::string& column, std::size_t row = 0) {
+  return read_csv(csv.string()).column(column).at(row);
+}
+
+}  // namespace
+
+TEST(Analyze, RunDirectoryMeasuresPeakArrivalAndEnergy) {
+  const fs::path dir = fresh_dir("analyze_run");
+  const auto truth = test::write_synthetic_run(dir.string(), 0.04);
+  const RunDirectory run = load_run_directory(dir.string());
+  const AnalysisOutput out = analyze_run(run, {}, nullptr);
+  const fs::path plots = dir / "plots";
+  EXPECT_NEAR(cell(plots / "intruder_peak.csv", "impact_time_s"), truth.impact_time, 1e-12);
+  EXPECT_NEAR(cell(plots / "intruder_peak.csv", "f_max_N"), truth.f_max, 1e-9 * truth.f_max);
+  // Arrival within one sample of the synthetic front, speed within that sample's error.
+  const double arrival = cell(plots / "wall_arrival.csv", "arrival_time_s");
+  EXPECT_GE(arrival, truth.arrival_time);
+  EXPECT_LE(arrival, truth.arrival_time + truth.sample_dt);
+  const double speed = cell(plots / "wall_arrival.csv", "propagation_speed_m_per_s");
+  const double travel = truth.arrival_time - truth.impact_time;
+  EXPECT_NEAR(speed, truth.front_speed, truth.front_speed * truth.sample_dt / travel);
+  EXPECT_NEAR(cell(plots / "wall_arrival.csv", "speed_over_va"), 0.8, 0.8 * truth.sample_dt / travel);
+  EXPECT_NEAR(cell(plots / "wall_arrival.csv", "bed_height_m"), truth.bed_height, 1e-9);
+  // Closed ledger: closure at round-off.
+  const CsvTable e = read_csv((plots / "energy_budget.csv").string());
+  for (double c : e.column("closure")) EXPECT_LT(std::fabs(c), 1e-12);
+  EXPECT_EQ(e.names.front(), "time_s");
+  // Velocity against depth starts at V0 and depth 0.
+  const CsvTable vd = read_csv((plots / "velocity_depth.csv").string());
+  EXPECT_NEAR(vd.column("speed_m_per_s")[0], truth.v0, 1e-9);
+  EXPECT_EQ(vd.column("depth_m")[0], 0.0);
+  // No frame reader given: noted, not silently dropped.
+  bool noted = false;
+  for (const auto& n : out.notes) noted |= n.find("anisotropy and dissipation map skipped") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(Analyze, FramesGiveAnisotropyPeakLagAndDissipationMap) {
+  const fs::path dir = fresh_dir("analyze_frames");
+  const auto truth = test::write_synthetic_run(dir.string(), 0.03);
+  const RunDirectory run = load_run_directory(dir.string());
+  // a_n peaks 6 ms after the intruder force does (the synthetic force peaks at first contact).
+  const double a_peak = truth.f_max_time + 6e-3;
+  auto opener = [&](const std::string&, std::string&) -> std::unique_ptr<SnapshotSource> {
+    return std::make_unique<test::SyntheticFrames>(0.05, 51, a_peak, 5e-3);
+  };
+  const AnalysisOutput out = analyze_run(run, {}, opener);
+  const fs::path plots = dir / "plots";
+  const CsvTable an = read_csv((plots / "anisotropy.csv").string());
+  test::SyntheticFrames frames(0.05, 51, a_peak, 5e-3);
+  ASSERT_EQ(an.rows(), 51u);
+  for (std::size_t i = 0; i < an.rows(); i += 10) {
+    // 10-degree bins average cos 2 theta over their width: the harmonic shrinks by sin(D)/D, D = 2 pi/36.
+    const double bin_width = 2 * M_PI / 36, smoothing = std::sin(bin_width) / bin_width;
+    EXPECT_NEAR(an.column("a_n")[i], smoothing * frames.anisotropy_at(an.column("time_s")[i]), 1e-4);
+    EXPECT_NEAR(an.column("theta_f_deg")[i], 90.0, 1e-6);
+  }
+  const double frame_dt = 0.05 / 50;
+  EXPECT_NEAR(cell(plots / "anisotropy_peaks.csv", "lag_s"), -6e-3, frame_dt);
+  const CsvTable map = read_csv((plots / "dissipation_map.csv").string());
+  double total = 0, hottest = 0, hot_x = 0, hot_y = 0;
+  for (std::size_t i = 0; i < map.rows(); ++i) {
+    total += map.column("dissipated_J")[i];
+    if (map.column("dissipated_J")[i] > hottest) {
+      hottest = map.column("dissipated_J")[i];
+      hot_x = map.column("x_m")[i];
+      hot_y = map.column("height_m")[i];
+    }
+  }
+  EXPECT_DOUBLE_EQ(total, 5.0);
+  EXPECT_NEAR(hot_x, 0.5, 0.1);  // the hot grain sits at (0.5, 0.5); cells are 0.1 m
+  EXPECT_NEAR(hot_y, 0.5, 0.1);
+  EXPECT_EQ(out.heat_maps.size(), 1u);
+}
+
+TEST(Analyze, CommandOnASweepWritesEveryTable) {
+  const fs::path dir = fresh_dir("analyze_sweep");
+  const std::vector<double> speeds = {0.01, 0.02, 0.03, 0.05, 0.08};
+  test::write_synthetic_sweep(dir.string(), speeds);
+  std::string output;
+  const int status = run_command(std::string(CRATER_BINARY) + " analyze " + dir.string(), &output);
+  ASSERT_EQ(status, 0) << output;
+  const fs::path plots = dir / "plots";
+  for (const char* f : {"peak_force_scaling.csv", "peak_force_fit.csv", "max_overlap.csv", "velocity_depth_sweep.csv",
+                        "intruder_force_sweep.csv", "drag_law_points.csv", "drag_law_fits.csv", "drag_law_test.csv",
+                        "propagation_speed.csv", "report.txt"})
+    EXPECT_TRUE(fs::exists(plots / f)) << f;
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const fs::path run_plots = dir / ("run_0" + std::to_string(i)) / "plots";
+    for (const char* f : {"intruder_force.csv", "intruder_peak.csv", "velocity_depth.csv", "wall_force.csv",
+                          "wall_arrival.csv", "energy_budget.csv"})
+      EXPECT_TRUE(fs::exists(run_plots / f)) << run_plots / f;
+  }
+  // Power law of sweep.csv: exponent 1.4 within its interval.
+  const double lo = cell(plots / "peak_force_fit.csv", "exponent_ci_low");
+  const double hi = cell(plots / "peak_force_fit.csv", "exponent_ci_high");
+  EXPECT_LT(lo, test::kSweepExponent);
+  EXPECT_GT(hi, test::kSweepExponent);
+  EXPECT_EQ(cell(plots / "peak_force_fit.csv", "points"), 5.0);
+  // Inertial drag: every depth's slope is h.
+  const CsvTable fits = read_csv((plots / "drag_law_fits.csv").string());
+  ASSERT_GE(fits.rows(), 2u);
+  for (double s : fits.column("slope_per_m")) EXPECT_NEAR(s, test::kDragH, 0.01 * test::kDragH);
+  EXPECT_NE(output.find("drag law:"), std::string::npos) << output;
+  EXPECT_NE(output.find("anisotropy and dissipation map skipped"), std::string::npos) << output;
+  // Propagation speed is 0.8 V_a for every run.
+  const CsvTable propagation = read_csv((plots / "propagation_speed.csv").string());
+  ASSERT_EQ(propagation.rows(), speeds.size());
+  for (double r : propagation.column("speed_over_va")) EXPECT_NEAR(r, 0.8, 0.02);
+}
+
+TEST(Analyze, BadDirectoryIsAnInputError) {
+  std::string output;
+  EXPECT_EQ(run_command(std::string(CRATER_BINARY) + " analyze " + CRATER_TEST_OUTPUT_DIR, &output), 2) << output;
+  EXPECT_NE(output.find("neither a run directory"), std::string::npos);
+}

@@ -1,0 +1,175 @@
+#include "synthetic_run.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/derived_parameters.hpp"
+#include "sim/scene.hpp"
+
+namespace crater::test {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string demo_scene(double v0_over_va) {
+  std::ifstream in(std::string(CRATER_SOURCE_DIR) + "/scenes/demo_2d_1000.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::string key = "v0_over_va = 0.03";
+  const auto at = text.find(key);
+  if (at == std::string::npos) throw std::runtime_error("demo scene lacks " + key);
+  char value[64];
+  std::snprintf(value, sizeof value, "v0_over_va = %.17g", v0_over_va);
+  return text.replace(at, key.size(), value);
+}
+
+FILE* open(const fs::path& p) {
+  FILE* f = std::fopen(p.string().c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+  return f;
+}
+
+}  // namespace
+
+SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va) {
+  fs::create_directories(dir);
+  const std::string text = demo_scene(v0_over_va);
+  { std::ofstream(fs::path(dir) / "scene.toml") << text; }
+  const Scene scene = parse_scene(text, (fs::path(dir) / "scene.toml").string());
+  const DerivedParameters p = derive_parameters(scene);
+  SyntheticTruth truth;
+  truth.v0_over_va = v0_over_va;
+  truth.v0 = p.v0;
+  truth.v_a = p.v_a;
+  truth.sample_dt = 1e-4;
+  truth.bed_height = 9.0;
+  truth.front_speed = 0.8 * p.v_a;
+  const double g = scene.gravity, m = p.intruder_mass, radius = p.intruder_diameter / 2;
+  const double gap = scene.intruder.gap_over_dp * p.d_p;
+  const double surface = truth.bed_height;
+  const double y0 = surface + gap + radius;
+  truth.impact_time = (std::sqrt(p.v0 * p.v0 + 2 * g * gap) - p.v0) / g;
+  truth.arrival_time = truth.impact_time + truth.bed_height / truth.front_speed;
+
+  // Fine integration (midpoint), rows every sample_dt.
+  FILE* intruder = open(fs::path(dir) / "intruder.csv");
+  FILE* wall = open(fs::path(dir) / "wall.csv");
+  FILE* energy = open(fs::path(dir) / "energy.csv");
+  std::fprintf(intruder, "step,time,x,y,z,vx,vy,vz,fx,fy,fz\n");
+  std::fprintf(wall, "step,time,fx,fy,fz\n");
+  std::fprintf(energy, "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,"
+                       "elastic_tangential,dissipated_normal_damping,dissipated_tangential_damping,"
+                       "dissipated_sliding,total\n");
+  std::mt19937_64 rng(static_cast<std::uint64_t>(v0_over_va * 1e6));
+  std::normal_distribution<double> wall_noise(0, 1e-5);
+  const double weight = 1700.0, bed_potential = 4000.0, elastic = 2.5;
+  const double substeps = 100, dt = truth.sample_dt / substeps;
+  double y = y0, v = -p.v0, t = 0;
+  const double e0 = 0.5 * m * v * v + m * g * y;
+  auto contact_acc = [&](double yy, double vv) {  // a + g = c z + h V^2 while in contact and moving down
+    const double z = surface - (yy - radius);
+    return z > 0 && vv < 0 ? kDragC * z + kDragH * vv * vv : 0.0;
+  };
+  int rest_rows = 0;
+  for (long row = 0; rest_rows < 20 && t < 1.0; ++row) {
+    const double f = m * contact_acc(y, v);
+    if (f > truth.f_max) { truth.f_max = f; truth.f_max_time = t; }
+    std::fprintf(intruder, "%ld,%.17g,0,%.17g,0,0,%.17g,0,0,%.17g,0\n", row * 10, t, y, v, f);
+    const double rise = t > truth.arrival_time ? 200 * (1 - std::exp(-(t - truth.arrival_time) / 1e-3)) : 0.0;
+    std::fprintf(wall, "%ld,%.17g,0,%.17g,0\n", row * 10, t, -(weight + wall_noise(rng) + rise));
+    const double kinetic = 0.5 * m * v * v, grav = m * g * y + bed_potential;
+    const double dissipated = e0 - 0.5 * m * v * v - m * g * y;
+    std::fprintf(energy, "%ld,%.17g,%.17g,0,%.17g,%.17g,0,%.17g,0,0,%.17g\n", row * 10, t, kinetic, grav, elastic,
+                 dissipated, kinetic + grav + elastic + dissipated);
+    if (v >= 0) { ++rest_rows; v = 0; t += truth.sample_dt; continue; }
+    for (int s = 0; s < substeps && v < 0; ++s) {
+      const double am = contact_acc(y, v) - g;
+      const double ym = y + 0.5 * dt * v, vm = v + 0.5 * dt * am;
+      y += dt * vm;
+      v += dt * (contact_acc(ym, vm) - g);
+    }
+    t += truth.sample_dt;
+  }
+  std::fclose(intruder);
+  std::fclose(wall);
+  std::fclose(energy);
+  FILE* summary = open(fs::path(dir) / "summary.csv");
+  std::fprintf(summary, "v0_over_va,v0,b_study,b_measured,f_max,f_max_over_knd,time_to_peak,penetration_depth,"
+                        "stop_time,max_overlap_over_d,run_time\n");
+  std::fprintf(summary, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,1\n", v0_over_va, p.v0,
+               p.b_study, p.b_measured, truth.f_max, truth.f_max / (p.stiffness_scale * p.d_p),
+               truth.f_max_time - truth.impact_time, y0 - y, t, 0.02 + 0.5 * v0_over_va);
+  std::fclose(summary);
+  return truth;
+}
+
+std::vector<SyntheticTruth> write_synthetic_sweep(const std::string& dir, const std::vector<double>& speeds) {
+  std::vector<SyntheticTruth> out;
+  fs::create_directories(dir);
+  FILE* sweep = open(fs::path(dir) / "sweep.csv");
+  std::fprintf(sweep, "v0_over_va,v0,b_study,b_measured,f_max,f_max_over_knd,time_to_peak,penetration_depth,"
+                      "stop_time,max_overlap_over_d,run_time\n");
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> scatter(0, 0.05);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "run_%02zu", i);
+    out.push_back(write_synthetic_run((fs::path(dir) / name).string(), speeds[i]));
+    const double f_over = kSweepPrefactor * std::pow(speeds[i], kSweepExponent) * std::exp(scatter(rng));
+    std::fprintf(sweep, "%.17g,%.17g,0,0,%.17g,%.17g,0,0,0,%.17g,1\n", speeds[i], out.back().v0, out.back().f_max,
+                 f_over, 0.02 + 0.5 * speeds[i]);
+  }
+  std::fclose(sweep);
+  return out;
+}
+
+SyntheticFrames::SyntheticFrames(double t_end, std::size_t frames, double anisotropy_peak, double width)
+    : t_end_(t_end), frames_(frames), peak_(anisotropy_peak), width_(width) {}
+
+double SyntheticFrames::frame_time(std::size_t frame) const { return t_end_ * frame / (frames_ - 1); }
+
+double SyntheticFrames::anisotropy_at(double t) const {
+  return 0.2 + 0.5 * std::exp(-((t - peak_) / width_) * ((t - peak_) / width_));
+}
+
+Snapshot SyntheticFrames::read(std::size_t frame) const {
+  Snapshot s;
+  s.dimension = 2;
+  s.time = frame_time(frame);
+  s.box_lo = {0, 0, 0};
+  s.box_hi = {6, 40, 0};
+  s.periodic = {true, false, false};
+  const double a = anisotropy_at(s.time);
+  const std::size_t pairs = 3600;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    // directions evenly spread, forces f0 (1 + a cos 2(theta - 90 deg))
+    const double theta = 2 * M_PI * (k + 0.5) / pairs;
+    const double x = 0.5 + 5.0 * (k % 60) / 60.0, y = 0.5 + 8.0 * (k / 60) / 60.0;
+    for (int end = 0; end < 2; ++end) {
+      s.id.push_back(static_cast<std::int64_t>(s.id.size()));
+      s.kind.push_back(ParticleKind::grain);
+      s.radius.push_back(0.05);
+      s.mass.push_back(0.1);
+      s.position.insert(s.position.end(), {x + end * 0.1 * std::cos(theta), y + end * 0.1 * std::sin(theta), 0.0});
+      // dissipation in one cell only: around x in [1, 1.1), y in [2, 2.1) in the last frame
+      const bool hot = frame + 1 == frames_ && end == 0 && k == 0;
+      s.dissipated.push_back(hot ? 5.0 : 0.0);
+    }
+    const double f = 1.0 + a * std::cos(2 * (theta - M_PI / 2));
+    s.contact_i.push_back(static_cast<std::int32_t>(2 * k + 1));
+    s.contact_j.push_back(static_cast<std::int32_t>(2 * k));
+    s.force_normal.insert(s.force_normal.end(), {f * std::cos(theta), f * std::sin(theta), 0.0});
+    s.force_tangential.insert(s.force_tangential.end(), {0.0, 0.0, 0.0});
+    s.overlap.push_back(1e-4);
+    s.sliding.push_back(0);
+  }
+  return s;
+}
+
+}  // namespace crater::test
