@@ -18,5 +18,7 @@ add_library(crater_analysis
   frame_analysis.cpp
   analyze_run.cpp
   analyze_sweep.cpp
+  plot_png.cpp
 )
-target_link_libraries(crater_analysis PUBLIC crater_sim Eigen3::Eigen)
+target_link_libraries(crater_analysis PUBLIC crater_sim crater_render Eigen3::Eigen ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS crater_analysis MODULES ${VTK_LIBRARIES})

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/analyze_directory.hpp"
+#include "analysis/plot_png.hpp"
 #include "app/command.hpp"
 #include "sim/scene.hpp"
 
@@ -55,13 +56,15 @@ analysis::FrameOpener frame_opener() {
   };
 }
 
-void report(const analysis::AnalysisOutput& out, FILE* stream) {
-  std::fprintf(stream, "%s:\n", out.directory.c_str());
+void report(const analysis::AnalysisOutput& out, const std::vector<std::string>& pngs, FILE* stream) {
+  std::fprintf(stream, "%s: %zu tables, %zu plots\n", out.directory.c_str(), out.tables.size(), pngs.size());
   for (const auto& n : out.notes) std::fprintf(stream, "  %s\n", n.c_str());
   std::ofstream file(std::filesystem::path(out.directory) / "report.txt");
   for (const auto& n : out.notes) file << n << '\n';
   file << "tables:\n";
   for (const auto& t : out.tables) file << "  " << std::filesystem::path(t).filename().string() << '\n';
+  file << "plots:\n";
+  for (const auto& p : pngs) file << "  " << std::filesystem::path(p).filename().string() << '\n';
 }
 
 }  // namespace
@@ -69,6 +72,7 @@ void report(const analysis::AnalysisOutput& out, FILE* stream) {
 int cmd_analyze(const std::vector<std::string>& args) {
   analysis::AnalysisOptions options;
   std::string dir;
+  bool plots = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -86,6 +90,7 @@ int cmd_analyze(const std::vector<std::string>& args) {
     else if (a == "--fit-max") options.fit_hi = parse_number(a, value());
     else if (a == "--confidence") options.confidence = parse_number(a, value());
     else if (a == "--map-cells") options.map_cells = parse_count(a, value(), 1);
+    else if (a == "--no-plots") plots = false;
     else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'; see crater analyze --help");
     else if (dir.empty()) dir = a;
     else throw InputError("expected one directory, got '" + dir + "' and '" + a + "'");
@@ -102,7 +107,13 @@ int cmd_analyze(const std::vector<std::string>& args) {
     outputs.push_back(analysis::analyze_run(analysis::load_run_directory(dir), options, frame_opener()));
   else
     throw InputError(dir + ": neither a run directory (intruder.csv) nor a sweep directory (sweep.csv)");
-  for (const auto& out : outputs) report(out, stdout);
+  // Tables first, then the PNGs: a plotting failure leaves every table in place.
+  for (auto& out : outputs) {
+    std::vector<std::string> pngs;
+    if (plots) pngs = analysis::draw_plots(out);
+    else out.note("plots not drawn (--no-plots)");
+    report(out, pngs, stdout);
+  }
   return kExitOk;
 }
 

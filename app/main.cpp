@@ -42,7 +42,8 @@ const std::vector<Command>& commands() {
        "  --smooth N          velocity moving-average half width in samples before a = dv/dt (5)\n"
        "  --fit-min X, --fit-max X   V0/V_a range of the peak-force power-law fit (all)\n"
        "  --confidence C      confidence level of the exponent interval (0.95)\n"
-       "  --map-cells N       dissipation map cells across the box (60)\n",
+       "  --map-cells N       dissipation map cells across the box (60)\n"
+       "  --no-plots          tables only, no PNGs (no OpenGL context needed)\n",
        cmd_analyze},
   };
   return k;

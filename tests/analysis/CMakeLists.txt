@@ -8,6 +8,8 @@ add_executable(test_analysis
   time_series_test.cpp
   analyze_test.cpp
   synthetic_run.cpp
+  png_check.cpp
+  plot_png_test.cpp
 )
 target_link_libraries(test_analysis PRIVATE crater_analysis GTest::gtest_main)
 target_compile_definitions(test_analysis PRIVATE

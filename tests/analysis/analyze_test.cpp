@@ -7,6 +7,8 @@
 
 #include "analysis/analyze_directory.hpp"
 #include "analysis/csv_table.hpp"
+#include "analysis/plot_png.hpp"
+#include "png_check.hpp"
 #include "synthetic_run.hpp"
 
 using namespace crater;
@@ -30,6 +32,17 @@ int run_command(const std::string& cmd, std::string* output) {
 
 double cell(const fs::path& csv, const std::string& column, std::size_t row = 0) {
   return read_csv(csv.string()).column(column).at(row);
+}
+
+// A plot: a PNG of the stated size, not blank, with at least some pixels of each colour.
+void expect_plot(const fs::path& png, int width, int height, const std::vector<Rgb>& colours) {
+  const auto img = test::read_png(png.string());
+  ASSERT_TRUE(img.valid) << png;
+  EXPECT_EQ(img.width, width) << png;
+  EXPECT_EQ(img.height, height) << png;
+  EXPECT_GT(img.distinct_colours(), 10u) << png;
+  for (const Rgb& c : colours)
+    EXPECT_GT(img.count(c), 40u) << png << " colour " << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
 }
 
 }  // namespace
@@ -101,6 +114,12 @@ TEST(Analyze, FramesGiveAnisotropyPeakLagAndDissipationMap) {
   EXPECT_NEAR(hot_x, 0.5, 0.1);  // the hot grain sits at (0.5, 0.5); cells are 0.1 m
   EXPECT_NEAR(hot_y, 0.5, 0.1);
   EXPECT_EQ(out.heat_maps.size(), 1u);
+  unsetenv("DISPLAY");
+  const auto pngs = draw_plots(out);
+  EXPECT_EQ(pngs.size(), out.line_plots.size() + 1);
+  expect_plot(plots / "anisotropy.png", 900, 600, {palette_colour(0), palette_colour(1)});
+  expect_plot(plots / "anisotropy_direction.png", 900, 600, {palette_colour(2)});
+  expect_plot(plots / "dissipation_map.png", 900, 700, {{102, 0, 13}});
 }
 
 TEST(Analyze, CommandOnASweepWritesEveryTable) {
@@ -108,7 +127,7 @@ TEST(Analyze, CommandOnASweepWritesEveryTable) {
   const std::vector<double> speeds = {0.01, 0.02, 0.03, 0.05, 0.08};
   test::write_synthetic_sweep(dir.string(), speeds);
   std::string output;
-  const int status = run_command(std::string(CRATER_BINARY) + " analyze " + dir.string(), &output);
+  const int status = run_command("env -u DISPLAY " + std::string(CRATER_BINARY) + " analyze " + dir.string(), &output);
   ASSERT_EQ(status, 0) << output;
   const fs::path plots = dir / "plots";
   for (const char* f : {"peak_force_scaling.csv", "peak_force_fit.csv", "max_overlap.csv", "velocity_depth_sweep.csv",
@@ -133,6 +152,25 @@ TEST(Analyze, CommandOnASweepWritesEveryTable) {
   for (double s : fits.column("slope_per_m")) EXPECT_NEAR(s, test::kDragH, 0.01 * test::kDragH);
   EXPECT_NE(output.find("drag law:"), std::string::npos) << output;
   EXPECT_NE(output.find("anisotropy and dissipation map skipped"), std::string::npos) << output;
+  // Every plot: a PNG of the default size with its curves' colours.
+  const std::vector<Rgb> first = {palette_colour(0)}, two = {palette_colour(0), palette_colour(1)};
+  std::vector<Rgb> per_run;
+  for (std::size_t i = 0; i < speeds.size(); ++i) per_run.push_back(palette_colour(i));
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    const fs::path run_plots = dir / ("run_0" + std::to_string(i)) / "plots";
+    expect_plot(run_plots / "intruder_force.png", 900, 600, first);
+    expect_plot(run_plots / "velocity_depth.png", 900, 600, first);
+    expect_plot(run_plots / "wall_force.png", 900, 600, two);
+    expect_plot(run_plots / "energy_budget.png", 900, 600, {palette_colour(0), palette_colour(2), palette_colour(5)});
+    expect_plot(run_plots / "energy_closure.png", 900, 600, first);
+  }
+  expect_plot(plots / "peak_force_scaling.png", 900, 600, two);
+  expect_plot(plots / "max_overlap.png", 900, 600, first);
+  expect_plot(plots / "velocity_depth_sweep.png", 900, 600, per_run);
+  expect_plot(plots / "intruder_force_sweep.png", 900, 600, per_run);
+  expect_plot(plots / "drag_law.png", 900, 600, two);
+  expect_plot(plots / "propagation_speed.png", 900, 600, first);
+  EXPECT_NE(output.find("6 plots"), std::string::npos) << output;
   // Propagation speed is 0.8 V_a for every run.
   const CsvTable propagation = read_csv((plots / "propagation_speed.csv").string());
   ASSERT_EQ(propagation.rows(), speeds.size());
