@@ -30,6 +30,7 @@ void peak_force_outputs(const CsvTable& sweep, const AnalysisOptions& options, A
   p.x_label = "V0/V_a (-)";
   p.y_label = "F_max/(k_n D) (-)";
   p.log_x = p.log_y = true;
+  p.legend_left = true;
   p.series.push_back({"runs", x, y, palette_colour(0), true, false});
   try {
     const PowerLawFit f = fit_power_law(x, y, options.confidence, options.fit_lo, options.fit_hi);
@@ -65,6 +66,7 @@ void overlap_outputs(const CsvTable& sweep, AnalysisOutput& out) {
   p.title = "Largest overlap against impact speed";
   p.x_label = "V0/V_a (-)";
   p.y_label = "largest overlap delta/D (-)";
+  p.legend_left = true;
   p.series.push_back({"largest overlap", x, y, palette_colour(0), true, false});
   out.line_plots.push_back(p);
   if (!y.empty())
@@ -130,6 +132,7 @@ void drag_law_outputs(const std::vector<RunDirectory>& runs, const AnalysisOptio
   plot.title = "Drag-law test: a + g against V^2 at fixed depths";
   plot.x_label = "V^2 (m^2/s^2)";
   plot.y_label = "a + g (m/s^2)";
+  plot.legend_left = true;
   for (std::size_t k = 0; k < t.lines.size(); ++k) {
     const DepthLine& l = t.lines[k];
     ld.push_back(l.depth); ln.push_back(static_cast<double>(l.fit.n));

@@ -143,7 +143,7 @@ void write_line_plot_png(const LinePlot& spec, const std::string& path) {
   if (spec.log_x && range[0] <= range[1]) { auto [lo, hi] = pad(range[0], range[1]); log_ticks(chart->GetAxis(vtkAxis::BOTTOM), lo, hi); }
   if (spec.log_y && range[2] <= range[3]) { auto [lo, hi] = pad(range[2], range[3]); log_ticks(chart->GetAxis(vtkAxis::LEFT), lo, hi); }
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetHorizontalAlignment(spec.legend_left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
   ctx.window()->Render();

@@ -32,6 +32,7 @@ struct LinePlot {
   std::string title;
   std::string x_label, y_label, y_right_label;  // with units, e.g. "time (s)"
   bool log_x = false, log_y = false;
+  bool legend_left = false;    // legend in the top-left corner (for rising data)
   std::vector<PlotSeries> series;
   int width = 900, height = 600;  // pixels
 };

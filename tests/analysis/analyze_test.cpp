@@ -177,6 +177,22 @@ TEST(Analyze, CommandOnASweepWritesEveryTable) {
   for (double r : propagation.column("speed_over_va")) EXPECT_NEAR(r, 0.8, 0.02);
 }
 
+TEST(Analyze, ThreeDimensionalRunReadsTheZColumns) {
+  const fs::path dir = fresh_dir("analyze_run_3d");
+  const auto truth = test::write_synthetic_run(dir.string(), 0.05, "small_3d_2000.toml");
+  const RunDirectory run = load_run_directory(dir.string());
+  EXPECT_EQ(run.parameters.dimension, 3);
+  analyze_run(run, {}, nullptr);
+  const fs::path plots = dir / "plots";
+  EXPECT_NEAR(cell(plots / "intruder_peak.csv", "f_max_N"), truth.f_max, 1e-9 * truth.f_max);
+  const double arrival = cell(plots / "wall_arrival.csv", "arrival_time_s");
+  EXPECT_GE(arrival, truth.arrival_time);
+  EXPECT_LE(arrival, truth.arrival_time + truth.sample_dt);
+  // Hertz: the force scale is k_n D_p^2 (k_n in Pa).
+  EXPECT_NEAR(cell(plots / "intruder_peak.csv", "f_max_over_knd"), truth.f_max / (1e6 * 0.2 * 0.2), 1e-9);
+  EXPECT_NEAR(cell(plots / "wall_arrival.csv", "grain_wave_speed_m_per_s"), 245.256, 1e-3);
+}
+
 TEST(Analyze, BadDirectoryIsAnInputError) {
   std::string output;
   EXPECT_EQ(run_command(std::string(CRATER_BINARY) + " analyze " + CRATER_TEST_OUTPUT_DIR, &output), 2) << output;

@@ -58,7 +58,7 @@ TEST(PlotPng, HeatMapShowsItsHotCell) {
   h.title = "map";
   h.x_label = "x (m)";
   h.y_label = "y (m)";
-  h.value_label = "J";
+  h.value_label = "energy (J)";
   h.nx = 20;
   h.ny = 10;
   h.x_lo = 0; h.x_hi = 2; h.y_lo = 0; h.y_hi = 1;

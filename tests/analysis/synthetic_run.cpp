@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string demo_scene(double v0_over_va) {
-  std::ifstream in(std::string(CRATER_SOURCE_DIR) + "/scenes/demo_2d_1000.toml");
+std::string scene_at(const std::string& scene_file, double v0_over_va) {
+  std::ifstream in(std::string(CRATER_SOURCE_DIR) + "/scenes/" + scene_file);
   std::stringstream s;
   s << in.rdbuf();
   std::string text = s.str();
@@ -37,9 +37,9 @@ FILE* open(const fs::path& p) {
 
 }  // namespace
 
-SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va) {
+SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, const std::string& scene_file) {
   fs::create_directories(dir);
-  const std::string text = demo_scene(v0_over_va);
+  const std::string text = scene_at(scene_file, v0_over_va);
   { std::ofstream(fs::path(dir) / "scene.toml") << text; }
   const Scene scene = parse_scene(text, (fs::path(dir) / "scene.toml").string());
   const DerivedParameters p = derive_parameters(scene);
@@ -80,9 +80,15 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va) {
   for (long row = 0; rest_rows < 20 && t < 1.0; ++row) {
     const double f = m * contact_acc(y, v);
     if (f > truth.f_max) { truth.f_max = f; truth.f_max_time = t; }
-    std::fprintf(intruder, "%ld,%.17g,0,%.17g,0,0,%.17g,0,0,%.17g,0\n", row * 10, t, y, v, f);
     const double rise = t > truth.arrival_time ? 200 * (1 - std::exp(-(t - truth.arrival_time) / 1e-3)) : 0.0;
-    std::fprintf(wall, "%ld,%.17g,0,%.17g,0\n", row * 10, t, -(weight + wall_noise(rng) + rise));
+    const double load = weight + wall_noise(rng) + rise;
+    if (scene.dimension == 2) {
+      std::fprintf(intruder, "%ld,%.17g,0,%.17g,0,0,%.17g,0,0,%.17g,0\n", row * 10, t, y, v, f);
+      std::fprintf(wall, "%ld,%.17g,0,%.17g,0\n", row * 10, t, -load);
+    } else {
+      std::fprintf(intruder, "%ld,%.17g,1,1,%.17g,0,0,%.17g,0,0,%.17g\n", row * 10, t, y, v, f);
+      std::fprintf(wall, "%ld,%.17g,0,0,%.17g\n", row * 10, t, -load);
+    }
     const double kinetic = 0.5 * m * v * v, grav = m * g * y + bed_potential;
     const double dissipated = e0 - 0.5 * m * v * v - m * g * y;
     std::fprintf(energy, "%ld,%.17g,%.17g,0,%.17g,%.17g,0,%.17g,0,0,%.17g\n", row * 10, t, kinetic, grav, elastic,

@@ -27,9 +27,10 @@ inline constexpr double kDragH = 0.4;     // 1/m
 inline constexpr double kSweepExponent = 1.4;
 inline constexpr double kSweepPrefactor = 0.5;
 
-// Writes scene.toml (the demo scene at v0_over_va), intruder.csv, wall.csv, energy.csv,
-// summary.csv into dir (created).
-SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va);
+// Writes scene.toml (scenes/<scene_file> at v0_over_va), intruder.csv, wall.csv, energy.csv,
+// summary.csv into dir (created). Vertical is y in 2D, z in 3D, as the engine writes them.
+SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va,
+                                   const std::string& scene_file = "demo_2d_1000.toml");
 
 // One run per speed (run_00, run_01, ...) plus sweep.csv.
 std::vector<SyntheticTruth> write_synthetic_sweep(const std::string& dir, const std::vector<double>& v0_over_va);
