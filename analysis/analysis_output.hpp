@@ -9,11 +9,11 @@
 namespace crater::analysis {
 
 struct AnalysisOutput {
-  std::string directory;                 // DIR/plots, where everything goes
-  std::vector<std::string> tables;       // CSV files written (paths)
-  std::vector<LinePlot> line_plots;      // PNGs to draw under directory
+  std::string directory;             // DIR/plots, where everything goes
+  std::vector<std::string> tables;   // CSV files written (paths)
+  std::vector<LinePlot> line_plots;  // PNGs to draw under directory
   std::vector<HeatMap> heat_maps;
-  std::vector<std::string> notes;        // one line each, printed and kept in report.txt
+  std::vector<std::string> notes;  // one line each, printed and kept in report.txt
 
   // Writes directory/file_name as CSV and records it.
   void table(const std::string& file_name, const std::vector<std::string>& names,

@@ -19,12 +19,12 @@ namespace crater::analysis {
 struct AnalysisOptions {
   OrientationBins bins;
   ArrivalSettings arrival;
-  std::vector<double> depths;          // m, drag-law depths; empty = default_depths
+  std::vector<double> depths;  // m, drag-law depths; empty = default_depths
   int depth_count = 4;
   std::size_t smoothing_half_width = 5;  // samples, velocity smoothing before a = dv/dt
   double confidence = 0.95;
-  double fit_lo = 0, fit_hi = 1e300;   // V0/V_a range of the power-law fit
-  std::size_t map_cells = 60;          // dissipation map cells across the box
+  double fit_lo = 0, fit_hi = 1e300;  // V0/V_a range of the power-law fit
+  std::size_t map_cells = 60;         // dissipation map cells across the box
 };
 
 // Opens the frames of a run directory; returns null with a reason when there are none

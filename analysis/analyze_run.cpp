@@ -14,6 +14,7 @@ namespace crater::analysis {
 namespace {
 
 std::string vertical_name(int dimension) { return dimension == 3 ? "z" : "y"; }
+const char* vertical_force_column(int dimension) { return dimension == 3 ? "fz" : "fy"; }
 
 void intruder_outputs(const RunDirectory& run, double impact, AnalysisOutput& out) {
   const IntruderTrack& tr = run.intruder;
@@ -29,40 +30,35 @@ void intruder_outputs(const RunDirectory& run, double impact, AnalysisOutput& ou
   out.note(format("intruder: impact at t = %.6g s, F_max = %.6g N (F_max/(k_n D) = %.5g) at %.6g s after impact",
                   impact, fp.peak.value, f_over, fp.time_to_peak));
 
-  LinePlot f;
-  f.file = "intruder_force.png";
-  f.title = format("Force on the intruder, V0/V_a = %.4g", p.v0_over_va);
-  f.x_label = "time (s)";
-  f.y_label = "intruder force F_" + vertical_name(p.dimension) + " (N)";
-  f.series.push_back({"intruder force", tr.time, tr.force, palette_colour(0), false, false});
+  LinePlot f = line_plot("intruder_force.png", format("Force on the intruder, V0/V_a = %.4g", p.v0_over_va), "time (s)",
+                         "intruder force F_" + vertical_name(p.dimension) + " (N)");
+  f.series.push_back(curve("intruder force", tr.time, tr.force, palette_colour(0)));
   out.line_plots.push_back(f);
 
   const std::vector<double> depth = intruder_depth(tr), speed = intruder_speed(tr);
   out.table("velocity_depth.csv", {"time_s", "depth_m", "speed_m_per_s"}, {tr.time, depth, speed});
-  LinePlot v;
-  v.file = "velocity_depth.png";
-  v.title = format("Intruder speed against depth, V0/V_a = %.4g", p.v0_over_va);
-  v.x_label = "depth below launch height (m)";
-  v.y_label = "downward speed (m/s)";
-  v.series.push_back({"speed", depth, speed, palette_colour(0), false, false});
+  LinePlot v = line_plot("velocity_depth.png", format("Intruder speed against depth, V0/V_a = %.4g", p.v0_over_va),
+                         "depth below launch height (m)", "downward speed (m/s)");
+  v.series.push_back(curve("speed", depth, speed, palette_colour(0)));
   out.line_plots.push_back(v);
 }
 
 void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings& settings, AnalysisOutput& out) {
-  if (!run.wall) { out.note("wall force skipped: no wall.csv"); return; }
+  if (!run.wall) {
+    out.note("wall force skipped: no wall.csv");
+    return;
+  }
   const RunParameters& p = run.parameters;
   const std::vector<double>& time = run.wall->column("time");
-  std::vector<double> load = run.wall->column("f" + vertical_name(p.dimension));
+  std::vector<double> load = run.wall->column(vertical_force_column(p.dimension));
   for (double& f : load) f = -f;  // the grains push the wall down: report that push as positive
   out.table("wall_force.csv", {"time_s", "wall_load_N"}, {time, load});
 
-  LinePlot w;
-  w.file = "wall_force.png";
-  w.title = format("Force on the bottom wall and on the intruder, V0/V_a = %.4g", p.v0_over_va);
-  w.x_label = "time (s)";
-  w.y_label = "force (N)";
-  w.series.push_back({"wall load (downward push)", time, load, palette_colour(0), false, false});
-  w.series.push_back({"intruder force (upward)", run.intruder.time, run.intruder.force, palette_colour(1), false, false});
+  LinePlot w =
+      line_plot("wall_force.png", format("Force on the bottom wall and on the intruder, V0/V_a = %.4g", p.v0_over_va),
+                "time (s)", "force (N)");
+  w.series.push_back(curve("wall load (downward push)", time, load, palette_colour(0)));
+  w.series.push_back(curve("intruder force (upward)", run.intruder.time, run.intruder.force, palette_colour(1)));
   out.line_plots.push_back(w);
 
   Arrival a;
@@ -85,19 +81,33 @@ void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings&
             {"impact_time_s", "arrival_time_s", "travel_time_s", "baseline_N", "baseline_sigma_N", "threshold_N",
              "noise_sigmas", "bed_height_m", "propagation_speed_m_per_s", "v_a_m_per_s", "speed_over_va",
              "grain_wave_speed_m_per_s", "speed_over_grain_wave_speed"},
-            {{impact}, {a.time ? *a.time : NAN}, {travel}, {a.baseline}, {a.baseline_sigma}, {a.threshold},
-             {settings.noise_sigmas}, {bed_height}, {speed}, {p.v_a}, {speed / p.v_a}, {grain_wave_speed},
+            {{impact},
+             {a.time ? *a.time : NAN},
+             {travel},
+             {a.baseline},
+             {a.baseline_sigma},
+             {a.threshold},
+             {settings.noise_sigmas},
+             {bed_height},
+             {speed},
+             {p.v_a},
+             {speed / p.v_a},
+             {grain_wave_speed},
              {speed / grain_wave_speed}});
   if (a.time)
-    out.note(format("wall: first disturbance at t = %.6g s (%.4g s after impact, > %.3g sigma of a %zu-sample "
-                    "baseline); bed height %.4g m gives %.5g m/s = %.4g V_a",
-                    *a.time, travel, settings.noise_sigmas, a.baseline_samples, bed_height, speed, speed / p.v_a));
+    out.note(
+        format("wall: first disturbance at t = %.6g s (%.4g s after impact, > %.3g sigma of a %zu-sample "
+               "baseline); bed height %.4g m gives %.5g m/s = %.4g V_a",
+               *a.time, travel, settings.noise_sigmas, a.baseline_samples, bed_height, speed, speed / p.v_a));
   else
     out.note("wall: no departure from the pre-impact baseline detected");
 }
 
 void energy_outputs(const RunDirectory& run, AnalysisOutput& out) {
-  if (!run.energy) { out.note("energy budget skipped: no energy.csv"); return; }
+  if (!run.energy) {
+    out.note("energy budget skipped: no energy.csv");
+    return;
+  }
   const EnergyBudget b = energy_budget(*run.energy);
   std::vector<std::string> names = {"time_s"};
   std::vector<std::vector<double>> columns = {b.time};
@@ -109,26 +119,20 @@ void energy_outputs(const RunDirectory& run, AnalysisOutput& out) {
   columns.push_back(b.total);
   columns.push_back(b.closure);
   out.table("energy_budget.csv", names, columns);
-  out.note(format("energy: max |closure| = %.3g (total vs initial %.6g J); energy.csv total column differs from "
-                  "the channel sum by at most %.3g J",
-                  b.max_abs_closure, b.total[0], b.max_total_column_mismatch));
+  out.note(
+      format("energy: max |closure| = %.3g (total vs initial %.6g J); energy.csv total column differs from "
+             "the channel sum by at most %.3g J",
+             b.max_abs_closure, b.total[0], b.max_total_column_mismatch));
 
-  LinePlot e;
-  e.file = "energy_budget.png";
-  e.title = "Energy budget";
-  e.x_label = "time (s)";
-  e.y_label = "energy (J)";
+  LinePlot e = line_plot("energy_budget.png", "Energy budget", "time (s)", "energy (J)");
   for (std::size_t k = 0; k < energy_channels().size(); ++k)
-    e.series.push_back({energy_channels()[k], b.time, b.channels[k], palette_colour(k), false, false});
-  e.series.push_back({"total", b.time, b.total, {0, 0, 0}, false, false});
+    e.series.push_back(curve(energy_channels()[k], b.time, b.channels[k], palette_colour(k)));
+  e.series.push_back(curve("total", b.time, b.total, {0, 0, 0}));
   out.line_plots.push_back(e);
 
-  LinePlot c;
-  c.file = "energy_closure.png";
-  c.title = "Energy closure (total - initial) / |initial|";
-  c.x_label = "time (s)";
-  c.y_label = "closure (-)";
-  c.series.push_back({"closure", b.time, b.closure, palette_colour(0), false, false});
+  LinePlot c =
+      line_plot("energy_closure.png", "Energy closure (total - initial) / |initial|", "time (s)", "closure (-)");
+  c.series.push_back(curve("closure", b.time, b.closure, palette_colour(0)));
   out.line_plots.push_back(c);
 }
 

@@ -24,33 +24,37 @@ void peak_force_outputs(const CsvTable& sweep, const AnalysisOptions& options, A
   for (std::size_t i = 0; i < x.size(); ++i)
     in_fit[i] = x[i] > 0 && y[i] > 0 && x[i] >= options.fit_lo && x[i] <= options.fit_hi;
   out.table("peak_force_scaling.csv", {"v0_over_va", "f_max_over_knd", "in_fit"}, {x, y, in_fit});
-  LinePlot p;
-  p.file = "peak_force_scaling.png";
-  p.title = "Peak force against impact speed";
-  p.x_label = "V0/V_a (-)";
-  p.y_label = "F_max/(k_n D) (-)";
+  LinePlot p =
+      line_plot("peak_force_scaling.png", "Peak force against impact speed", "V0/V_a (-)", "F_max/(k_n D) (-)");
   p.log_x = p.log_y = true;
   p.legend_left = true;
-  p.series.push_back({"runs", x, y, palette_colour(0), true, false});
+  p.series.push_back(markers("runs", x, y, palette_colour(0)));
   try {
     const PowerLawFit f = fit_power_law(x, y, options.confidence, options.fit_lo, options.fit_hi);
     out.table("peak_force_fit.csv",
               {"points", "exponent", "exponent_se", "exponent_ci_low", "exponent_ci_high", "confidence", "prefactor",
                "fit_v0_over_va_min", "fit_v0_over_va_max"},
-              {{static_cast<double>(f.n)}, {f.exponent}, {f.exponent_se}, {f.exponent_low}, {f.exponent_high},
-               {f.confidence}, {f.prefactor}, {f.x_min}, {f.x_max}});
-    out.note(format("peak force: F_max/(k_n D) = %.4g (V0/V_a)^%.4f, %.0f%% CI [%.4f, %.4f] (t, %zu dof), "
-                    "fit over V0/V_a in [%.4g, %.4g], %zu runs",
-                    f.prefactor, f.exponent, 100 * f.confidence, f.exponent_low, f.exponent_high, f.n - 2, f.x_min,
-                    f.x_max, f.n));
+              {{static_cast<double>(f.n)},
+               {f.exponent},
+               {f.exponent_se},
+               {f.exponent_low},
+               {f.exponent_high},
+               {f.confidence},
+               {f.prefactor},
+               {f.x_min},
+               {f.x_max}});
+    out.note(format(
+        "peak force: F_max/(k_n D) = %.4g (V0/V_a)^%.4f, %.0f%% CI [%.4f, %.4f] (t, %zu dof), "
+        "fit over V0/V_a in [%.4g, %.4g], %zu runs",
+        f.prefactor, f.exponent, 100 * f.confidence, f.exponent_low, f.exponent_high, f.n - 2, f.x_min, f.x_max, f.n));
     std::vector<double> fx, fy;
     for (int i = 0; i <= 50; ++i) {
       const double xi = f.x_min * std::pow(f.x_max / f.x_min, i / 50.0);
       fx.push_back(xi);
       fy.push_back(f.prefactor * std::pow(xi, f.exponent));
     }
-    p.series.push_back({format("fit: exponent %.3f [%.3f, %.3f]", f.exponent, f.exponent_low, f.exponent_high), fx,
-                        fy, palette_colour(1), false, false});
+    p.series.push_back(curve(format("fit: exponent %.3f [%.3f, %.3f]", f.exponent, f.exponent_low, f.exponent_high), fx,
+                             fy, palette_colour(1)));
   } catch (const std::invalid_argument& e) {
     out.note(std::string("peak-force fit skipped: ") + e.what());
   }
@@ -61,13 +65,10 @@ void overlap_outputs(const CsvTable& sweep, AnalysisOutput& out) {
   const auto& x = sweep.column("v0_over_va");
   const auto& y = sweep.column("max_overlap_over_d");
   out.table("max_overlap.csv", {"v0_over_va", "max_overlap_over_d"}, {x, y});
-  LinePlot p;
-  p.file = "max_overlap.png";
-  p.title = "Largest overlap against impact speed";
-  p.x_label = "V0/V_a (-)";
-  p.y_label = "largest overlap delta/D (-)";
+  LinePlot p =
+      line_plot("max_overlap.png", "Largest overlap against impact speed", "V0/V_a (-)", "largest overlap delta/D (-)");
   p.legend_left = true;
-  p.series.push_back({"largest overlap", x, y, palette_colour(0), true, false});
+  p.series.push_back(markers("largest overlap", x, y, palette_colour(0)));
   out.line_plots.push_back(p);
   if (!y.empty())
     out.note(format("largest overlap: up to %.4g D (at V0/V_a = %.4g)", *std::max_element(y.begin(), y.end()),
@@ -75,15 +76,10 @@ void overlap_outputs(const CsvTable& sweep, AnalysisOutput& out) {
 }
 
 void trajectory_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& out) {
-  LinePlot v, f;
-  v.file = "velocity_depth_sweep.png";
-  v.title = "Intruder speed against depth";
-  v.x_label = "depth below launch height (m)";
-  v.y_label = "downward speed (m/s)";
-  f.file = "intruder_force_sweep.png";
-  f.title = "Force on the intruder";
-  f.x_label = "time since impact (s)";
-  f.y_label = "intruder force, vertical (N)";
+  LinePlot v = line_plot("velocity_depth_sweep.png", "Intruder speed against depth", "depth below launch height (m)",
+                         "downward speed (m/s)");
+  LinePlot f = line_plot("intruder_force_sweep.png", "Force on the intruder", "time since impact (s)",
+                         "intruder force, vertical (N)");
   std::vector<double> lv, ld, ls, fv, ft, ff;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const RunDirectory& run = runs[r];
@@ -93,11 +89,15 @@ void trajectory_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& o
     std::vector<double> since;
     for (double t : run.intruder.time) since.push_back(t - impact);
     for (std::size_t i = 0; i < depth.size(); ++i) {
-      lv.push_back(label); ld.push_back(depth[i]); ls.push_back(speed[i]);
-      fv.push_back(label); ft.push_back(since[i]); ff.push_back(run.intruder.force[i]);
+      lv.push_back(label);
+      ld.push_back(depth[i]);
+      ls.push_back(speed[i]);
+      fv.push_back(label);
+      ft.push_back(since[i]);
+      ff.push_back(run.intruder.force[i]);
     }
-    v.series.push_back({speed_label(label), depth, speed, palette_colour(r), false, false});
-    f.series.push_back({speed_label(label), since, run.intruder.force, palette_colour(r), false, false});
+    v.series.push_back(curve(speed_label(label), depth, speed, palette_colour(r)));
+    f.series.push_back(curve(speed_label(label), since, run.intruder.force, palette_colour(r)));
   }
   out.table("velocity_depth_sweep.csv", {"v0_over_va", "depth_m", "speed_m_per_s"}, {lv, ld, ls});
   out.table("intruder_force_sweep.csv", {"v0_over_va", "time_since_impact_s", "force_N"}, {fv, ft, ff});
@@ -108,15 +108,22 @@ void trajectory_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& o
 void drag_law_outputs(const std::vector<RunDirectory>& runs, const AnalysisOptions& options, AnalysisOutput& out) {
   std::vector<Trajectory> tracks;
   for (const auto& run : runs)
-    tracks.push_back({run.parameters.v0_over_va, run.intruder.time, intruder_depth(run.intruder), run.intruder.velocity});
-  const std::vector<double> depths = options.depths.empty() ? default_depths(tracks, options.depth_count) : options.depths;
+    tracks.push_back(
+        {run.parameters.v0_over_va, run.intruder.time, intruder_depth(run.intruder), run.intruder.velocity});
+  const std::vector<double> depths =
+      options.depths.empty() ? default_depths(tracks, options.depth_count) : options.depths;
   std::vector<DragLawPoint> points;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     auto p = sample_at_depths(tracks[r], depths, runs[r].parameters.gravity, options.smoothing_half_width);
     points.insert(points.end(), p.begin(), p.end());
   }
   std::vector<double> pd, pl, px, py;
-  for (const auto& p : points) { pd.push_back(p.depth); pl.push_back(p.label); px.push_back(p.speed_squared); py.push_back(p.a_plus_g); }
+  for (const auto& p : points) {
+    pd.push_back(p.depth);
+    pl.push_back(p.label);
+    px.push_back(p.speed_squared);
+    py.push_back(p.a_plus_g);
+  }
   out.table("drag_law_points.csv", {"depth_m", "v0_over_va", "speed_squared_m2_per_s2", "a_plus_g_m_per_s2"},
             {pd, pl, px, py});
   DragLawTest t;
@@ -127,25 +134,28 @@ void drag_law_outputs(const std::vector<RunDirectory>& runs, const AnalysisOptio
     return;
   }
   std::vector<double> ld, ln, ls, lse, li, lie;
-  LinePlot plot;
-  plot.file = "drag_law.png";
-  plot.title = "Drag-law test: a + g against V^2 at fixed depths";
-  plot.x_label = "V^2 (m^2/s^2)";
-  plot.y_label = "a + g (m/s^2)";
+  LinePlot plot =
+      line_plot("drag_law.png", "Drag-law test: a + g against V^2 at fixed depths", "V^2 (m^2/s^2)", "a + g (m/s^2)");
   plot.legend_left = true;
   for (std::size_t k = 0; k < t.lines.size(); ++k) {
     const DepthLine& l = t.lines[k];
-    ld.push_back(l.depth); ln.push_back(static_cast<double>(l.fit.n));
-    ls.push_back(l.fit.slope); lse.push_back(l.fit.slope_se);
-    li.push_back(l.fit.intercept); lie.push_back(l.fit.intercept_se);
+    ld.push_back(l.depth);
+    ln.push_back(static_cast<double>(l.fit.n));
+    ls.push_back(l.fit.slope);
+    lse.push_back(l.fit.slope_se);
+    li.push_back(l.fit.intercept);
+    lie.push_back(l.fit.intercept_se);
     std::vector<double> x, y;
     for (const auto& p : points)
-      if (p.depth == l.depth) { x.push_back(p.speed_squared); y.push_back(p.a_plus_g); }
+      if (p.depth == l.depth) {
+        x.push_back(p.speed_squared);
+        y.push_back(p.a_plus_g);
+      }
     const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
     const std::vector<double> fx = {*lo, *hi};
     const std::vector<double> fy = {l.fit.intercept + l.fit.slope * *lo, l.fit.intercept + l.fit.slope * *hi};
-    plot.series.push_back({format("depth %.3g m", l.depth), x, y, palette_colour(k), true, false});
-    plot.series.push_back({format("fit, slope %.3g 1/m", l.fit.slope), fx, fy, palette_colour(k), false, false});
+    plot.series.push_back(markers(format("depth %.3g m", l.depth), x, y, palette_colour(k)));
+    plot.series.push_back(curve(format("fit, slope %.3g 1/m", l.fit.slope), fx, fy, palette_colour(k)));
   }
   out.table("drag_law_fits.csv",
             {"depth_m", "runs", "slope_per_m", "slope_se_per_m", "intercept_m_per_s2", "intercept_se_m_per_s2"},
@@ -171,15 +181,16 @@ void propagation_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& 
     speed.push_back(a.column("propagation_speed_m_per_s")[0]);
     ratio.push_back(a.column("speed_over_va")[0]);
   }
-  if (label.empty()) { out.note("propagation speed skipped: no run has wall.csv"); return; }
+  if (label.empty()) {
+    out.note("propagation speed skipped: no run has wall.csv");
+    return;
+  }
   out.table("propagation_speed.csv", {"v0_over_va", "travel_time_s", "propagation_speed_m_per_s", "speed_over_va"},
             {label, arrival, speed, ratio});
-  LinePlot p;
-  p.file = "propagation_speed.png";
-  p.title = "Propagation speed of the first disturbance (time of flight to the wall)";
-  p.x_label = "V0/V_a (-)";
-  p.y_label = "propagation speed / V_a (-)";
-  p.series.push_back({"c/V_a", label, ratio, palette_colour(0), true, false});
+  LinePlot p =
+      line_plot("propagation_speed.png", "Propagation speed of the first disturbance (time of flight to the wall)",
+                "V0/V_a (-)", "propagation speed / V_a (-)");
+  p.series.push_back(markers("c/V_a", label, ratio, palette_colour(0)));
   out.line_plots.push_back(p);
 }
 
@@ -193,8 +204,9 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
     runs.push_back(load_run_directory(path));
     outputs.push_back(analyze_run(runs.back(), options, open_frames));
   }
-  std::sort(runs.begin(), runs.end(),
-            [](const RunDirectory& a, const RunDirectory& b) { return a.parameters.v0_over_va < b.parameters.v0_over_va; });
+  std::sort(runs.begin(), runs.end(), [](const RunDirectory& a, const RunDirectory& b) {
+    return a.parameters.v0_over_va < b.parameters.v0_over_va;
+  });
   AnalysisOutput out;
   out.directory = (fs::path(dir) / "plots").string();
   fs::create_directories(out.directory);

@@ -12,7 +12,10 @@ Arrival detect_arrival(const std::vector<double>& time, const std::vector<double
   if (time.size() != force.size()) throw std::invalid_argument("arrival: time and force differ in length");
   Arrival a;
   double sum = 0;
-  for (std::size_t i = 0; i < time.size() && time[i] < impact_time; ++i) { sum += force[i]; ++a.baseline_samples; }
+  for (std::size_t i = 0; i < time.size() && time[i] < impact_time; ++i) {
+    sum += force[i];
+    ++a.baseline_samples;
+  }
   if (a.baseline_samples < settings.min_baseline_samples)
     throw std::invalid_argument("arrival: only " + std::to_string(a.baseline_samples) +
                                 " wall-force samples before the impact; need " +

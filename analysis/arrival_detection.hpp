@@ -14,8 +14,8 @@
 namespace crater::analysis {
 
 struct ArrivalSettings {
-  double noise_sigmas = 5.0;         // k
-  double relative_floor = 1e-6;      // sigma_eff floor relative to |baseline|
+  double noise_sigmas = 5.0;     // k
+  double relative_floor = 1e-6;  // sigma_eff floor relative to |baseline|
   // Runs often record only the launch row before the impact (the gap is crossed within one
   // output interval); then sigma is 0 and the floor sets the threshold.
   std::size_t min_baseline_samples = 1;
@@ -24,8 +24,8 @@ struct ArrivalSettings {
 struct Arrival {
   double baseline = 0, baseline_sigma = 0, threshold = 0;  // N (threshold = k sigma_eff)
   std::size_t baseline_samples = 0;
-  std::optional<std::size_t> index;   // sample of arrival, if any
-  std::optional<double> time;         // s
+  std::optional<std::size_t> index;  // sample of arrival, if any
+  std::optional<double> time;        // s
 };
 
 // Throws std::invalid_argument if fewer than min_baseline_samples precede impact_time.

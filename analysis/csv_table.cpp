@@ -35,9 +35,7 @@ std::string quoted(const std::string& cell) {
 
 }  // namespace
 
-bool CsvTable::has(const std::string& name) const {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
+bool CsvTable::has(const std::string& name) const { return std::find(names.begin(), names.end(), name) != names.end(); }
 
 const std::vector<double>& CsvTable::column(const std::string& name) const {
   auto it = std::find(names.begin(), names.end(), name);

@@ -8,7 +8,7 @@ namespace crater::analysis {
 
 struct CsvTable {
   std::vector<std::string> names;
-  std::vector<std::vector<double>> columns;   // columns[k][row]
+  std::vector<std::vector<double>> columns;  // columns[k][row]
 
   std::size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
   bool has(const std::string& name) const;

@@ -25,7 +25,10 @@ DissipationMap dissipation_map(const Snapshot& frame, std::size_t nx) {
     x_min = std::min(x_min, frame.position[3 * i] - frame.radius[i]);
     x_max = std::max(x_max, frame.position[3 * i] + frame.radius[i]);
   }
-  if (!(m.x_hi > m.x_lo)) { m.x_lo = x_min; m.x_hi = x_max; }  // box unknown: grain extent
+  if (!(m.x_hi > m.x_lo)) {
+    m.x_lo = x_min;
+    m.x_hi = x_max;
+  }  // box unknown: grain extent
   if (!(m.x_hi > m.x_lo) || !(top > m.h_lo)) throw std::invalid_argument("dissipation map: empty bed extent");
   const double cell = (m.x_hi - m.x_lo) / nx;
   m.nh = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((top - m.h_lo) / cell)));
@@ -36,7 +39,8 @@ DissipationMap dissipation_map(const Snapshot& frame, std::size_t nx) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_grain(i)) continue;
     double x = frame.position[3 * i];
-    if (frame.periodic[0]) x = m.x_lo + std::fmod(std::fmod(x - m.x_lo, m.x_hi - m.x_lo) + (m.x_hi - m.x_lo), m.x_hi - m.x_lo);
+    if (frame.periodic[0])
+      x = m.x_lo + std::fmod(std::fmod(x - m.x_lo, m.x_hi - m.x_lo) + (m.x_hi - m.x_lo), m.x_hi - m.x_lo);
     const auto ix = static_cast<std::size_t>(std::clamp((x - m.x_lo) / cell, 0.0, static_cast<double>(m.nx - 1)));
     const auto ih = static_cast<std::size_t>(
         std::clamp((frame.position[3 * i + up] - m.h_lo) / cell, 0.0, static_cast<double>(m.nh - 1)));

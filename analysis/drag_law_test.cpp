@@ -91,8 +91,7 @@ std::vector<double> default_depths(const std::vector<Trajectory>& runs, int coun
   }
   std::vector<double> depths;
   if (!std::isfinite(reach) || !(reach > 0) || count < 1) return depths;
-  for (int i = 0; i < count; ++i)
-    depths.push_back(reach * (count == 1 ? 0.5 : 0.2 + 0.6 * i / (count - 1)));
+  for (int i = 0; i < count; ++i) depths.push_back(reach * (count == 1 ? 0.5 : 0.2 + 0.6 * i / (count - 1)));
   return depths;
 }
 

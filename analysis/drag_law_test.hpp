@@ -20,30 +20,30 @@
 namespace crater::analysis {
 
 struct Trajectory {
-  double label = 0;                // V0/V_a of the run
-  std::vector<double> time;        // s
-  std::vector<double> depth;       // m, positive downward from the launch height
-  std::vector<double> velocity;    // m/s, vertical component (negative while falling)
+  double label = 0;              // V0/V_a of the run
+  std::vector<double> time;      // s
+  std::vector<double> depth;     // m, positive downward from the launch height
+  std::vector<double> velocity;  // m/s, vertical component (negative while falling)
 };
 
 struct DragLawPoint {
   double depth = 0, label = 0;
-  double speed_squared = 0;        // V^2, m^2/s^2
-  double a_plus_g = 0;             // m/s^2
+  double speed_squared = 0;  // V^2, m^2/s^2
+  double a_plus_g = 0;       // m/s^2
 };
 
 struct DepthLine {
   double depth = 0;
-  LinearFit fit;                   // a + g = intercept + slope V^2; slope in 1/m
+  LinearFit fit;  // a + g = intercept + slope V^2; slope in 1/m
 };
 
 struct DragLawTest {
   std::vector<DragLawPoint> points;
-  std::vector<DepthLine> lines;    // depths with at least 3 runs reaching them
-  double common_slope = 0;         // 1/m
+  std::vector<DepthLine> lines;  // depths with at least 3 runs reaching them
+  double common_slope = 0;       // 1/m
   double f_statistic = 0, dof1 = 0, dof2 = 0, p_value = 1;
   double significance = 0.05;
-  bool parallel = true;            // p >= significance
+  bool parallel = true;  // p >= significance
   std::string verdict;
 };
 

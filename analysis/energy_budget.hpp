@@ -12,19 +12,24 @@
 namespace crater::analysis {
 
 inline const std::vector<std::string>& energy_channels() {
-  static const std::vector<std::string> k = {
-      "kinetic_translation", "kinetic_rotation",        "gravitational",          "elastic_normal",
-      "elastic_tangential",  "dissipated_normal_damping", "dissipated_tangential_damping", "dissipated_sliding"};
+  static const std::vector<std::string> k = {"kinetic_translation",
+                                             "kinetic_rotation",
+                                             "gravitational",
+                                             "elastic_normal",
+                                             "elastic_tangential",
+                                             "dissipated_normal_damping",
+                                             "dissipated_tangential_damping",
+                                             "dissipated_sliding"};
   return k;
 }
 
 struct EnergyBudget {
-  std::vector<double> time;                    // s
-  std::vector<std::vector<double>> channels;   // J, in energy_channels() order
-  std::vector<double> total;                   // J, sum of the channels
-  std::vector<double> closure;                 // (total - total(0)) / |total(0)|
+  std::vector<double> time;                   // s
+  std::vector<std::vector<double>> channels;  // J, in energy_channels() order
+  std::vector<double> total;                  // J, sum of the channels
+  std::vector<double> closure;                // (total - total(0)) / |total(0)|
   double max_abs_closure = 0;
-  double max_total_column_mismatch = 0;        // J, max |energy.csv total - sum| (0 if no column)
+  double max_total_column_mismatch = 0;  // J, max |energy.csv total - sum| (0 if no column)
 };
 
 // Throws InputError if a channel column is missing or the initial total is zero.

@@ -32,7 +32,8 @@ int bin_index_3d(const Eigen::Vector3d& n, int polar, int azimuthal) {
 
 }  // namespace
 
-Anisotropy force_anisotropy(const std::vector<ContactNormalForce>& contacts, int dimension, const OrientationBins& bins) {
+Anisotropy force_anisotropy(const std::vector<ContactNormalForce>& contacts, int dimension,
+                            const OrientationBins& bins) {
   if (dimension != 2 && dimension != 3) throw std::invalid_argument("force_anisotropy: dimension must be 2 or 3");
   const int bin_count = dimension == 2 ? bins.count_2d : bins.polar_3d * bins.azimuthal_3d;
   if (bin_count < 4) throw std::invalid_argument("force_anisotropy: too few orientation bins");

@@ -33,17 +33,17 @@ struct ContactNormalForce {
 };
 
 struct OrientationBins {
-  int count_2d = 36;        // N_g in 2D: bins of 10 degrees over [0, 2 pi)
-  int polar_3d = 12;        // 3D: bands of equal solid angle (uniform in cos psi) ...
-  int azimuthal_3d = 24;    // ... times sectors in azimuth: N_g = polar * azimuthal
+  int count_2d = 36;      // N_g in 2D: bins of 10 degrees over [0, 2 pi)
+  int polar_3d = 12;      // 3D: bands of equal solid angle (uniform in cos psi) ...
+  int azimuthal_3d = 24;  // ... times sectors in azimuth: N_g = polar * azimuthal
 };
 
 struct Anisotropy {
-  double a_n = 0;                      // see above
-  double theta_f_deg = 0;              // see above
-  std::array<double, 9> xi{};          // xi_ab, row-major 3x3 (2D: only the 2x2 block), N
-  std::size_t contacts = 0;            // contacts used (each counted once)
-  int bins_used = 0;                   // non-empty bins
+  double a_n = 0;              // see above
+  double theta_f_deg = 0;      // see above
+  std::array<double, 9> xi{};  // xi_ab, row-major 3x3 (2D: only the 2x2 block), N
+  std::size_t contacts = 0;    // contacts used (each counted once)
+  int bins_used = 0;           // non-empty bins
 };
 
 // dimension 2 or 3. Throws std::invalid_argument if no contact carries force.

@@ -12,7 +12,10 @@ AnisotropySeries anisotropy_series(const SnapshotSource& frames, const Orientati
   for (std::size_t f = 0; f < frames.frame_count(); ++f) {
     const Snapshot frame = frames.read(f);
     const auto contacts = grain_contact_forces(frame);
-    if (contacts.empty()) { ++s.frames_without_contacts; continue; }
+    if (contacts.empty()) {
+      ++s.frames_without_contacts;
+      continue;
+    }
     Anisotropy a;
     try {
       a = force_anisotropy(contacts, frame.dimension, bins);
@@ -32,45 +35,44 @@ namespace {
 
 void anisotropy_outputs(const AnisotropySeries& s, const RunDirectory& run, double impact, AnalysisOutput& out) {
   std::vector<double> force(s.time.size());
-  for (std::size_t i = 0; i < s.time.size(); ++i) force[i] = interpolate(run.intruder.time, run.intruder.force, s.time[i]);
+  for (std::size_t i = 0; i < s.time.size(); ++i)
+    force[i] = interpolate(run.intruder.time, run.intruder.force, s.time[i]);
   out.table("anisotropy.csv", {"time_s", "a_n", "theta_f_deg", "grain_contacts", "intruder_force_N"},
             {s.time, s.a_n, s.theta_f_deg, s.contacts, force});
 
   // Peaks after the impact: the study compares the rise of a_n with the intruder force.
   std::vector<double> t_after, a_after;
   for (std::size_t i = 0; i < s.time.size(); ++i)
-    if (s.time[i] >= impact) { t_after.push_back(s.time[i]); a_after.push_back(s.a_n[i]); }
+    if (s.time[i] >= impact) {
+      t_after.push_back(s.time[i]);
+      a_after.push_back(s.a_n[i]);
+    }
   if (!t_after.empty()) {
     const Peak a_peak = find_peak(t_after, a_after);
     const Peak f_peak = find_peak(run.intruder.time, run.intruder.force);
     const double lag = f_peak.time - a_peak.time;
     out.table("anisotropy_peaks.csv", {"a_n_peak", "a_n_peak_time_s", "force_peak_N", "force_peak_time_s", "lag_s"},
               {{a_peak.value}, {a_peak.time}, {f_peak.value}, {f_peak.time}, {lag}});
-    out.note(format("anisotropy: a_n peaks at %.4g (t = %.6g s), intruder force at t = %.6g s: force lags by %.4g s "
-                    "(frame spacing limits this to +-%.3g s)",
-                    a_peak.value, a_peak.time, f_peak.time, lag,
-                    s.time.size() > 1 ? (s.time.back() - s.time.front()) / (s.time.size() - 1) : 0.0));
+    out.note(
+        format("anisotropy: a_n peaks at %.4g (t = %.6g s), intruder force at t = %.6g s: force lags by %.4g s "
+               "(frame spacing limits this to +-%.3g s)",
+               a_peak.value, a_peak.time, f_peak.time, lag,
+               s.time.size() > 1 ? (s.time.back() - s.time.front()) / (s.time.size() - 1) : 0.0));
   } else {
     out.note("anisotropy: no frame after the impact; peak lag not measured");
   }
 
-  LinePlot p;
-  p.file = "anisotropy.png";
-  p.title = "Normal-force anisotropy and intruder force";
-  p.x_label = "time (s)";
-  p.y_label = "intruder force F_y (N)";
+  LinePlot p =
+      line_plot("anisotropy.png", "Normal-force anisotropy and intruder force", "time (s)", "intruder force F_y (N)");
   p.y_right_label = "anisotropy a_n (-)";
   if (run.parameters.dimension == 3) p.y_label = "intruder force F_z (N)";
-  p.series.push_back({"intruder force", run.intruder.time, run.intruder.force, palette_colour(0), false, false});
-  p.series.push_back({"a_n", s.time, s.a_n, palette_colour(1), false, true});
+  p.series.push_back(curve("intruder force", run.intruder.time, run.intruder.force, palette_colour(0)));
+  p.series.push_back(curve("a_n", s.time, s.a_n, palette_colour(1), true));
   out.line_plots.push_back(p);
 
-  LinePlot d;
-  d.file = "anisotropy_direction.png";
-  d.title = "Principal direction of the normal-force network";
-  d.x_label = "time (s)";
-  d.y_label = "theta_f (degrees above horizontal)";
-  d.series.push_back({"theta_f", s.time, s.theta_f_deg, palette_colour(2), false, false});
+  LinePlot d = line_plot("anisotropy_direction.png", "Principal direction of the normal-force network", "time (s)",
+                         "theta_f (degrees above horizontal)");
+  d.series.push_back(curve("theta_f", s.time, s.theta_f_deg, palette_colour(2)));
   out.line_plots.push_back(d);
 }
 
@@ -91,7 +93,8 @@ void dissipation_outputs(const SnapshotSource& frames, std::size_t map_cells, An
       }
     const bool three_d = frame.dimension == 3;
     out.table("dissipation_map.csv",
-              {"x_m", "height_m", "dissipated_J", three_d ? "dissipated_per_volume_J_per_m3" : "dissipated_per_area_J_per_m2"},
+              {"x_m", "height_m", "dissipated_J",
+               three_d ? "dissipated_per_volume_J_per_m3" : "dissipated_per_area_J_per_m2"},
               {xc, hc, e, density});
     out.note(format("dissipation map: frame at t = %.6g s, %zu x %zu cells of %.4g m, %.6g J dissipated in the bed",
                     frame.time, m.nx, m.nh, cell, m.total));

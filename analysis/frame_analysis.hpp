@@ -13,8 +13,8 @@
 namespace crater::analysis {
 
 struct AnisotropySeries {
-  std::vector<double> time, a_n, theta_f_deg;   // s, -, degrees
-  std::vector<double> contacts;                 // grain-grain contacts per frame
+  std::vector<double> time, a_n, theta_f_deg;  // s, -, degrees
+  std::vector<double> contacts;                // grain-grain contacts per frame
   std::size_t frames_without_contacts = 0;
 };
 

@@ -20,13 +20,13 @@ namespace crater::analysis {
 // Throws InputError if the intruder force is zero throughout (no impact recorded).
 double impact_time(const IntruderTrack& track, const RunParameters& parameters, const std::string& source);
 
-std::vector<double> intruder_depth(const IntruderTrack& track);   // m
-std::vector<double> intruder_speed(const IntruderTrack& track);   // m/s, downward speed -v
+std::vector<double> intruder_depth(const IntruderTrack& track);  // m
+std::vector<double> intruder_speed(const IntruderTrack& track);  // m/s, downward speed -v
 
 // Peak of the vertical contact force (the study's F_max) and its time since impact.
 struct ForcePeak {
-  Peak peak;               // time is absolute (s)
-  double time_to_peak = 0; // s after the impact
+  Peak peak;                // time is absolute (s)
+  double time_to_peak = 0;  // s after the impact
 };
 ForcePeak intruder_force_peak(const IntruderTrack& track, double impact);
 

@@ -12,7 +12,10 @@ LinearFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   f.n = x.size();
   if (f.n < 2) throw std::invalid_argument("fit_line: need at least two points");
   double ym = 0;
-  for (std::size_t i = 0; i < f.n; ++i) { f.x_mean += x[i]; ym += y[i]; }
+  for (std::size_t i = 0; i < f.n; ++i) {
+    f.x_mean += x[i];
+    ym += y[i];
+  }
   f.x_mean /= f.n;
   ym /= f.n;
   double sxy = 0;

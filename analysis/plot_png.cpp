@@ -1,12 +1,5 @@
 #include "analysis/plot_png.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <filesystem>
-#include <cstdio>
-#include <stdexcept>
-#include <tuple>
-
 #include <vtkAxis.h>
 #include <vtkChartHistogram2D.h>
 #include <vtkChartLegend.h>
@@ -29,6 +22,13 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <tuple>
+
 #include "render/headless_context.hpp"
 
 namespace crater::analysis {
@@ -49,7 +49,8 @@ void save_png(HeadlessContext& ctx, const std::string& path) {
   writer->SetFileName(path.c_str());
   writer->SetInputData(image);
   writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path)) throw std::runtime_error(path + ": PNG write failed");
+  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path))
+    throw std::runtime_error(path + ": PNG write failed");
 }
 
 void style_axis(vtkAxis* axis, const std::string& title) {
@@ -112,7 +113,7 @@ void write_line_plot_png(const LinePlot& spec, const std::string& path) {
   style_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_label);
   bool right = false;
   double range[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};  // log10 x, y of the left-axis data
-  std::vector<vtkSmartPointer<vtkTable>> tables;  // the plots keep pointers to them
+  std::vector<vtkSmartPointer<vtkTable>> tables;                 // the plots keep pointers to them
   for (const PlotSeries& s : spec.series) {
     tables.push_back(series_table(s, spec.log_x, spec.log_y));
     if (tables.back()->GetNumberOfRows() == 0) continue;
@@ -139,9 +140,18 @@ void write_line_plot_png(const LinePlot& spec, const std::string& path) {
   }
   if (right) style_axis(chart->GetAxis(vtkAxis::RIGHT), spec.y_right_label);
   // Pad the log ranges by 5% of a decade span so end points are not on the frame.
-  auto pad = [](double lo, double hi) { const double d = std::max(0.05 * (hi - lo), 0.02); return std::pair{lo - d, hi + d}; };
-  if (spec.log_x && range[0] <= range[1]) { auto [lo, hi] = pad(range[0], range[1]); log_ticks(chart->GetAxis(vtkAxis::BOTTOM), lo, hi); }
-  if (spec.log_y && range[2] <= range[3]) { auto [lo, hi] = pad(range[2], range[3]); log_ticks(chart->GetAxis(vtkAxis::LEFT), lo, hi); }
+  auto pad = [](double lo, double hi) {
+    const double d = std::max(0.05 * (hi - lo), 0.02);
+    return std::pair{lo - d, hi + d};
+  };
+  if (spec.log_x && range[0] <= range[1]) {
+    auto [lo, hi] = pad(range[0], range[1]);
+    log_ticks(chart->GetAxis(vtkAxis::BOTTOM), lo, hi);
+  }
+  if (spec.log_y && range[2] <= range[3]) {
+    auto [lo, hi] = pad(range[2], range[3]);
+    log_ticks(chart->GetAxis(vtkAxis::LEFT), lo, hi);
+  }
   chart->SetShowLegend(true);
   chart->GetLegend()->SetHorizontalAlignment(spec.legend_left ? vtkChartLegend::LEFT : vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
@@ -185,7 +195,8 @@ void write_heat_map_png(const HeatMap& spec, const std::string& path) {
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), spec.x_label);
   style_axis(chart->GetAxis(vtkAxis::LEFT), spec.y_label);
   // The image spans exactly the grid (cell i covers [x_lo + i dx, x_lo + (i+1) dx]).
-  for (auto [which, lo, hi] : {std::tuple{vtkAxis::BOTTOM, spec.x_lo, spec.x_hi}, std::tuple{vtkAxis::LEFT, spec.y_lo, spec.y_hi}}) {
+  for (auto [which, lo, hi] :
+       {std::tuple{vtkAxis::BOTTOM, spec.x_lo, spec.x_hi}, std::tuple{vtkAxis::LEFT, spec.y_lo, spec.y_hi}}) {
     chart->GetAxis(which)->SetBehavior(vtkAxis::FIXED);
     chart->GetAxis(which)->SetRange(lo, hi);
   }

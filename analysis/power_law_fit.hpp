@@ -8,12 +8,12 @@
 namespace crater::analysis {
 
 struct PowerLawFit {
-  std::size_t n = 0;               // points used (x, y > 0 and inside the range)
+  std::size_t n = 0;  // points used (x, y > 0 and inside the range)
   double exponent = 0, exponent_se = 0;
-  double prefactor = 0;            // exp(intercept of the log fit)
+  double prefactor = 0;  // exp(intercept of the log fit)
   double confidence = 0.95;
   double exponent_low = 0, exponent_high = 0;  // the confidence interval
-  double x_min = 0, x_max = 0;     // fit range actually used
+  double x_min = 0, x_max = 0;                 // fit range actually used
 };
 
 // Points with x or y <= 0 or x outside [x_lo, x_hi] are left out. Needs n >= 3 after that

@@ -12,21 +12,21 @@ namespace crater::analysis {
 
 struct RunParameters {
   int dimension = 2;
-  double v_a = 0;                  // m/s, the study's acoustic speed scale
-  double v0 = 0, v0_over_va = 0;   // m/s
-  double force_scale = 0;          // N: k_n D_p (Hooke) or k_n D_p^2 (Hertz), for F/(k_n D)
-  double d_p = 0;                  // m
-  double gravity = 0;              // m/s^2
-  double intruder_diameter = 0;    // m
-  double intruder_mass = 0;        // kg
-  double launch_gap = 0;           // m, gap between intruder bottom and bed surface at launch
+  double v_a = 0;                 // m/s, the study's acoustic speed scale
+  double v0 = 0, v0_over_va = 0;  // m/s
+  double force_scale = 0;         // N: k_n D_p (Hooke) or k_n D_p^2 (Hertz), for F/(k_n D)
+  double d_p = 0;                 // m
+  double gravity = 0;             // m/s^2
+  double intruder_diameter = 0;   // m
+  double intruder_mass = 0;       // kg
+  double launch_gap = 0;          // m, gap between intruder bottom and bed surface at launch
 };
 
 struct IntruderTrack {
-  std::vector<double> time;        // s
-  std::vector<double> height;      // m, vertical coordinate of the centre
-  std::vector<double> velocity;    // m/s, vertical component (negative downward)
-  std::vector<double> force;       // N, vertical component of the contact force (positive up)
+  std::vector<double> time;      // s
+  std::vector<double> height;    // m, vertical coordinate of the centre
+  std::vector<double> velocity;  // m/s, vertical component (negative downward)
+  std::vector<double> force;     // N, vertical component of the contact force (positive up)
 };
 
 struct RunDirectory {
@@ -39,8 +39,8 @@ struct RunDirectory {
 // Throws InputError naming the file when scene.toml or intruder.csv is missing or bad.
 RunDirectory load_run_directory(const std::string& dir);
 
-bool is_sweep_directory(const std::string& dir);   // has sweep.csv
-bool is_run_directory(const std::string& dir);     // has intruder.csv
+bool is_sweep_directory(const std::string& dir);  // has sweep.csv
+bool is_run_directory(const std::string& dir);    // has intruder.csv
 
 // Run sub-directories of a sweep, sorted by name.
 std::vector<std::string> sweep_runs(const std::string& dir);

@@ -6,11 +6,15 @@
 namespace crater::analysis {
 
 Peak find_peak(const std::vector<double>& time, const std::vector<double>& value) {
-  if (value.empty() || time.size() != value.size()) throw std::invalid_argument("find_peak: empty or mismatched series");
+  if (value.empty() || time.size() != value.size())
+    throw std::invalid_argument("find_peak: empty or mismatched series");
   Peak p;
   p.value = value[0];
   for (std::size_t i = 1; i < value.size(); ++i)
-    if (value[i] > p.value) { p.value = value[i]; p.index = i; }
+    if (value[i] > p.value) {
+      p.value = value[i];
+      p.index = i;
+    }
   p.time = time[p.index];
   return p;
 }

@@ -79,21 +79,36 @@ int cmd_analyze(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw InputError(a + ": needs a value");
       return args[++i];
     };
-    if (a == "--bins") options.bins.count_2d = static_cast<int>(parse_count(a, value(), 4));
-    else if (a == "--polar-bins") options.bins.polar_3d = static_cast<int>(parse_count(a, value(), 2));
-    else if (a == "--azimuthal-bins") options.bins.azimuthal_3d = static_cast<int>(parse_count(a, value(), 2));
-    else if (a == "--sigmas") options.arrival.noise_sigmas = parse_number(a, value());
-    else if (a == "--depths") options.depths = parse_list(a, value());
-    else if (a == "--depth-count") options.depth_count = static_cast<int>(parse_count(a, value(), 2));
-    else if (a == "--smooth") options.smoothing_half_width = parse_count(a, value(), 0);
-    else if (a == "--fit-min") options.fit_lo = parse_number(a, value());
-    else if (a == "--fit-max") options.fit_hi = parse_number(a, value());
-    else if (a == "--confidence") options.confidence = parse_number(a, value());
-    else if (a == "--map-cells") options.map_cells = parse_count(a, value(), 1);
-    else if (a == "--no-plots") plots = false;
-    else if (!a.empty() && a[0] == '-') throw InputError("unknown option '" + a + "'; see crater analyze --help");
-    else if (dir.empty()) dir = a;
-    else throw InputError("expected one directory, got '" + dir + "' and '" + a + "'");
+    if (a == "--bins")
+      options.bins.count_2d = static_cast<int>(parse_count(a, value(), 4));
+    else if (a == "--polar-bins")
+      options.bins.polar_3d = static_cast<int>(parse_count(a, value(), 2));
+    else if (a == "--azimuthal-bins")
+      options.bins.azimuthal_3d = static_cast<int>(parse_count(a, value(), 2));
+    else if (a == "--sigmas")
+      options.arrival.noise_sigmas = parse_number(a, value());
+    else if (a == "--depths")
+      options.depths = parse_list(a, value());
+    else if (a == "--depth-count")
+      options.depth_count = static_cast<int>(parse_count(a, value(), 2));
+    else if (a == "--smooth")
+      options.smoothing_half_width = parse_count(a, value(), 0);
+    else if (a == "--fit-min")
+      options.fit_lo = parse_number(a, value());
+    else if (a == "--fit-max")
+      options.fit_hi = parse_number(a, value());
+    else if (a == "--confidence")
+      options.confidence = parse_number(a, value());
+    else if (a == "--map-cells")
+      options.map_cells = parse_count(a, value(), 1);
+    else if (a == "--no-plots")
+      plots = false;
+    else if (!a.empty() && a[0] == '-')
+      throw InputError("unknown option '" + a + "'; see crater analyze --help");
+    else if (dir.empty())
+      dir = a;
+    else
+      throw InputError("expected one directory, got '" + dir + "' and '" + a + "'");
   }
   if (dir.empty()) throw InputError("expected a run or sweep directory: crater analyze DIR");
   if (!(options.confidence > 0 && options.confidence < 1)) throw InputError("--confidence must be in (0, 1)");
@@ -110,8 +125,10 @@ int cmd_analyze(const std::vector<std::string>& args) {
   // Tables first, then the PNGs: a plotting failure leaves every table in place.
   for (auto& out : outputs) {
     std::vector<std::string> pngs;
-    if (plots) pngs = analysis::draw_plots(out);
-    else out.note("plots not drawn (--no-plots)");
+    if (plots)
+      pngs = analysis::draw_plots(out);
+    else
+      out.note("plots not drawn (--no-plots)");
     report(out, pngs, stdout);
   }
   return kExitOk;

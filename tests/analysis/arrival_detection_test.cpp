@@ -1,10 +1,10 @@
 // Arrival of a synthetic front at the wall is found within one sample.
+#include "analysis/arrival_detection.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "analysis/arrival_detection.hpp"
 
 using namespace crater::analysis;
 
@@ -32,7 +32,10 @@ TEST(ArrivalDetection, FindsAStepFrontWithinOneSample) {
 
 TEST(ArrivalDetection, DropsCountAsWellAsRises) {
   std::vector<double> t, f;
-  for (int i = 0; i < 100; ++i) { t.push_back(i); f.push_back(i < 60 ? 10.0 : 9.0); }
+  for (int i = 0; i < 100; ++i) {
+    t.push_back(i);
+    f.push_back(i < 60 ? 10.0 : 9.0);
+  }
   const Arrival a = detect_arrival(t, f, 20.5);
   ASSERT_TRUE(a.time.has_value());
   EXPECT_EQ(*a.index, 60u);  // noise-free: the relative floor (1e-6 |baseline|) sets the threshold

@@ -1,11 +1,11 @@
 // The drag-law test: sampling a + g and V^2 at depths from a trajectory, and the F-test
 // of a common slope (parallel lines accepted at the nominal rate, crossing lines rejected).
+#include "analysis/drag_law_test.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "analysis/drag_law_test.hpp"
 
 using namespace crater::analysis;
 
@@ -20,7 +20,11 @@ Trajectory inertial_drag_trajectory(double v0, double c, double h, double g, dou
   const double dt = sample_dt / 200;
   int step = 0;
   while (V > 0.05 * v0 && time < 2.0) {
-    if (step % 200 == 0) { t.time.push_back(time); t.depth.push_back(z); t.velocity.push_back(-V); }
+    if (step % 200 == 0) {
+      t.time.push_back(time);
+      t.depth.push_back(z);
+      t.velocity.push_back(-V);
+    }
     // midpoint rule
     const double acc = g - (c * z + h * V * V);  // dV/dt
     const double zm = z + 0.5 * dt * V, Vm = V + 0.5 * dt * acc;

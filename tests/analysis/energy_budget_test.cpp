@@ -1,10 +1,11 @@
 // Energy closure from energy.csv channels; dissipation map from per-grain totals.
+#include "analysis/energy_budget.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "analysis/dissipation_map.hpp"
-#include "analysis/energy_budget.hpp"
 #include "sim/scene.hpp"
 
 using namespace crater;
@@ -21,10 +22,14 @@ CsvTable ledger(double leak_per_row) {
   for (int i = 0; i < 5; ++i) {
     // 100 J of kinetic energy handed over to the other channels, plus a leak
     const double moved = 20.0 * i;
-    const std::vector<double> c = {100 - moved, 0, 50, 0.25 * moved, 0.25 * moved, 0.5 * moved + leak_per_row * i, 0, 0};
+    const std::vector<double> c = {100 - moved, 0, 50, 0.25 * moved, 0.25 * moved, 0.5 * moved + leak_per_row * i,
+                                   0,           0};
     t.columns[0].push_back(0.1 * i);
     double sum = 0;
-    for (std::size_t k = 0; k < c.size(); ++k) { t.columns[k + 1].push_back(c[k]); sum += c[k]; }
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      t.columns[k + 1].push_back(c[k]);
+      sum += c[k];
+    }
     t.columns.back().push_back(sum);
   }
   return t;

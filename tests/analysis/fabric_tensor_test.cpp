@@ -1,11 +1,11 @@
 // Normal-force anisotropy: isotropic sets, the analytic all-vertical case, rotations,
 // the 2D formula of DESIGN.md, and the extraction of contacts from a frame.
+#include "analysis/fabric_tensor.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "analysis/fabric_tensor.hpp"
 
 using namespace crater;
 using namespace crater::analysis;

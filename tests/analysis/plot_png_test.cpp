@@ -1,11 +1,12 @@
 // Plots drawn off-screen (no X): size as asked, curves in their colours, log axes, heat map.
+#include "analysis/plot_png.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
-#include "analysis/plot_png.hpp"
 #include "png_check.hpp"
 
 using namespace crater::analysis;
@@ -16,18 +17,17 @@ std::string out_path(const char* name) { return (std::filesystem::path(CRATER_TE
 
 TEST(PlotPng, LinePlotWithRightAxisHasBothCurveColours) {
   unsetenv("DISPLAY");
-  LinePlot p;
-  p.title = "two axes";
-  p.x_label = "time (s)";
-  p.y_label = "force (N)";
+  LinePlot p = line_plot("two_axes.png", "two axes", "time (s)", "force (N)");
   p.y_right_label = "a_n (-)";
   p.width = 640;
   p.height = 480;
   PlotSeries a{"force", {}, {}, palette_colour(0), false, false};
   PlotSeries b{"a_n", {}, {}, palette_colour(1), false, true};
   for (int i = 0; i < 100; ++i) {
-    a.x.push_back(i * 1e-3); a.y.push_back(1e4 * std::sin(i * 0.1));
-    b.x.push_back(i * 1e-3); b.y.push_back(0.2 + 0.1 * std::cos(i * 0.1));
+    a.x.push_back(i * 1e-3);
+    a.y.push_back(1e4 * std::sin(i * 0.1));
+    b.x.push_back(i * 1e-3);
+    b.y.push_back(0.2 + 0.1 * std::cos(i * 0.1));
   }
   p.series = {a, b};
   write_line_plot_png(p, out_path("two_axes.png"));
@@ -40,12 +40,10 @@ TEST(PlotPng, LinePlotWithRightAxisHasBothCurveColours) {
 }
 
 TEST(PlotPng, LogLogPointsAreDrawn) {
-  LinePlot p;
-  p.title = "log-log";
-  p.x_label = "V0/V_a (-)";
-  p.y_label = "F (-)";
+  LinePlot p = line_plot("log_log.png", "log-log", "V0/V_a (-)", "F (-)");
   p.log_x = p.log_y = true;
-  p.series.push_back({"points", {0.01, 0.02, 0.05, 0.1, -1.0}, {1e-3, 3e-3, 1e-2, 4e-2, 1.0}, palette_colour(2), true, false});
+  p.series.push_back(
+      {"points", {0.01, 0.02, 0.05, 0.1, -1.0}, {1e-3, 3e-3, 1e-2, 4e-2, 1.0}, palette_colour(2), true, false});
   write_line_plot_png(p, out_path("log_log.png"));
   const auto img = crater::test::read_png(out_path("log_log.png"));
   ASSERT_TRUE(img.valid);
@@ -61,7 +59,10 @@ TEST(PlotPng, HeatMapShowsItsHotCell) {
   h.value_label = "energy (J)";
   h.nx = 20;
   h.ny = 10;
-  h.x_lo = 0; h.x_hi = 2; h.y_lo = 0; h.y_hi = 1;
+  h.x_lo = 0;
+  h.x_hi = 2;
+  h.y_lo = 0;
+  h.y_hi = 1;
   h.values.assign(200, 0.0);
   h.values[5 * 20 + 10] = 3.0;
   write_heat_map_png(h, out_path("heat.png"));

@@ -1,13 +1,13 @@
 #include "png_check.hpp"
 
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
-
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
 
 namespace crater::test {
 

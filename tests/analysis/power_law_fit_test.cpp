@@ -1,16 +1,18 @@
 // The power-law fit recovers a known exponent, and its 95% interval covers the truth at
 // the stated rate over many noisy data sets.
+#include "analysis/power_law_fit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "analysis/power_law_fit.hpp"
-
 using namespace crater::analysis;
 
 namespace {
-struct Sample { std::vector<double> x, y; };
+struct Sample {
+  std::vector<double> x, y;
+};
 Sample noisy_power_law(std::size_t n, double prefactor, double exponent, double log_sigma, std::mt19937_64& rng) {
   std::normal_distribution<double> noise(0, log_sigma);
   Sample s;

@@ -1,7 +1,7 @@
 // Distribution functions against tabulated values.
-#include <gtest/gtest.h>
-
 #include "analysis/statistics.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace crater::analysis;
 
@@ -27,6 +27,6 @@ TEST(Statistics, FUpperTailMatchesTables) {
 }
 
 TEST(Statistics, IncompleteBetaKnownValues) {
-  EXPECT_NEAR(regularized_incomplete_beta(1, 1, 0.3), 0.3, 1e-14);          // uniform
-  EXPECT_NEAR(regularized_incomplete_beta(2, 3, 0.4), 0.5248, 1e-12);       // polynomial
+  EXPECT_NEAR(regularized_incomplete_beta(1, 1, 0.3), 0.3, 1e-14);     // uniform
+  EXPECT_NEAR(regularized_incomplete_beta(2, 3, 0.4), 0.5248, 1e-12);  // polynomial
 }

@@ -63,9 +63,10 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
   FILE* energy = open(fs::path(dir) / "energy.csv");
   std::fprintf(intruder, "step,time,x,y,z,vx,vy,vz,fx,fy,fz\n");
   std::fprintf(wall, "step,time,fx,fy,fz\n");
-  std::fprintf(energy, "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,"
-                       "elastic_tangential,dissipated_normal_damping,dissipated_tangential_damping,"
-                       "dissipated_sliding,total\n");
+  std::fprintf(energy,
+               "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,"
+               "elastic_tangential,dissipated_normal_damping,dissipated_tangential_damping,"
+               "dissipated_sliding,total\n");
   std::mt19937_64 rng(static_cast<std::uint64_t>(v0_over_va * 1e6));
   std::normal_distribution<double> wall_noise(0, 1e-5);
   const double weight = 1700.0, bed_potential = 4000.0, elastic = 2.5;
@@ -79,7 +80,10 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
   int rest_rows = 0;
   for (long row = 0; rest_rows < 20 && t < 1.0; ++row) {
     const double f = m * contact_acc(y, v);
-    if (f > truth.f_max) { truth.f_max = f; truth.f_max_time = t; }
+    if (f > truth.f_max) {
+      truth.f_max = f;
+      truth.f_max_time = t;
+    }
     const double rise = t > truth.arrival_time ? 200 * (1 - std::exp(-(t - truth.arrival_time) / 1e-3)) : 0.0;
     const double load = weight + wall_noise(rng) + rise;
     if (scene.dimension == 2) {
@@ -93,7 +97,12 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
     const double dissipated = e0 - 0.5 * m * v * v - m * g * y;
     std::fprintf(energy, "%ld,%.17g,%.17g,0,%.17g,%.17g,0,%.17g,0,0,%.17g\n", row * 10, t, kinetic, grav, elastic,
                  dissipated, kinetic + grav + elastic + dissipated);
-    if (v >= 0) { ++rest_rows; v = 0; t += truth.sample_dt; continue; }
+    if (v >= 0) {
+      ++rest_rows;
+      v = 0;
+      t += truth.sample_dt;
+      continue;
+    }
     for (int s = 0; s < substeps && v < 0; ++s) {
       const double am = contact_acc(y, v) - g;
       const double ym = y + 0.5 * dt * v, vm = v + 0.5 * dt * am;
@@ -106,10 +115,11 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
   std::fclose(wall);
   std::fclose(energy);
   FILE* summary = open(fs::path(dir) / "summary.csv");
-  std::fprintf(summary, "v0_over_va,v0,b_study,b_measured,f_max,f_max_over_knd,time_to_peak,penetration_depth,"
-                        "stop_time,max_overlap_over_d,run_time\n");
-  std::fprintf(summary, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,1\n", v0_over_va, p.v0,
-               p.b_study, p.b_measured, truth.f_max, truth.f_max / (p.stiffness_scale * p.d_p),
+  std::fprintf(summary,
+               "v0_over_va,v0,b_study,b_measured,f_max,f_max_over_knd,time_to_peak,penetration_depth,"
+               "stop_time,max_overlap_over_d,run_time\n");
+  std::fprintf(summary, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,1\n", v0_over_va, p.v0, p.b_study,
+               p.b_measured, truth.f_max, truth.f_max / (p.stiffness_scale * p.d_p),
                truth.f_max_time - truth.impact_time, y0 - y, t, 0.02 + 0.5 * v0_over_va);
   std::fclose(summary);
   return truth;
@@ -119,8 +129,9 @@ std::vector<SyntheticTruth> write_synthetic_sweep(const std::string& dir, const 
   std::vector<SyntheticTruth> out;
   fs::create_directories(dir);
   FILE* sweep = open(fs::path(dir) / "sweep.csv");
-  std::fprintf(sweep, "v0_over_va,v0,b_study,b_measured,f_max,f_max_over_knd,time_to_peak,penetration_depth,"
-                      "stop_time,max_overlap_over_d,run_time\n");
+  std::fprintf(sweep,
+               "v0_over_va,v0,b_study,b_measured,f_max,f_max_over_knd,time_to_peak,penetration_depth,"
+               "stop_time,max_overlap_over_d,run_time\n");
   std::mt19937_64 rng(99);
   std::normal_distribution<double> scatter(0, 0.05);
   for (std::size_t i = 0; i < speeds.size(); ++i) {

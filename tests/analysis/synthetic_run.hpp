@@ -6,24 +6,24 @@
 #include <string>
 #include <vector>
 
-#include "sim/snapshot.hpp"
 #include "io/snapshot_source.hpp"
+#include "sim/snapshot.hpp"
 
 namespace crater::test {
 
 struct SyntheticTruth {
   double v0_over_va = 0, v0 = 0, v_a = 0;
-  double impact_time = 0;       // s
-  double arrival_time = 0;      // s, the front at the wall
-  double bed_height = 0;        // m
-  double front_speed = 0;       // m/s
-  double sample_dt = 0;         // s, between rows of intruder.csv / wall.csv
-  double f_max = 0;             // N, largest force in intruder.csv
-  double f_max_time = 0;        // s
+  double impact_time = 0;   // s
+  double arrival_time = 0;  // s, the front at the wall
+  double bed_height = 0;    // m
+  double front_speed = 0;   // m/s
+  double sample_dt = 0;     // s, between rows of intruder.csv / wall.csv
+  double f_max = 0;         // N, largest force in intruder.csv
+  double f_max_time = 0;    // s
 };
 
-inline constexpr double kDragC = 300.0;   // 1/s^2
-inline constexpr double kDragH = 0.4;     // 1/m
+inline constexpr double kDragC = 300.0;  // 1/s^2
+inline constexpr double kDragH = 0.4;    // 1/m
 inline constexpr double kSweepExponent = 1.4;
 inline constexpr double kSweepPrefactor = 0.5;
 

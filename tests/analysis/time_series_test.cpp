@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "analysis/time_series.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace crater::analysis;
 
