@@ -170,27 +170,49 @@ void drag_law_outputs(const std::vector<RunDirectory>& runs, const AnalysisOptio
   out.line_plots.push_back(plot);
 }
 
-void propagation_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& out) {
-  std::vector<double> label, arrival, speed, ratio;
+// One row per run from a one-row table each run's analysis wrote (RUN/plots/file):
+// the run's V0/V_a first, then the named columns. Runs without the table are left out.
+std::vector<std::vector<double>> per_run_rows(const std::vector<RunDirectory>& runs, const std::string& file,
+                                              const std::vector<std::string>& columns) {
+  std::vector<std::vector<double>> table(columns.size() + 1);
   for (const auto& run : runs) {
-    const fs::path p = fs::path(run.path) / "plots" / "wall_arrival.csv";
+    const fs::path p = fs::path(run.path) / "plots" / file;
     if (!fs::exists(p)) continue;
-    const CsvTable a = read_csv(p.string());
-    label.push_back(run.parameters.v0_over_va);
-    arrival.push_back(a.column("travel_time_s")[0]);
-    speed.push_back(a.column("propagation_speed_m_per_s")[0]);
-    ratio.push_back(a.column("speed_over_va")[0]);
+    const CsvTable t = read_csv(p.string());
+    table[0].push_back(run.parameters.v0_over_va);
+    for (std::size_t k = 0; k < columns.size(); ++k) table[k + 1].push_back(t.column(columns[k]).at(0));
   }
-  if (label.empty()) {
+  return table;
+}
+
+void propagation_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& out) {
+  const auto rows =
+      per_run_rows(runs, "wall_arrival.csv", {"travel_time_s", "propagation_speed_m_per_s", "speed_over_va"});
+  if (rows[0].empty()) {
     out.note("propagation speed skipped: no run has wall.csv");
     return;
   }
   out.table("propagation_speed.csv", {"v0_over_va", "travel_time_s", "propagation_speed_m_per_s", "speed_over_va"},
-            {label, arrival, speed, ratio});
+            rows);
   LinePlot p =
       line_plot("propagation_speed.png", "Propagation speed of the first disturbance (time of flight to the wall)",
                 "V0/V_a (-)", "propagation speed / V_a (-)");
-  p.series.push_back(markers("c/V_a", label, ratio, palette_colour(0)));
+  p.series.push_back(markers("c/V_a", rows[0], rows[3], palette_colour(0)));
+  out.line_plots.push_back(p);
+}
+
+// The study: the lag between the network's reorganisation and the intruder force
+// decreases with the impact speed.
+void anisotropy_lag_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& out) {
+  const auto rows = per_run_rows(runs, "anisotropy_peaks.csv", {"a_n_peak", "a_n_peak_time_s", "lag_s"});
+  if (rows[0].empty()) {
+    out.note("anisotropy lag against V0/V_a skipped: no run has frames with contacts");
+    return;
+  }
+  out.table("anisotropy_lag.csv", {"v0_over_va", "a_n_peak", "a_n_peak_time_s", "lag_s"}, rows);
+  LinePlot p = line_plot("anisotropy_lag.png", "Lag of the intruder-force peak behind the a_n peak", "V0/V_a (-)",
+                         "t(force peak) - t(a_n peak) (s)");
+  p.series.push_back(markers("lag", rows[0], rows[3], palette_colour(0)));
   out.line_plots.push_back(p);
 }
 
@@ -220,6 +242,7 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
     trajectory_outputs(runs, out);
     drag_law_outputs(runs, options, out);
     propagation_outputs(runs, out);
+    anisotropy_lag_outputs(runs, out);
   }
   outputs.push_back(std::move(out));
   return outputs;

@@ -18,3 +18,10 @@ target_compile_definitions(test_analysis PRIVATE
   CRATER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_analysis crater)
 gtest_discover_tests(test_analysis DISCOVERY_TIMEOUT 60)
+
+# With io/ merged, the frames path end to end: run.h5 written by io's archive sink and
+# read back by `crater analyze` through open_snapshots.
+if(TARGET crater_io)
+  target_sources(test_analysis PRIVATE analyze_archive_test.cpp)
+  target_link_libraries(test_analysis PRIVATE crater_io)
+endif()

@@ -152,6 +152,8 @@ TEST(Analyze, CommandOnASweepWritesEveryTable) {
   for (double s : fits.column("slope_per_m")) EXPECT_NEAR(s, test::kDragH, 0.01 * test::kDragH);
   EXPECT_NE(output.find("drag law:"), std::string::npos) << output;
   EXPECT_NE(output.find("anisotropy and dissipation map skipped"), std::string::npos) << output;
+  EXPECT_NE(output.find("anisotropy lag against V0/V_a skipped"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(plots / "anisotropy_lag.csv"));
   // Every plot: a PNG of the default size with its curves' colours.
   const std::vector<Rgb> first = {palette_colour(0)}, two = {palette_colour(0), palette_colour(1)};
   std::vector<Rgb> per_run;
@@ -175,6 +177,29 @@ TEST(Analyze, CommandOnASweepWritesEveryTable) {
   const CsvTable propagation = read_csv((plots / "propagation_speed.csv").string());
   ASSERT_EQ(propagation.rows(), speeds.size());
   for (double r : propagation.column("speed_over_va")) EXPECT_NEAR(r, 0.8, 0.02);
+}
+
+TEST(Analyze, SweepWithFramesTabulatesTheAnisotropyLag) {
+  const fs::path dir = fresh_dir("analyze_sweep_frames");
+  const std::vector<double> speeds = {0.02, 0.04, 0.06};
+  const auto truths = test::write_synthetic_sweep(dir.string(), speeds);
+  // Each run's a_n peaks a different time after its force peak: 2, 4, 6 ms.
+  auto opener = [&](const std::string& run_dir, std::string&) -> std::unique_ptr<SnapshotSource> {
+    for (std::size_t i = 0; i < speeds.size(); ++i)
+      if (fs::path(run_dir).filename() == "run_0" + std::to_string(i))
+        return std::make_unique<test::SyntheticFrames>(truths[i].f_max_time + 0.03, 101,
+                                                       truths[i].f_max_time + 2e-3 * (i + 1), 5e-3);
+    return nullptr;
+  };
+  const auto outputs = analyze_sweep(dir.string(), {}, opener);
+  ASSERT_EQ(outputs.size(), speeds.size() + 1);
+  const CsvTable lag = read_csv((dir / "plots" / "anisotropy_lag.csv").string());
+  ASSERT_EQ(lag.rows(), speeds.size());
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    EXPECT_DOUBLE_EQ(lag.column("v0_over_va")[i], speeds[i]);
+    const double frame_interval = (truths[i].f_max_time + 0.03) / 100;
+    EXPECT_NEAR(lag.column("lag_s")[i], -2e-3 * (i + 1), frame_interval);
+  }
 }
 
 TEST(Analyze, ThreeDimensionalRunReadsTheZColumns) {
