@@ -148,10 +148,15 @@ AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& optio
   energy_outputs(run, out);
   std::string why_not;
   std::unique_ptr<SnapshotSource> frames = open_frames ? open_frames(run.path, why_not) : nullptr;
-  if (frames)
-    analyze_frames(*frames, run, impact, options.bins, options.map_cells, out);
-  else
+  if (frames) {
+    try {
+      analyze_frames(*frames, run, impact, options.bins, options.map_cells, out);
+    } catch (const std::exception& e) {  // a damaged frame: the tables above still stand
+      out.note(std::string("anisotropy and dissipation map stopped: ") + e.what());
+    }
+  } else {
     out.note("anisotropy and dissipation map skipped: " + (open_frames ? why_not : std::string("no frame reader")));
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 // `crater analyze DIR`: tables and plots of every observable a run or sweep directory holds.
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,7 +49,12 @@ analysis::FrameOpener frame_opener() {
       return nullptr;
     }
 #ifdef CRATER_HAVE_FRAME_READER
-    return open_snapshots(dir);
+    try {
+      return open_snapshots(dir);
+    } catch (const std::exception& e) {  // an unreadable archive costs the frame observables only
+      why_not = e.what();
+      return nullptr;
+    }
 #else
     why_not = "this crater was built without the frame reader (io/), so " + archive + " cannot be read";
     return nullptr;

@@ -9,6 +9,7 @@
 #include "analysis/csv_table.hpp"
 #include "analysis/plot_png.hpp"
 #include "png_check.hpp"
+#include "sim/scene.hpp"
 #include "synthetic_run.hpp"
 
 using namespace crater;
@@ -177,6 +178,23 @@ TEST(Analyze, CommandOnASweepWritesEveryTable) {
   const CsvTable propagation = read_csv((plots / "propagation_speed.csv").string());
   ASSERT_EQ(propagation.rows(), speeds.size());
   for (double r : propagation.column("speed_over_va")) EXPECT_NEAR(r, 0.8, 0.02);
+}
+
+TEST(Analyze, DamagedFramesCostOnlyTheFrameObservables) {
+  const fs::path dir = fresh_dir("analyze_damaged_frames");
+  test::write_synthetic_run(dir.string(), 0.03);
+  struct Broken : SnapshotSource {
+    std::size_t frame_count() const override { return 3; }
+    Snapshot read(std::size_t) const override { throw InputError("run.h5: frame 000001 is truncated"); }
+  };
+  auto opener = [](const std::string&, std::string&) -> std::unique_ptr<SnapshotSource> {
+    return std::make_unique<Broken>();
+  };
+  const AnalysisOutput out = analyze_run(load_run_directory(dir.string()), {}, opener);
+  EXPECT_TRUE(fs::exists(dir / "plots" / "wall_arrival.csv"));
+  bool noted = false;
+  for (const auto& n : out.notes) noted |= n.find("stopped: run.h5: frame 000001 is truncated") != std::string::npos;
+  EXPECT_TRUE(noted);
 }
 
 TEST(Analyze, SweepWithFramesTabulatesTheAnisotropyLag) {
