@@ -6,10 +6,17 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <vtkAutoInit.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
+
+// Register VTK's OpenGL implementations (render window, text, 2D context device for
+// charts) for every program that makes a HeadlessContext, whatever its own CMake says.
+VTK_MODULE_INIT(vtkRenderingOpenGL2);
+VTK_MODULE_INIT(vtkRenderingFreeType);
+VTK_MODULE_INIT(vtkRenderingContextOpenGL2);
 
 namespace crater {
 
@@ -151,7 +158,7 @@ int HeadlessContext::gl_minor() const {
   window_->GetOpenGLVersion(major, minor);
   return minor;
 }
-std::string HeadlessContext::gl_renderer() const {
+std::string HeadlessContext::capabilities() const {
   const char* s = window_->ReportCapabilities();
   return s ? s : "";
 }

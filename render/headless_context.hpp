@@ -8,6 +8,7 @@
 //   ctx.window()->AddRenderer(renderer);          // or a vtkContextView's renderer
 //   ctx.window()->Render();
 //   ctx.read_rgb(pixels);                         // width*height*3 bytes, top row first
+// Charts: vtkContextView::SetRenderWindow(ctx.window()), then Render() and read_rgb().
 //
 // One context per thread; the window lives as long as the HeadlessContext. Throws
 // std::runtime_error naming the EGL/GL step that failed.
@@ -37,10 +38,11 @@ class HeadlessContext {
   void make_current() const;
   // True once VTK has initialised its OpenGL state on this context (GLEW included).
   bool initialised() const;
-  // "major.minor" of the context and the renderer string, after the first Render().
+  // OpenGL version of the context and VTK's capability report (vendor, renderer, version),
+  // after the first Render().
   int gl_major() const;
   int gl_minor() const;
-  std::string gl_renderer() const;
+  std::string capabilities() const;
 
   // The last rendered frame as rgb24, rows top to bottom (the order video and PNG want);
   // resizes `rgb` to width*height*3 (no allocation once it has that size).
