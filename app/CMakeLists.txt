@@ -9,8 +9,9 @@ add_executable(crater
   bed_source.cpp
   impact.cpp
   cmd_sweep.cpp
+  cmd_analyze.cpp
 )
 # `crater render`'s argument parsing is a library of its own so tests can use it.
 add_library(crater_render_cli STATIC render_arguments.cpp)
 target_link_libraries(crater_render_cli PUBLIC crater_render)
-target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli)
+target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli crater_analysis)

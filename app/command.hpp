@@ -25,5 +25,6 @@ int cmd_run(const std::vector<std::string>& args);
 int cmd_prepare(const std::vector<std::string>& args);
 int cmd_sweep(const std::vector<std::string>& args);
 int cmd_render(const std::vector<std::string>& args);
+int cmd_analyze(const std::vector<std::string>& args);
 
 }  // namespace crater

@@ -17,3 +17,4 @@ target_compile_definitions(test_app PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DI
 add_dependencies(test_app crater)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 add_subdirectory(render)
+add_subdirectory(analysis)
