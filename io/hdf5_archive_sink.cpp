@@ -76,25 +76,13 @@ void Hdf5ArchiveSink::write(const Snapshot& s) {
   hdf5::write_attribute(g.get(), "periodic", std::vector<double>{double(s.periodic[0]), double(s.periodic[1]), double(s.periodic[2])});
 
   hdf5::ParallelChunkWriter writer(options_);
-  write_if_present(writer, g.get(), "id", s.id, n, 1);
   static_assert(sizeof(ParticleKind) == 1);
   const auto* kind = reinterpret_cast<const std::uint8_t*>(s.kind.data());
   if (s.kind.size() != n) throw std::invalid_argument("Hdf5ArchiveSink: frame has kind.size() != particle count");
   writer.add(g.get(), "kind", kind, n, 1);
-  write_if_present(writer, g.get(), "radius", s.radius, n, 1);
-  write_if_present(writer, g.get(), "mass", s.mass, n, 1);
-  write_if_present(writer, g.get(), "position", s.position, n, 3);
-  write_if_present(writer, g.get(), "velocity", s.velocity, n, 3);
-  write_if_present(writer, g.get(), "omega", s.omega, n, 3);
-  write_if_present(writer, g.get(), "displacement", s.displacement, n, 3);
-  write_if_present(writer, g.get(), "dissipated", s.dissipated, n, 1);
-
-  write_if_present(writer, g.get(), "contact_i", s.contact_i, m, 1);
-  write_if_present(writer, g.get(), "contact_j", s.contact_j, m, 1);
-  write_if_present(writer, g.get(), "force_normal", s.force_normal, m, 3);
-  write_if_present(writer, g.get(), "force_tangential", s.force_tangential, m, 3);
-  write_if_present(writer, g.get(), "overlap", s.overlap, m, 1);
-  write_if_present(writer, g.get(), "sliding", s.sliding, m, 1);
+  run_archive::for_each_frame_field([&](const auto& f) {
+    write_if_present(writer, g.get(), f.name, s.*f.member, f.per_contact ? m : n, f.columns);
+  });
 
   writer.write();  // the frame's data, compressed on all cores
   hdf5::write_attribute(g.get(), run_archive::kCompleteAttribute, std::int64_t{1});

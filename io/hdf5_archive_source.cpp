@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <string_view>
 
 #include "io/derived_attributes.hpp"
 #include "io/run_archive_layout.hpp"
@@ -75,20 +76,11 @@ Snapshot Hdf5ArchiveSource::read(std::size_t frame) const {
   read_optional(g.get(), "kind", kind, n, 1, where);
   s.kind.assign(n, ParticleKind::grain);
   for (std::size_t k = 0; k < kind.size(); ++k) s.kind[k] = static_cast<ParticleKind>(kind[k]);
-  read_optional(g.get(), "radius", s.radius, n, 1, where);
-  read_optional(g.get(), "mass", s.mass, n, 1, where);
-  read_optional(g.get(), "position", s.position, n, 3, where);
-  read_optional(g.get(), "velocity", s.velocity, n, 3, where);
-  read_optional(g.get(), "omega", s.omega, n, 3, where);
-  read_optional(g.get(), "displacement", s.displacement, n, 3, where);
-  read_optional(g.get(), "dissipated", s.dissipated, n, 1, where);
-
   const std::size_t m = hdf5::has_link(g.get(), "contact_i") ? hdf5::read_dataset(g.get(), "contact_i", s.contact_i, where).rows : 0;
-  read_optional(g.get(), "contact_j", s.contact_j, m, 1, where);
-  read_optional(g.get(), "force_normal", s.force_normal, m, 3, where);
-  read_optional(g.get(), "force_tangential", s.force_tangential, m, 3, where);
-  read_optional(g.get(), "overlap", s.overlap, m, 1, where);
-  read_optional(g.get(), "sliding", s.sliding, m, 1, where);
+  run_archive::for_each_frame_field([&](const auto& f) {
+    const std::string_view name = f.name;
+    if (name != "id" && name != "contact_i") read_optional(g.get(), f.name, s.*f.member, f.per_contact ? m : n, f.columns, where);
+  });
   for (std::size_t c = 0; c < m; ++c) {
     const bool i_ok = s.contact_i[c] >= 0 && static_cast<std::size_t>(s.contact_i[c]) < n;
     const bool j_ok = s.contact_j[c] == kWallIndex || (s.contact_j[c] >= 0 && static_cast<std::size_t>(s.contact_j[c]) < n);
