@@ -15,11 +15,9 @@ target_compile_definitions(test_render PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE
 # Tests run with DISPLAY unset: no X server is involved in rendering.
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
 
-# The command line itself exists once crater_io does (app/CMakeLists.txt).
-if(TARGET crater_io)
-  add_executable(test_render_command render_command_test.cpp)
-  target_link_libraries(test_render_command PRIVATE GTest::gtest_main)
-  target_compile_definitions(test_render_command PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                             CRATER_BINARY="$<TARGET_FILE:crater>")
-  gtest_discover_tests(test_render_command DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
-endif()
+# The command line: bad options -> exit 2 (runs the crater binary).
+add_executable(test_render_command render_command_test.cpp)
+target_link_libraries(test_render_command PRIVATE GTest::gtest_main)
+target_compile_definitions(test_render_command PRIVATE CRATER_BINARY="$<TARGET_FILE:crater>")
+add_dependencies(test_render_command crater)
+gtest_discover_tests(test_render_command DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")

@@ -1,0 +1,86 @@
+// crater run SCENE -o DIR: a whole run of a scene into its run directory.
+#include <omp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/command.hpp"
+#include "app/bed_source.hpp"
+#include "app/impact.hpp"
+#include "app/run_directory.hpp"
+#include "io/output_sinks.hpp"
+#include "sim/bed_hash.hpp"
+#include "sim/checkpoint_state.hpp"
+#include "sim/derived_parameters.hpp"
+#include "sim/impact_run.hpp"
+#include "sim/run_setup.hpp"
+
+namespace crater {
+
+namespace {
+struct RunArgs {
+  std::string scene, dir;
+  int threads = 0;
+  bool quiet = false;
+};
+
+RunArgs parse_run_args(const std::vector<std::string>& a) {
+  RunArgs r;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::string& s = a[k];
+    auto value = [&](const char* opt) {
+      if (k + 1 >= a.size()) throw InputError(std::string(opt) + " needs a value");
+      return a[++k];
+    };
+    if (s == "-o" || s == "--output") r.dir = value("-o");
+    else if (s == "--threads") {
+      std::string v = value("--threads");
+      char* end = nullptr;
+      long t = std::strtol(v.c_str(), &end, 10);
+      if (!end || *end || t < 1 || t > 256) throw InputError("--threads " + v + ": must be an integer from 1 to 256");
+      r.threads = static_cast<int>(t);
+    } else if (s == "--quiet" || s == "-q") r.quiet = true;
+    else if (!s.empty() && s[0] == '-') throw InputError("unknown option '" + s + "'; see crater run --help");
+    else if (r.scene.empty()) r.scene = s;
+    else throw InputError("unexpected argument '" + s + "'; one scene file per run");
+  }
+  if (r.scene.empty()) throw InputError("missing SCENE: crater run SCENE.toml -o DIR");
+  if (r.dir.empty()) throw InputError("missing -o DIR: the run directory to write into");
+  return r;
+}
+}  // namespace
+
+int cmd_run(const std::vector<std::string>& args) {
+  RunArgs a = parse_run_args(args);
+  Scene scene = load_scene(a.scene);
+  DerivedParameters p = derive_parameters(scene);
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  // sinks are built (and their options checked) before anything is written
+  std::vector<std::unique_ptr<SnapshotSink>> sinks = make_output_sinks(scene.output);
+
+  prepare_run_directory(a.dir);
+  write_text_file(a.dir + "/scene.toml", scene.source_text);
+  RunLog log(a.dir + "/log.txt", a.quiet);
+  log.line(describe(scene, p));
+  log.printf("threads          %d", omp_get_max_threads());
+
+  std::unique_ptr<Engine> engine;
+  try {
+    engine = obtain_bed(scene, p, log);
+  } catch (const RunError& e) {
+    log.printf("run stopped: %s", e.what());
+    write_text_file(a.dir + "/FAILED", std::string(e.what()) + "\n");
+    std::fprintf(stderr, "crater run: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  try {
+    run_impact(scene, p, *engine, a.dir, std::move(sinks), log);
+  } catch (const RunError& e) {
+    std::fprintf(stderr, "crater run: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace crater
