@@ -61,13 +61,18 @@ vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const 
                                                    bool dark_background) {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(table);
-  bar->SetTitle(title.c_str());
+  // "name (unit)" on two lines: narrow viewports would clip one long line.
+  std::string two_lines = title;
+  if (const auto paren = two_lines.find(" ("); paren != std::string::npos) two_lines.replace(paren, 1, "\n");
+  bar->SetTitle(two_lines.c_str());
   bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%-#8.3g");
+  bar->SetLabelFormat("%.3g");
   bar->SetOrientationToVertical();
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  bar->GetPositionCoordinate()->SetValue(0.86, 0.12);
-  bar->SetWidth(0.12);
+  // Labels left of the bar, so that they stay inside narrow (side-by-side) viewports.
+  bar->SetTextPositionToPrecedeScalarBar();
+  bar->GetPositionCoordinate()->SetValue(0.85, 0.12);
+  bar->SetWidth(0.13);
   bar->SetHeight(0.7);
   bar->SetBarRatio(0.3);
   bar->UnconstrainedFontSizeOn();

@@ -1,5 +1,6 @@
 #include "render/frame_renderer.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -82,11 +83,15 @@ void FrameRenderer::render(const Snapshot& s) {
   const double aspect =
       static_cast<double>(options_.width) / static_cast<double>(options_.views.size()) / options_.height;
   for (auto& view : views_) view->update(s, geometry_, aspect);
+  // Milliseconds for the impact itself, seconds for long runs (pouring, settling).
+  const bool seconds = std::abs(s.time) >= 1.0;
+  const double t = seconds ? s.time : s.time * 1e3;
+  const char* unit = seconds ? "s" : "ms";
   if (labels_.has_impact)
-    std::snprintf(clock_text_, sizeof clock_text_, "t = %.4g ms    V0/V_a = %.4g    B = %.3g", s.time * 1e3,
+    std::snprintf(clock_text_, sizeof clock_text_, "t = %.6g %s    V0/V_a = %.4g    B = %.3g", t, unit,
                   labels_.v0_over_va, labels_.b);
   else
-    std::snprintf(clock_text_, sizeof clock_text_, "t = %.4g ms", s.time * 1e3);
+    std::snprintf(clock_text_, sizeof clock_text_, "t = %.6g %s", t, unit);
   clock_->SetInput(clock_text_);
   context_.window()->Render();
   context_.read_rgb(rgb_);
