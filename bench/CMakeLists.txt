@@ -1,9 +1,4 @@
 # Benchmarks: not run by CTest (timings belong in reports, not in unit tests).
-add_library(crater_bench_support STATIC synthetic_bed.cpp)
-target_link_libraries(crater_bench_support PUBLIC crater_sim)
-add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE crater_render crater_bench_support)
-
 # Synthetic frames shared by the output tests and the output benchmark.
 add_library(crater_synthetic_frame STATIC synthetic_frame.cpp)
 target_link_libraries(crater_synthetic_frame PUBLIC crater_sim)
@@ -21,3 +16,7 @@ target_link_libraries(crater_lammps_reference PUBLIC crater_sim)
 add_executable(lammps_comparison lammps_comparison.cpp)
 target_link_libraries(crater_lammps_reference PUBLIC crater_sim)
 target_link_libraries(lammps_comparison PRIVATE crater_lammps_reference crater_sim)
+
+# Cost of a rendered frame (docs/rendering.md) for synthetic beds of reference size.
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE crater_render crater_synthetic_frame)

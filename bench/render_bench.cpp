@@ -1,5 +1,6 @@
-// Cost of a rendered frame: ms per frame for synthetic snapshots (bench/synthetic_bed.hpp),
-// median over the runs. Usage:
+// Cost of a rendered frame: ms per frame for synthetic snapshots (bench/synthetic_frame.hpp:
+// lattice beds of reference width with lattice-neighbour and wall contacts), median over
+// the runs. Usage:
 //   render_bench [--grains2d N] [--grains3d N] [--runs R] [--size WxH] [--view NAME]... [--png PREFIX]
 // Prints one line per case; the first frame (shader compilation) is timed apart.
 #include <algorithm>
@@ -9,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/synthetic_bed.hpp"
+#include "bench/synthetic_frame.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/png_still.hpp"
 
@@ -75,12 +76,14 @@ int main(int argc, char** argv) {
   if (views.empty()) views = {crater::ViewKind::force_chains};
   options.views = views;
   options.validate();
-  if (grains2d) run_case("2d", crater::synthetic_bed_2d(grains2d), options, runs, png);
+  const auto seed = 1u;
+  if (grains2d) run_case("2d", crater::make_synthetic_frame(2, static_cast<std::int64_t>(grains2d), seed), options, runs, png);
   if (grains3d) {
-    run_case("3d-whole", crater::synthetic_bed_3d(grains3d), options, runs, png);
+    const crater::Snapshot bed = crater::make_synthetic_frame(3, static_cast<std::int64_t>(grains3d), seed);
+    run_case("3d-whole", bed, options, runs, png);
     crater::RenderOptions slab = options;
     slab.slab = 4;
-    run_case("3d-slab4", crater::synthetic_bed_3d(grains3d), slab, runs, png);
+    run_case("3d-slab4", bed, slab, runs, png);
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 // `crater render` with bad options: exit status 2 and one line naming the option, before
-// any work (built only when the command is, i.e. with crater_io).
+// any work.
 #include <array>
 #include <cstdio>
 #include <filesystem>
