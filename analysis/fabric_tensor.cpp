@@ -73,19 +73,18 @@ Anisotropy force_anisotropy(const std::vector<ContactNormalForce>& contacts, int
     deviator -= (trace / 3) * Eigen::Matrix3d::Identity();
   }
   const Eigen::Matrix3d a = scale * deviator / trace;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(a);
-  // Eigenvalues ascending. In 2D the zz entry is 0 and the 2x2 block has +-a_n; its
-  // largest eigenvalue is still the overall largest unless the block is zero (isotropic).
-  const int top = 2;
-  out.a_n = eig.eigenvalues()(top);
-  Eigen::Vector3d dir = eig.eigenvectors().col(top);
   if (dimension == 2) {
-    out.a_n = std::sqrt(a(0, 0) * a(0, 0) + a(0, 1) * a(0, 1));  // exact 2D form, no eigen ambiguity at 0
+    // The 2x2 block of A is a_n [[cos 2t, sin 2t], [sin 2t, -cos 2t]]: closed form, which is
+    // the study's formula and has no eigenvector ambiguity when a_n -> 0.
+    out.a_n = std::sqrt(a(0, 0) * a(0, 0) + a(0, 1) * a(0, 1));
     double theta = 0.5 * std::atan2(2 * xi(0, 1), xi(0, 0) - xi(1, 1));
     if (theta < 0) theta += M_PI;
     out.theta_f_deg = theta * 180 / M_PI;
   } else {
-    out.theta_f_deg = std::asin(std::min(1.0, std::fabs(dir.z()))) * 180 / M_PI;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(a);  // eigenvalues ascending
+    out.a_n = eig.eigenvalues()(2);
+    const Eigen::Vector3d principal = eig.eigenvectors().col(2);
+    out.theta_f_deg = std::asin(std::min(1.0, std::fabs(principal.z()))) * 180 / M_PI;
   }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) out.xi[3 * r + c] = xi(r, c);
