@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 using namespace crater::analysis;
 
@@ -84,6 +85,7 @@ TEST(DragLaw, FTestRejectsAtTheNominalRateWhenParallel) {
   int rejected = 0;
   const int trials = 2000;
   for (int t = 0; t < trials; ++t) rejected += !test_drag_law(lines({0.5, 0.5, 0.5}, 20.0, rng)).parallel;
+  RecordProperty("rejection_rate", std::to_string(static_cast<double>(rejected) / trials));
   EXPECT_NEAR(static_cast<double>(rejected) / trials, 0.05, 0.015);  // binomial sd 0.005
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 using namespace crater::analysis;
 
@@ -49,6 +50,7 @@ TEST(PowerLawFit, ConfidenceIntervalCoversTheTruthAtNinetyFivePercent) {
     mean_exponent += f.exponent / trials;
   }
   const double rate = static_cast<double>(covered) / trials;
+  RecordProperty("coverage", std::to_string(rate));
   EXPECT_NEAR(rate, 0.95, 0.012);
   EXPECT_NEAR(mean_exponent, 1.5, 0.01);  // unbiased
 }
