@@ -53,8 +53,9 @@ void peak_force_outputs(const CsvTable& sweep, const AnalysisOptions& options, A
       fx.push_back(xi);
       fy.push_back(f.prefactor * std::pow(xi, f.exponent));
     }
-    p.series.push_back(curve(format("fit: exponent %.3f [%.3f, %.3f]", f.exponent, f.exponent_low, f.exponent_high), fx,
-                             fy, palette_colour(1)));
+    p.series.push_back(curve(format("fit over %.3g-%.3g: exponent %.3f, %.0f%% CI %.3f to %.3f", f.x_min, f.x_max,
+                                    f.exponent, 100 * f.confidence, f.exponent_low, f.exponent_high),
+                             fx, fy, palette_colour(1)));
   } catch (const std::invalid_argument& e) {
     out.note(std::string("peak-force fit skipped: ") + e.what());
   }
