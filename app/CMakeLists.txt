@@ -2,12 +2,16 @@ add_executable(crater
   main.cpp
   cmd_info.cpp
   cmd_keys.cpp
+  cmd_run.cpp
+  cmd_prepare.cpp
+  cmd_render.cpp
+  run_directory.cpp
+  bed_source.cpp
+  impact.cpp
+  cmd_sweep.cpp
   cmd_analyze.cpp
 )
-target_link_libraries(crater PRIVATE crater_sim crater_analysis)
-# The frame reader (open_snapshots) lives in io/; until it is built, `crater analyze`
-# says that anisotropy and the dissipation map need it instead of failing to link.
-if(TARGET crater_io)
-  target_link_libraries(crater PRIVATE crater_io)
-  target_compile_definitions(crater PRIVATE CRATER_HAVE_FRAME_READER=1)
-endif()
+# `crater render`'s argument parsing is a library of its own so tests can use it.
+add_library(crater_render_cli STATIC render_arguments.cpp)
+target_link_libraries(crater_render_cli PUBLIC crater_render)
+target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli crater_analysis)

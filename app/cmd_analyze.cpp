@@ -9,6 +9,7 @@
 #include "analysis/analyze_directory.hpp"
 #include "analysis/plot_png.hpp"
 #include "app/command.hpp"
+#include "io/snapshot_source.hpp"
 #include "sim/scene.hpp"
 
 namespace crater {
@@ -48,17 +49,12 @@ analysis::FrameOpener frame_opener() {
       why_not = "no run.h5 in " + dir + " (scene output.hdf5_interval = 0)";
       return nullptr;
     }
-#ifdef CRATER_HAVE_FRAME_READER
     try {
       return open_snapshots(dir);
     } catch (const std::exception& e) {  // an unreadable archive costs the frame observables only
       why_not = e.what();
       return nullptr;
     }
-#else
-    why_not = "this crater was built without the frame reader (io/), so " + archive + " cannot be read";
-    return nullptr;
-#endif
   };
 }
 

@@ -21,6 +21,10 @@ inline constexpr int kExitBadInput = 2;
 
 int cmd_info(const std::vector<std::string>& args);
 int cmd_keys(const std::vector<std::string>& args);
+int cmd_run(const std::vector<std::string>& args);
+int cmd_prepare(const std::vector<std::string>& args);
+int cmd_sweep(const std::vector<std::string>& args);
+int cmd_render(const std::vector<std::string>& args);
 int cmd_analyze(const std::vector<std::string>& args);
 
 }  // namespace crater
