@@ -1,0 +1,11 @@
+# Physics validation of the DEM engine: analytic collision results, Chung & Ooi (2011)
+# benchmarks, rolling, conservation, the energy ledger and thread-count independence.
+add_library(crater_physics_support STATIC physics_helpers.cpp)
+target_link_libraries(crater_physics_support PUBLIC crater_sim)
+target_include_directories(crater_physics_support PUBLIC ${CMAKE_SOURCE_DIR})
+
+foreach(name hooke_collision hertz_collision chung_ooi rolling conservation energy_ledger threads)
+  add_executable(test_physics_${name} ${name}_test.cpp)
+  target_link_libraries(test_physics_${name} PRIVATE crater_physics_support GTest::gtest_main)
+  gtest_discover_tests(test_physics_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+endforeach()
