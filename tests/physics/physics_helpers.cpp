@@ -68,6 +68,7 @@ ImpactRecord follow_impact(Engine& e, const std::function<double(const State&)>&
     s0 = s1; s1 = s2; s2 = ov;
     if (!started && ov > 0) {
       started = true;
+      rec.touch = st;
       rec.t_start = prev_t + (t - prev_t) * (-prev) / (ov - prev);
     } else if (started && !rec.separated) {
       // peak: parabola through the three samples around a local maximum
@@ -78,6 +79,7 @@ ImpactRecord follow_impact(Engine& e, const std::function<double(const State&)>&
       }
       if (ov <= 0) {
         rec.separated = true;
+        rec.release = st;
         rec.t_end = prev_t + (t - prev_t) * prev / (prev - ov);
       }
     } else if (rec.separated && ++after_steps >= 3) {
@@ -141,8 +143,8 @@ ImpactResult run_impact(const ImpactSpec& s) {
     out.normal[V] = 1.0;
   } else {
     double n0[3], n1[3];
-    centre_gap(out.record.before, n0);
-    centre_gap(out.record.after, n1);
+    centre_gap(out.record.touch, n0);
+    centre_gap(out.record.release, n1);
     double m = 0;
     for (int d = 0; d < 3; ++d) { out.normal[d] = n0[d] + n1[d]; m += out.normal[d] * out.normal[d]; }
     for (int d = 0; d < 3; ++d) out.normal[d] /= std::sqrt(m);

@@ -42,6 +42,7 @@ struct ImpactRecord {
   double t_start = 0, t_end = 0;  // s
   double peak_overlap = 0;        // m, parabola through the three largest samples
   State before, after;            // state at the first step and after separation
+  State touch, release;           // at the first step in contact and the first step out of it
   bool separated = false;
   double duration() const { return t_end - t_start; }
 };
@@ -65,6 +66,7 @@ struct ImpactResult {
   ImpactRecord record;
   double restitution = 0;           // separation / approach speed along the normal
   std::array<double, 3> normal{};   // unit, from body 2 (or the wall) to body 1, mean of touch and release
+                                    // (the line of centres turns a little in an oblique pair impact)
 };
 ImpactResult run_impact(const ImpactSpec& spec);
 
