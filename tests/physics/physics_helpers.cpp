@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
+
+#include "sim/derived_parameters.hpp"
 
 namespace crater::physics {
 
@@ -156,6 +159,40 @@ ImpactResult run_impact(const ImpactSpec& s) {
   };
   out.restitution = -vn(out.record.after) / vn(out.record.before);
   return out;
+}
+
+std::vector<Grain> column(int dim, int columns, int layers, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double a = 0.3;
+  const int V = dim - 1;
+  std::vector<Grain> out;
+  const int ny = dim == 3 ? columns : 1;
+  for (int k = 0; k < layers; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < columns; ++i) {
+        Grain g;
+        g.radius = (out.size() % 2) ? 0.14 : 0.1;
+        g.mass = sphere_mass(g.radius);
+        g.x = {(i + 0.5) * a + 0.01 * u(rng), (j + 0.5) * a + 0.01 * u(rng), 0.0};
+        g.x[V] = 0.15 + k * a + 0.01 * std::fabs(u(rng));
+        for (int d = 0; d < dim; ++d) g.v[d] = 0.1 * u(rng);
+        out.push_back(g);
+      }
+  return out;
+}
+
+EngineConfig column_config(int dim, int columns, int layers) {
+  EngineConfig c = open_box(dim, columns * 0.3, layers * 0.3 + 20.0);
+  const double m = sphere_mass(0.1), meff = 0.5 * m;
+  c.gravity = 9.8;
+  c.k_n = 2e5;
+  c.gamma_n = hooke_gamma_from_restitution(c.k_n, meff, 0.9);
+  c.k_t = c.k_n * 2.0 / 7.0;
+  c.gamma_t = 0.5 * c.gamma_n;
+  c.mu = 0.5;
+  c.dt = hooke_collision_time(c.k_n, meff, c.gamma_n) / 50;
+  return c;
 }
 
 double log_log_slope(const std::vector<double>& x, const std::vector<double>& y) {

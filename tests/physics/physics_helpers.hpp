@@ -70,6 +70,14 @@ struct ImpactResult {
 };
 ImpactResult run_impact(const ImpactSpec& spec);
 
+// A loose column of bidisperse grains (radii 0.1 and 0.14 m, density 2500) on a jittered
+// lattice of spacing 0.3 m above the bottom wall, small random velocities; 2D: `columns`
+// grains per row, 3D: columns x columns per layer. The matching box: periodic sides, width
+// columns * 0.3 m, gravity 9.8, Hooke-type parameters k_n = 2e5, e = 0.9 for the small pair,
+// k_t = 2/7 k_n, gamma_t = gamma_n/2, mu = 0.5, dt = t_col/50 (the caller picks the law).
+std::vector<Grain> column(int dim, int columns, int layers, unsigned seed = 7);
+EngineConfig column_config(int dim, int columns, int layers);
+
 // Least-squares slope of log(y) against log(x).
 double log_log_slope(const std::vector<double>& x, const std::vector<double>& y);
 
