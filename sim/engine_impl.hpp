@@ -237,6 +237,7 @@ class EngineImpl final : public Engine {
       const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
       for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
     }
+    if (ledger_on()) account_damping();
   }
 
   std::int64_t find_bad_state() const {
@@ -379,7 +380,7 @@ class EngineImpl final : public Engine {
     touching_.assign(m, 0);
     sliding_.assign(m, 0);
     if constexpr (Friction) shear_.assign(m * H, 0.0);
-    if (ledger_on()) pair_diss_.assign(m, 0.0);
+    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * 2 * Dim, 0.0); }
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n_; ++i) {
       std::size_t b = nbr_start_[i];
@@ -487,6 +488,7 @@ class EngineImpl final : public Engine {
     wall_touching_.assign(m, 0);
     wall_sliding_.assign(m, 0);
     wall_out_.resize(m);
+    if (ledger_on()) wall_fd_.assign(m * 2 * Dim, 0.0);
     if constexpr (Friction) {
       wall_shear_.assign(m * H, 0.0);
       for (std::size_t e = 0; e < m; ++e)
@@ -537,6 +539,7 @@ class EngineImpl final : public Engine {
     body_touching_.assign(m, 0);
     body_sliding_.assign(m, 0);
     body_out_.resize(m);
+    if (ledger_on()) body_fd_.assign(m * 2 * Dim, 0.0);
     for (int d = 0; d < Dim; ++d) body_.xbuild[d] = body_.x[d];
   }
 
@@ -580,11 +583,21 @@ class EngineImpl final : public Engine {
           const double radsum = radi + radj;
           PairResult& out = pair_out_[e];
           if (in.rsq >= radsum * radsum) {
+            if constexpr (Ledger) {
+              pair_diss_[e] = 0;
+              if (update && touching_[e]) {
+                double vr[Dim];
+                for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
+                double wi[R], wj[R];
+                for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+                pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
+                my_ds += pair_diss_[e];
+              }
+            }
             touching_[e] = 0;
             if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
             for (int d = 0; d < Dim; ++d) out.f[d] = 0;
             for (int d = 0; d < R; ++d) out.tor[d] = 0;
-            if constexpr (Ledger) pair_diss_[e] = 0;
             continue;
           }
           touching_[e] = 1;
@@ -607,6 +620,7 @@ class EngineImpl final : public Engine {
             account(co, in, dt, update, d3);
             my_dn += d3[0]; my_dt += d3[1]; my_ds += d3[2];
             pair_diss_[e] = d3[0] + d3[1] + d3[2];
+            store_dashpots(co, &pair_fd_[e * 2 * Dim]);
           }
         }
       }
@@ -673,16 +687,152 @@ class EngineImpl final : public Engine {
     return 0.5 * law_.k_t * scale * s2;
   }
 
-  // Energy dissipated by one contact in this step: normal damping, tangential damping,
-  // sliding (J). Damping power is evaluated with the half-step velocities the force used.
+  // Energy dissipated by one contact in this step, known at force time: normal damping and
+  // tangential damping are charged later, in account_damping (0 here), sliding is the
+  // shear-spring energy the history update removed (granular_contact.hpp) (J).
   void account(const ContactOutput<Dim>& co, const ContactInput<Dim>& in, double dt, bool update, double* out) const {
+    (void)in; (void)dt;
     out[0] = out[1] = out[2] = 0;
     if (!update) return;
-    out[0] = dt * co.scale * in.meff * law_.gamma_n * co.vn_rate * co.vn_rate;
-    if constexpr (Friction) {
-      out[1] = dt * co.ft_scale * co.scale * in.meff * law_.gamma_t * co.vtr_sq;
-      out[2] = co.slide_loss;
+    if constexpr (Friction) out[2] = co.slide_loss;
+  }
+
+  // Shear-spring energy lost when a contact opens (LAMMPS zeroes the shear at once), J: the
+  // slide_loss formula of granular_contact.hpp with s_post = 0, 1/2 k_t (s + v_t dt).s, with
+  // v_t the slip velocity of this (half-)step. Hooke only: for Hertz the factor
+  // sqrt(delta R) of the last contact step is not kept, so nothing is charged (0).
+  double broken_shear_energy(const double* sh, const double* del, double radi, double radj, const double* vr,
+                             const double* wi, const double* wj) const {
+    if constexpr (!Friction || Law::is_hertz) {
+      (void)sh; (void)del; (void)radi; (void)radj; (void)vr; (void)wi; (void)wj;
+      return 0.0;
+    } else {
+      double rsq = 0, vnnr = 0;
+      for (int d = 0; d < Dim; ++d) { rsq += del[d] * del[d]; vnnr += vr[d] * del[d]; }
+      double vt[Dim];
+      for (int d = 0; d < Dim; ++d) vt[d] = vr[d] - del[d] * vnnr / rsq;
+      double p[2], fd[2 * Dim] = {};
+      // slip velocity: dashpot_power's tangential velocity of vt (its normal part is 0)
+      double acc = 0;
+      for (int k = 0; k < Dim; ++k) {
+        for (int d = 0; d < 2 * Dim; ++d) fd[d] = 0;
+        fd[Dim + k] = 1.0;
+        dashpot_power(del, radi, radj, vt, wi, wj, fd, p);
+        acc += (sh[k] + p[1] * cfg_.dt) * sh[k];
+      }
+      return 0.5 * law_.k_t * acc;
     }
+  }
+
+  // Keeps a contact's dashpot forces (normal, then tangential) for account_damping.
+  static void store_dashpots(const ContactOutput<Dim>& co, double* dst) {
+    for (int d = 0; d < Dim; ++d) { dst[d] = co.fdn[d]; dst[Dim + d] = co.fdt[d]; }
+  }
+
+  // Power of a contact's stored dashpot forces fd (on i) at the current velocities: [0]
+  // normal, [1] tangential (W). del = r_i - r_j (or the wall point), radj = 0 for a wall.
+  static void dashpot_power(const double* del, double radi, double radj, const double* vr, const double* wi,
+                            const double* wj, const double* fd, double* p) {
+    double rsq = 0;
+    for (int d = 0; d < Dim; ++d) rsq += del[d] * del[d];
+    const double rinv = 1.0 / std::sqrt(rsq);
+    double vtr[Dim];
+    if constexpr (Dim == 2) {
+      const double wr3 = (radi * wi[0] + radj * wj[0]) * rinv;
+      vtr[0] = vr[0] + del[1] * wr3;
+      vtr[1] = vr[1] - del[0] * wr3;
+    } else {
+      double wr[3];
+      for (int d = 0; d < 3; ++d) wr[d] = (radi * wi[d] + radj * wj[d]) * rinv;
+      vtr[0] = vr[0] - (del[2] * wr[1] - del[1] * wr[2]);
+      vtr[1] = vr[1] - (del[0] * wr[2] - del[2] * wr[0]);
+      vtr[2] = vr[2] - (del[1] * wr[0] - del[0] * wr[1]);
+    }
+    p[0] = p[1] = 0;
+    for (int d = 0; d < Dim; ++d) { p[0] += fd[d] * vr[d]; p[1] += fd[Dim + d] * vtr[d]; }
+  }
+
+  // The dashpots' work, charged at the end of the step. Velocity Verlet changes the kinetic
+  // energy by exactly the trapezoid of F.v at whole steps (minus a bounded term,
+  // dt^2/(8m)(|F_N|^2 - |F_0|^2)), so the work of the force F_n over the run is the sum of
+  // dt F_n . v_n with v_n the end-of-step velocity, not the half-step velocity the force
+  // was computed from: charging dt m gamma |v_{n-1/2}|^2 instead leaves a first-order (in
+  // dt) gap at every contact. (The dashpot part of the force is the unscaled one even when
+  // the contact slides: see ContactOutput.)
+  void account_damping() {
+    const double dt = cfg_.dt;
+    double dn = 0, dtd = 0;
+    const double zero[R] = {};
+#pragma omp parallel for schedule(static) reduction(+ : dn, dtd)
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+        if (!touching_[e]) { pair_damp_[e] = 0; continue; }
+        const std::uint32_t j = nbr_j_[e];
+        double del[Dim], vr[Dim], wi[R], wj[R], p[2];
+        for (int d = 0; d < Dim; ++d) {
+          del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                                : x_[d][i] - x_[d][j];
+          vr[d] = v_[d][i] - v_[d][j];
+        }
+        for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+        dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 2 * Dim], p);
+        dn -= dt * p[0];
+        dtd -= dt * p[1];
+        pair_damp_[e] = -dt * (p[0] + p[1]);
+      }
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n_; ++i) {
+      double di = 0;
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) di += 0.5 * pair_damp_[e];
+      for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
+      dissipated_[i] += di;
+    }
+    for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
+      if (!wall_touching_[e]) continue;
+      const std::uint32_t i = wall_grain_[e];
+      const int w = wall_id_[e];
+      double del[Dim] = {}, vr[Dim], wi[R], p[2];
+      if (w == 0) del[V] = x_[V][i] - lo_[V];
+      else {
+        const int ax = (w - 1) / 2;
+        del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
+      }
+      for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
+      for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+      dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 2 * Dim], p);
+      dn -= dt * p[0];
+      dtd -= dt * p[1];
+      dissipated_[i] -= dt * (p[0] + p[1]);
+    }
+    if (body_.present) {
+      for (std::size_t e = 0; e < body_grain_.size(); ++e) {
+        if (!body_touching_[e]) continue;
+        const std::uint32_t i = body_grain_[e];
+        double del[Dim], vr[Dim], wi[R], p[2];
+        for (int d = 0; d < Dim; ++d) {
+          del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+                                : x_[d][i] - body_.x[d];
+          vr[d] = v_[d][i] - body_.v[d];
+        }
+        for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+        dashpot_power(del, radius_[i], body_.radius, vr, wi, body_.w, &body_fd_[e * 2 * Dim], p);
+        dn -= dt * p[0];
+        dtd -= dt * p[1];
+        dissipated_[i] -= 0.5 * dt * (p[0] + p[1]);
+        body_.dissipated -= 0.5 * dt * (p[0] + p[1]);
+      }
+      if (body_wall_touching_) {
+        double del[Dim] = {}, p[2];
+        del[V] = body_.x[V] - lo_[V];
+        dashpot_power(del, body_.radius, 0.0, body_.v, body_.w, zero, body_wall_fd_, p);
+        dn -= dt * p[0];
+        dtd -= dt * p[1];
+        body_.dissipated -= dt * (p[0] + p[1]);
+      }
+    }
+    ledger_acc_.dissipated_normal_damping += dn;
+    ledger_acc_.dissipated_tangential_damping += dtd;
   }
 
   void note_overlap(double frac, std::int64_t a, std::int64_t b) {
@@ -715,6 +865,17 @@ class EngineImpl final : public Engine {
       in.rsq = rsq_of(in.del);
       const double radsum = radius_[i] + body_.radius;
       if (in.rsq >= radsum * radsum) {
+        if constexpr (Ledger) {
+          if (update && body_touching_[e]) {
+            double vr[Dim], wi[R];
+            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
+            for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+            const double eb = broken_shear_energy(&body_shear_[e * H], in.del, radius_[i], body_.radius, vr, wi, body_.w);
+            ledger_acc_.dissipated_sliding += eb;
+            dissipated_[i] += 0.5 * eb;
+            body_.dissipated += 0.5 * eb;
+          }
+        }
         body_touching_[e] = 0;
         if constexpr (Friction) for (int d = 0; d < Dim; ++d) body_shear_[e * H + d] = 0.0;
         continue;
@@ -741,6 +902,7 @@ class EngineImpl final : public Engine {
         ledger_acc_.dissipated_tangential_damping += d3[1];
         ledger_acc_.dissipated_sliding += d3[2];
         if (update) { dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]); body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]); }
+        store_dashpots(co, &body_fd_[e * 2 * Dim]);
       }
     }
     // the intruder against the bottom wall
@@ -750,7 +912,21 @@ class EngineImpl final : public Engine {
   template <bool Ledger>
   void body_wall_contact(bool update) {
     const double dz = body_.x[V] - lo_[V];
-    if (dz * dz > body_.radius * body_.radius) { body_wall_touching_ = false; for (auto& s : body_wall_shear_) s = 0; return; }
+    if (dz * dz > body_.radius * body_.radius) {
+      if constexpr (Ledger) {
+        if (update && body_wall_touching_) {
+          double del[Dim] = {};
+          del[V] = dz;
+          const double zero[R] = {};
+          const double eb = broken_shear_energy(body_wall_shear_, del, body_.radius, 0.0, body_.v, body_.w, zero);
+          ledger_acc_.dissipated_sliding += eb;
+          body_.dissipated += eb;
+        }
+      }
+      body_wall_touching_ = false;
+      for (auto& s : body_wall_shear_) s = 0;
+      return;
+    }
     body_wall_touching_ = true;
     ContactInput<Dim> in{};
     for (int d = 0; d < Dim; ++d) in.del[d] = 0;
@@ -771,6 +947,8 @@ class EngineImpl final : public Engine {
       ledger_acc_.dissipated_normal_damping += d3[0];
       ledger_acc_.dissipated_tangential_damping += d3[1];
       ledger_acc_.dissipated_sliding += d3[2];
+      if (update) body_.dissipated += d3[0] + d3[1] + d3[2];
+      store_dashpots(co, body_wall_fd_);
     }
   }
 
@@ -792,6 +970,17 @@ class EngineImpl final : public Engine {
       in.rsq = rsq_of(in.del);
       const double rad = radius_[i];
       if (in.rsq > rad * rad) {
+        if constexpr (Ledger) {
+          if (update && wall_touching_[e]) {
+            double vr[Dim], wi[R];
+            const double zero[R] = {};
+            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
+            for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+            const double eb = broken_shear_energy(&wall_shear_[e * H], in.del, rad, 0.0, vr, wi, zero);
+            ledger_acc_.dissipated_sliding += eb;
+            dissipated_[i] += eb;
+          }
+        }
         wall_touching_[e] = 0;
         if constexpr (Friction) for (int d = 0; d < Dim; ++d) wall_shear_[e * H + d] = 0.0;
         continue;
@@ -818,6 +1007,7 @@ class EngineImpl final : public Engine {
         ledger_acc_.dissipated_tangential_damping += d3[1];
         ledger_acc_.dissipated_sliding += d3[2];
         if (update) dissipated_[i] += d3[0] + d3[1] + d3[2];
+        store_dashpots(co, &wall_fd_[e * 2 * Dim]);
       }
     }
   }
@@ -847,13 +1037,14 @@ class EngineImpl final : public Engine {
   std::vector<std::int8_t> nbr_shift_;
   std::vector<PairResult> pair_out_;
   std::vector<std::uint8_t> touching_, sliding_;
-  std::vector<double> shear_, pair_diss_;
+  std::vector<double> shear_, pair_diss_, pair_damp_, pair_fd_;
 
   std::vector<std::uint32_t> wall_grain_;
   std::vector<int> wall_id_;
   std::vector<std::uint8_t> wall_touching_, wall_sliding_;
   std::vector<double> wall_shear_;
   std::vector<PairResult> wall_out_;
+  std::vector<double> wall_fd_;
 
   std::vector<std::uint32_t> body_grain_;
   std::vector<std::int64_t> body_id_of_;
@@ -861,8 +1052,10 @@ class EngineImpl final : public Engine {
   std::vector<std::uint8_t> body_touching_, body_sliding_;
   std::vector<double> body_shear_;
   std::vector<PairResult> body_out_;
+  std::vector<double> body_fd_;
   bool body_wall_touching_ = false;
   double body_wall_shear_[Dim]{};
+  double body_wall_fd_[2 * Dim]{};
 
   PairHistoryTable<Dim> history_;
   double wall_force_[Dim]{};

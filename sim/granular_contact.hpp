@@ -25,6 +25,20 @@ struct ContactInput {
 
 // Output: force on i (on j it is the opposite), the torque factor tor (torque_i -= radi*tor,
 // torque_j -= radj*tor), and what the energy ledger needs.
+//
+// Ledger terms. The applied force splits exactly into springs and dashpots: normal
+// del*ccel = spring + fdn, tangential fs = -scale*k_t*s_post + fdt, where s_post is the
+// stored shear after this step (after a Coulomb rewind, k_t s_post + m gamma_t v_t equals
+// the scaled total, so the dashpot part stays the unscaled -scale*m_eff*gamma_t*v_t). The
+// engine charges the dashpots' work with the end-of-step velocities (see
+// EngineImpl::account_damping). slide_loss is the shear-spring energy that the history
+// update does not return as work: over a step the spring's discrete (velocity-Verlet)
+// work is -1/2 k (s_old + s_post).(s_inc - s_old) with s_inc = s_old + v_t dt, its energy
+// changes by 1/2 k (|s_post|^2 - |s_old|^2), and the difference is
+//   slide_loss = 1/2 k (s_inc - s_post).(s_old + s_post) >= 0,
+// the Coulomb rewind plus the rotation of the history into the new tangent plane
+// (exact for Hooke; for Hertz the factor `scale` changes with the overlap, so the stiffness
+// of the shear spring is not constant and the balance is exact only to that change).
 template <int Dim>
 struct ContactOutput {
   double f[Dim];
@@ -34,7 +48,9 @@ struct ContactOutput {
   double vn_rate;             // vnnr / r = relative normal speed (m/s), > 0 separating
   double vtr_sq;              // |v_t|^2 at the contact (m^2/s^2)
   double ft_scale;            // mu|F_n|/|F_t| when sliding, else 1
-  double slide_loss;          // J: shear-spring energy removed by the Coulomb rewind
+  double slide_loss;          // J: shear-spring energy removed by the history update (above)
+  double fdn[Dim];            // N: normal dashpot force on i (part of f)
+  double fdt[Dim];            // N: tangential dashpot force on i (part of f)
   bool sliding;
 };
 
@@ -68,6 +84,10 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
   out.ft_scale = 1.0;
   out.vtr_sq = 0;
   out.slide_loss = 0;
+  {
+    const double dn = Law::is_hertz ? damp * poly : damp;
+    for (int d = 0; d < Dim; ++d) { out.fdn[d] = -in.del[d] * dn; out.fdt[d] = 0.0; }
+  }
 
   if constexpr (!Friction) {
     for (int d = 0; d < Dim; ++d) out.f[d] = in.del[d] * ccel;
@@ -95,8 +115,11 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
       vtr[2] = vt[2] - (in.del[1] * wr[0] - in.del[0] * wr[1]);
     }
 
+    double s_old[Dim], s_inc[Dim];
+    for (int d = 0; d < Dim; ++d) s_old[d] = shear[d];
     if (update)
       for (int d = 0; d < Dim; ++d) shear[d] += vtr[d] * dt;
+    for (int d = 0; d < Dim; ++d) s_inc[d] = shear[d];
     double shrmag2 = 0;
     for (int d = 0; d < Dim; ++d) shrmag2 += shear[d] * shear[d];
     const double shrmag = std::sqrt(shrmag2);
@@ -119,24 +142,30 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
     const double fsm = std::sqrt(fs2);
     const double fn = law.mu * std::fabs(ccel * r);
 
+    // the dashpot part of fs (computed as fs is, so the split is exact)
+    for (int d = 0; d < Dim; ++d) {
+      if constexpr (Law::is_hertz) out.fdt[d] = -poly * (in.meff * law.gamma_t * vtr[d]);
+      else out.fdt[d] = -(in.meff * law.gamma_t * vtr[d]);
+    }
     if (fsm > fn) {
       out.sliding = true;
       if (shrmag != 0.0) {
         const double ratio = fn / fsm;
-        double pre = 0, post = 0;
-        for (int d = 0; d < Dim; ++d) pre += shear[d] * shear[d];
         for (int d = 0; d < Dim; ++d) {
           shear[d] = (fn / fsm) * (shear[d] + in.meff * law.gamma_t * vtr[d] / law.k_t) -
                      in.meff * law.gamma_t * vtr[d] / law.k_t;
           fs[d] *= fn / fsm;
         }
-        for (int d = 0; d < Dim; ++d) post += shear[d] * shear[d];
-        out.slide_loss = 0.5 * law.k_t * poly * (pre - post);
         out.ft_scale = ratio;
       } else {
-        for (int d = 0; d < Dim; ++d) fs[d] = 0.0;
+        for (int d = 0; d < Dim; ++d) { fs[d] = 0.0; out.fdt[d] = 0.0; }
         out.ft_scale = 0.0;
       }
+    }
+    if (update) {
+      double loss = 0;
+      for (int d = 0; d < Dim; ++d) loss += (s_inc[d] - shear[d]) * (s_old[d] + shear[d]);
+      out.slide_loss = 0.5 * law.k_t * poly * loss;
     }
 
     for (int d = 0; d < Dim; ++d) out.f[d] = in.del[d] * ccel + fs[d];
