@@ -12,11 +12,16 @@ struct EnergyLedger {
   double elastic_tangential = 0;       // 1/2 k_t (scale) |s|^2 of the shear springs
   double dissipated_normal_damping = 0;
   double dissipated_tangential_damping = 0;
-  double dissipated_sliding = 0;       // Coulomb sliding (spring energy lost at the rewind)
+  double dissipated_sliding = 0;       // shear-spring energy lost: Coulomb rewind, rotation of the
+                                       // history into the tangent plane, history deleted at separation
+  // Velocity Verlet's kinetic energy is 1/2 m v_{n-1/2}.v_{n+1/2} = 1/2 m v_n^2 - dt^2 |F_n|^2/(8m)
+  // (and the same for spin): its change over a step is exactly the work of the forces over the
+  // step's displacement. This is the (small, <= 0) difference, summed over particles.
+  double verlet_kinetic_correction = 0;
 
   double total() const {
     return kinetic_translation + kinetic_rotation + gravitational + elastic_normal + elastic_tangential +
-           dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding;
+           dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding + verlet_kinetic_correction;
   }
 };
 

@@ -71,6 +71,7 @@ class EngineImpl final : public Engine {
   void setup() override {
     resort();
     compute_forces(false);
+    dashpots_charged_ = false;
   }
 
   void advance(std::int64_t n) override {
@@ -112,6 +113,7 @@ class EngineImpl final : public Engine {
     add_intruder_with_id(radius, mass, position, velocity, next);
     build_intruder_list();
     compute_forces(false);
+    dashpots_charged_ = false;
   }
 
   void freeze_grains() override {
@@ -753,31 +755,28 @@ class EngineImpl final : public Engine {
   }
 
   // The dashpots' work, charged at the end of the step. Velocity Verlet changes the kinetic
-  // energy by exactly the trapezoid of F.v at whole steps (minus a bounded term,
-  // dt^2/(8m)(|F_N|^2 - |F_0|^2)), so the work of the force F_n over the run is the sum of
-  // dt F_n . v_n with v_n the end-of-step velocity, not the half-step velocity the force
-  // was computed from: charging dt m gamma |v_{n-1/2}|^2 instead leaves a first-order (in
-  // dt) gap at every contact. (The dashpot part of the force is the unscaled one even when
-  // the contact slides: see ContactOutput.)
+  // energy by exactly the trapezoid of F.v at whole steps, minus a bounded term
+  // dt^2/(8m)(|F_N|^2 - |F_0|^2); the work of the force F_n is dt F_n . v_n with v_n the
+  // end-of-step velocity (half of it over this step's second half kick, half over the
+  // next step's first), not dt F_n . v_{n-1/2} with the half-step velocity the force was
+  // computed from: that leaves a first-order (in dt) gap at every contact. (The dashpot
+  // part of the force is the unscaled one even when the contact slides: see
+  // ContactOutput. In a sliding step the whole tangential force is Coulomb friction, so
+  // the dashpot's share goes to the sliding channel with the rewind loss: the split of
+  // LAMMPS's rewind into an unscaled dashpot and a spring that gives energy back is not
+  // physical, their sum is.) energy() takes back the half not yet done
+  // (pending_dashpot_work).
   void account_damping() {
     const double dt = cfg_.dt;
-    double dn = 0, dtd = 0;
-    const double zero[R] = {};
-#pragma omp parallel for schedule(static) reduction(+ : dn, dtd)
+    double dn = 0, dtd = 0, ds = 0;
+#pragma omp parallel for schedule(static) reduction(+ : dn, dtd, ds)
     for (std::size_t i = 0; i < n_; ++i) {
       for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
         if (!touching_[e]) { pair_damp_[e] = 0; continue; }
-        const std::uint32_t j = nbr_j_[e];
-        double del[Dim], vr[Dim], wi[R], wj[R], p[2];
-        for (int d = 0; d < Dim; ++d) {
-          del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
-                                : x_[d][i] - x_[d][j];
-          vr[d] = v_[d][i] - v_[d][j];
-        }
-        for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
-        dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 2 * Dim], p);
+        double p[2];
+        pair_dashpot_power(i, e, false, p);
         dn -= dt * p[0];
-        dtd -= dt * p[1];
+        (sliding_[e] ? ds : dtd) -= dt * p[1];
         pair_damp_[e] = -dt * (p[0] + p[1]);
       }
     }
@@ -790,49 +789,116 @@ class EngineImpl final : public Engine {
     }
     for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
       if (!wall_touching_[e]) continue;
-      const std::uint32_t i = wall_grain_[e];
-      const int w = wall_id_[e];
-      double del[Dim] = {}, vr[Dim], wi[R], p[2];
-      if (w == 0) del[V] = x_[V][i] - lo_[V];
-      else {
-        const int ax = (w - 1) / 2;
-        del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
-      }
-      for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
-      for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-      dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 2 * Dim], p);
+      double p[2];
+      wall_dashpot_power(e, false, p);
       dn -= dt * p[0];
-      dtd -= dt * p[1];
-      dissipated_[i] -= dt * (p[0] + p[1]);
+      (wall_sliding_[e] ? ds : dtd) -= dt * p[1];
+      dissipated_[wall_grain_[e]] -= dt * (p[0] + p[1]);
     }
     if (body_.present) {
       for (std::size_t e = 0; e < body_grain_.size(); ++e) {
         if (!body_touching_[e]) continue;
-        const std::uint32_t i = body_grain_[e];
-        double del[Dim], vr[Dim], wi[R], p[2];
-        for (int d = 0; d < Dim; ++d) {
-          del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
-                                : x_[d][i] - body_.x[d];
-          vr[d] = v_[d][i] - body_.v[d];
-        }
-        for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-        dashpot_power(del, radius_[i], body_.radius, vr, wi, body_.w, &body_fd_[e * 2 * Dim], p);
+        double p[2];
+        body_dashpot_power(e, false, p);
         dn -= dt * p[0];
-        dtd -= dt * p[1];
-        dissipated_[i] -= 0.5 * dt * (p[0] + p[1]);
+        (body_sliding_[e] ? ds : dtd) -= dt * p[1];
+        dissipated_[body_grain_[e]] -= 0.5 * dt * (p[0] + p[1]);
         body_.dissipated -= 0.5 * dt * (p[0] + p[1]);
       }
       if (body_wall_touching_) {
-        double del[Dim] = {}, p[2];
-        del[V] = body_.x[V] - lo_[V];
-        dashpot_power(del, body_.radius, 0.0, body_.v, body_.w, zero, body_wall_fd_, p);
+        double p[2];
+        body_wall_dashpot_power(false, p);
         dn -= dt * p[0];
-        dtd -= dt * p[1];
+        (body_wall_sliding_ ? ds : dtd) -= dt * p[1];
         body_.dissipated -= dt * (p[0] + p[1]);
       }
     }
     ledger_acc_.dissipated_normal_damping += dn;
     ledger_acc_.dissipated_tangential_damping += dtd;
+    ledger_acc_.dissipated_sliding += ds;
+    dashpots_charged_ = true;
+  }
+
+  // The half of the last charge that the next half kick has not yet done: 1/2 dt F_n .
+  // v_{n+1/2}, with v_{n+1/2} = v_n + dt F_n/(2m) (and the spins likewise), J; [0] normal,
+  // [1] tangential damping, [2] sliding (the tangential dashpot of a sliding contact). 0 when
+  // no step has charged the current dashpot forces.
+  void pending_dashpot_work(double* out) const {
+    out[0] = out[1] = out[2] = 0;
+    if (!cfg_.ledger || !dashpots_charged_) return;
+    const double h = 0.5 * cfg_.dt;
+    auto add = [&](const double* p, bool slid) { out[0] -= h * p[0]; out[slid ? 2 : 1] -= h * p[1]; };
+    double p[2];
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+        if (touching_[e]) { pair_dashpot_power(i, e, true, p); add(p, sliding_[e]); }
+    for (std::size_t e = 0; e < wall_grain_.size(); ++e)
+      if (wall_touching_[e]) { wall_dashpot_power(e, true, p); add(p, wall_sliding_[e]); }
+    if (body_.present) {
+      for (std::size_t e = 0; e < body_grain_.size(); ++e)
+        if (body_touching_[e]) { body_dashpot_power(e, true, p); add(p, body_sliding_[e]); }
+      if (body_wall_touching_) { body_wall_dashpot_power(true, p); add(p, body_wall_sliding_); }
+    }
+  }
+
+  // Velocities now or, `ahead`, after the next half kick (the same arithmetic as one_step).
+  double grain_v(int d, std::size_t i, bool ahead) const {
+    return ahead ? v_[d][i] + 0.5 * cfg_.dt / mass_[i] * f_[d][i] : v_[d][i];
+  }
+  double grain_w(int d, std::size_t i, bool ahead) const {
+    return ahead ? w_[d][i] + 0.5 * cfg_.dt / cfg_.inertia_factor / (radius_[i] * radius_[i] * mass_[i]) * t_[d][i]
+                 : w_[d][i];
+  }
+  double body_v(int d, bool ahead) const { return ahead ? body_.v[d] + 0.5 * cfg_.dt / body_.mass * body_.f[d] : body_.v[d]; }
+  double body_w(int d, bool ahead) const {
+    return ahead ? body_.w[d] + 0.5 * cfg_.dt / cfg_.inertia_factor / (body_.radius * body_.radius * body_.mass) * body_.t[d]
+                 : body_.w[d];
+  }
+
+  // Power of one contact's stored dashpot forces (dashpot_power) at those velocities.
+  void pair_dashpot_power(std::size_t i, std::size_t e, bool ahead, double* p) const {
+    const std::uint32_t j = nbr_j_[e];
+    double del[Dim], vr[Dim], wi[R], wj[R];
+    for (int d = 0; d < Dim; ++d) {
+      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                            : x_[d][i] - x_[d][j];
+      vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
+    }
+    for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wj[d] = grain_w(d, j, ahead); }
+    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 2 * Dim], p);
+  }
+  void wall_dashpot_power(std::size_t e, bool ahead, double* p) const {
+    const std::uint32_t i = wall_grain_[e];
+    const int w = wall_id_[e];
+    double del[Dim] = {}, vr[Dim], wi[R];
+    const double zero[R] = {};
+    if (w == 0) del[V] = x_[V][i] - lo_[V];
+    else {
+      const int ax = (w - 1) / 2;
+      del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
+    }
+    for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead);
+    for (int d = 0; d < R; ++d) wi[d] = grain_w(d, i, ahead);
+    dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 2 * Dim], p);
+  }
+  void body_dashpot_power(std::size_t e, bool ahead, double* p) const {
+    const std::uint32_t i = body_grain_[e];
+    double del[Dim], vr[Dim], wi[R], wb[R];
+    for (int d = 0; d < Dim; ++d) {
+      del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+                            : x_[d][i] - body_.x[d];
+      vr[d] = grain_v(d, i, ahead) - body_v(d, ahead);
+    }
+    for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wb[d] = body_w(d, ahead); }
+    dashpot_power(del, radius_[i], body_.radius, vr, wi, wb, &body_fd_[e * 2 * Dim], p);
+  }
+  void body_wall_dashpot_power(bool ahead, double* p) const {
+    double del[Dim] = {}, vr[Dim], wb[R];
+    const double zero[R] = {};
+    del[V] = body_.x[V] - lo_[V];
+    for (int d = 0; d < Dim; ++d) vr[d] = body_v(d, ahead);
+    for (int d = 0; d < R; ++d) wb[d] = body_w(d, ahead);
+    dashpot_power(del, body_.radius, 0.0, vr, wb, zero, body_wall_fd_, p);
   }
 
   void note_overlap(double frac, std::int64_t a, std::int64_t b) {
@@ -939,6 +1005,7 @@ class EngineImpl final : public Engine {
     in.meff = body_.mass;
     ContactOutput<Dim> co;
     evaluate_contact<Dim, Law, Friction, true>(law_, in, Friction ? body_wall_shear_ : nullptr, cfg_.dt, update, co);
+    body_wall_sliding_ = co.sliding;
     for (int d = 0; d < Dim; ++d) { body_.f[d] += co.f[d]; body_.fc[d] += co.f[d]; wall_force_[d] -= co.f[d]; }
     for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * co.tor[d];
     if constexpr (Ledger) {
@@ -1056,6 +1123,8 @@ class EngineImpl final : public Engine {
   bool body_wall_touching_ = false;
   double body_wall_shear_[Dim]{};
   double body_wall_fd_[2 * Dim]{};
+  bool dashpots_charged_ = false;
+  bool body_wall_sliding_ = false;  // the stored dashpot forces were charged by account_damping
 
   PairHistoryTable<Dim> history_;
   double wall_force_[Dim]{};
@@ -1075,24 +1144,37 @@ namespace crater {
 template <int Dim, class Law, bool Friction>
 EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   EnergyLedger e = ledger_acc_;
-  double kt = 0, kr = 0, pg = 0;
+  {
+    double pending[3];
+    pending_dashpot_work(pending);
+    e.dissipated_normal_damping -= pending[0];
+    e.dissipated_tangential_damping -= pending[1];
+    e.dissipated_sliding -= pending[2];
+  }
+  double kt = 0, kr = 0, pg = 0, kc = 0;
   const double g = cfg_.gravity;
+  const double h2 = cfg_.dt * cfg_.dt / 8.0;
   for (std::size_t i = 0; i < n_; ++i) {
-    double v2 = 0, w2 = 0;
-    for (int d = 0; d < Dim; ++d) v2 += v_[d][i] * v_[d][i];
-    for (int d = 0; d < R; ++d) w2 += w_[d][i] * w_[d][i];
+    double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
+    for (int d = 0; d < Dim; ++d) { v2 += v_[d][i] * v_[d][i]; f2 += f_[d][i] * f_[d][i]; }
+    for (int d = 0; d < R; ++d) { w2 += w_[d][i] * w_[d][i]; t2 += t_[d][i] * t_[d][i]; }
+    const double inertia = cfg_.inertia_factor * mass_[i] * radius_[i] * radius_[i];
     kt += 0.5 * mass_[i] * v2;
-    kr += 0.5 * cfg_.inertia_factor * mass_[i] * radius_[i] * radius_[i] * w2;
+    kr += 0.5 * inertia * w2;
+    kc -= h2 * (f2 / mass_[i] + t2 / inertia);
     pg += mass_[i] * g * (x_[V][i] - lo_[V]);
   }
   if (body_.present) {
-    double v2 = 0, w2 = 0;
-    for (int d = 0; d < Dim; ++d) v2 += body_.v[d] * body_.v[d];
-    for (int d = 0; d < R; ++d) w2 += body_.w[d] * body_.w[d];
+    double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
+    for (int d = 0; d < Dim; ++d) { v2 += body_.v[d] * body_.v[d]; f2 += body_.f[d] * body_.f[d]; }
+    for (int d = 0; d < R; ++d) { w2 += body_.w[d] * body_.w[d]; t2 += body_.t[d] * body_.t[d]; }
+    const double inertia = cfg_.inertia_factor * body_.mass * body_.radius * body_.radius;
     kt += 0.5 * body_.mass * v2;
-    kr += 0.5 * cfg_.inertia_factor * body_.mass * body_.radius * body_.radius * w2;
+    kr += 0.5 * inertia * w2;
+    kc -= h2 * (f2 / body_.mass + t2 / inertia);
     pg += body_.mass * g * (body_.x[V] - lo_[V]);
   }
+  e.verlet_kinetic_correction = kc;
   e.kinetic_translation = kt;
   e.kinetic_rotation = kr;
   e.gravitational = pg;
@@ -1311,6 +1393,9 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   for (auto k : s.kind) ng += k == 0;
   resize(ng);
   body_ = Body{};
+  // the dashpot forces of the saved step are not in the checkpoint: until the next step,
+  // energy() reports the dissipation including the half of their work still to come
+  dashpots_charged_ = false;
   std::size_t g = 0;
   for (std::size_t k = 0; k < np; ++k) {
     if (s.kind[k] == 1) {
