@@ -161,6 +161,8 @@ ImpactResult run_impact(const ImpactSpec& s) {
   return out;
 }
 
+constexpr double kColumnDensity = 32.0;
+
 std::vector<Grain> column(int dim, int columns, int layers, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -173,7 +175,7 @@ std::vector<Grain> column(int dim, int columns, int layers, unsigned seed) {
       for (int i = 0; i < columns; ++i) {
         Grain g;
         g.radius = (out.size() % 2) ? 0.14 : 0.1;
-        g.mass = sphere_mass(g.radius);
+        g.mass = sphere_mass(g.radius, kColumnDensity);
         g.x = {(i + 0.5) * a + 0.01 * u(rng), (j + 0.5) * a + 0.01 * u(rng), 0.0};
         g.x[V] = 0.15 + k * a + 0.01 * std::fabs(u(rng));
         for (int d = 0; d < dim; ++d) g.v[d] = 0.1 * u(rng);
@@ -184,7 +186,7 @@ std::vector<Grain> column(int dim, int columns, int layers, unsigned seed) {
 
 EngineConfig column_config(int dim, int columns, int layers) {
   EngineConfig c = open_box(dim, columns * 0.3, layers * 0.3 + 20.0);
-  const double m = sphere_mass(0.1), meff = 0.5 * m;
+  const double m = sphere_mass(0.1, kColumnDensity), meff = 0.5 * m;
   c.gravity = 9.8;
   c.k_n = 2e5;
   c.gamma_n = hooke_gamma_from_restitution(c.k_n, meff, 0.9);

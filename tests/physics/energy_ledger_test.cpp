@@ -1,0 +1,163 @@
+// Closure of the energy ledger (EnergyLedger::total(): kinetic with velocity Verlet's
+// correction, gravitational, elastic and the running totals of the dissipated energy).
+// The accounting is an exact discrete balance (sim/engine_impl.hpp account_damping and
+// energy(), granular_contact.hpp slide_loss): where no contact opens or closes the ledger
+// closes to round-off. A normal contact that opens or closes leaves Verlet's own error of
+// the spring, 1/2 k delta^2 against the trapezoid work of the first and last contact step,
+// O((omega dt)^2) of the collision energy: over a whole impact run the ledger closes to the
+// integration error of the same run without friction and damping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "sim/derived_parameters.hpp"
+#include "tests/physics/physics_helpers.hpp"
+
+using namespace crater;
+using namespace crater::physics;
+
+namespace {
+
+// Largest |total - E0| / E0 over `steps` steps sampled every `every` steps.
+double max_ledger_error(Engine& e, double e0, std::int64_t steps, std::int64_t every) {
+  double worst = 0;
+  for (std::int64_t k = 0; k < steps; k += every) {
+    e.advance(every);
+    worst = std::max(worst, std::fabs(e.energy().total() - e0) / e0);
+  }
+  return worst;
+}
+
+// A grain sliding on the wall under gravity until it rolls (rolling_test.cpp): the normal
+// contact never opens, the tangential spring goes through Coulomb sliding, the rewind and
+// the damped relaxation. E0 = kinetic + gravitational (height above the wall) + elastic.
+// Closure to 1e-12 (measured 4e-15): every joule of the sliding loss (1.48 J in 3D, the
+// kinetic energy lost, 2/7 of 1/2 m v0^2) is accounted. The former accounting (slide_loss
+// 1/2 k (|s_pre|^2 - |s_post|^2) and the dashpot charged at the half-step velocity) was
+// off by 7e-3 of E0 here.
+TEST(PhysicsEnergyLedger, SlidingToRollingClosesToRoundOff) {
+  for (int dim : {2, 3}) {
+    const double r = 0.1, m = sphere_mass(r), g = 9.8;
+    EngineConfig cfg = open_box(dim, 10.0, 5.0);
+    cfg.gravity = g;
+    cfg.k_n = 2e5;
+    cfg.gamma_n = hooke_gamma_from_restitution(cfg.k_n, m, 0.5);
+    cfg.k_t = cfg.k_n * 2.0 / 7.0;
+    cfg.gamma_t = 0.5 * cfg.gamma_n;
+    cfg.mu = 0.5;
+    cfg.dt = hooke_collision_time(cfg.k_n, m, cfg.gamma_n) / 50;
+    Grain gr{r, m};
+    gr.x = {1.0, 5.0, 0.0};
+    gr.x[dim - 1] = r - m * g / cfg.k_n;
+    gr.v = {1.0, 0, 0};
+    gr.w = {0.0, 0.0, 0.0};
+    gr.w[2] = dim == 2 ? 3.0 : 0.0;  // some spin against the motion in 2D, to slide longer
+    auto e = build(dim, ContactLaw::hooke, true, cfg, {gr});
+    const double e0 = e->energy().total();
+    const double err = max_ledger_error(*e, e0, static_cast<std::int64_t>(0.6 / cfg.dt), 10);
+    const EnergyLedger l = e->energy();
+    std::printf("  %dD sliding: max |total - E0|/E0 = %.2e (sliding loss %.4f J, damping %.4f + %.4f J, E0 %.4f J)\n",
+                dim, err, l.dissipated_sliding, l.dissipated_normal_damping, l.dissipated_tangential_damping, e0);
+    EXPECT_GT(l.dissipated_sliding, 0.01 * e0);
+    EXPECT_LT(err, 1e-12);
+  }
+}
+
+// Damped oblique impacts on the wall (Chung & Ooi test 4 geometry: sticking at 20 deg, the
+// threshold region at 45, gross sliding at 80), Hooke, e = 0.9, g = 0, dt = t_col/100.
+// What is left after the impact is Verlet's residual of the normal spring at touch and
+// release (1/2 k delta^2 against the trapezoid work of the first and last contact steps,
+// O((omega dt)^2) of the impact energy: 4.4e-5 here, falling by 4.0 per halving of dt).
+// The normal motion does not depend on friction (the wall's normal is fixed), so the same
+// impact without friction has the same residual, and the difference measures the whole
+// tangential accounting (shear spring, rewind, dashpot, deleted history): 1e-10 of E0
+// (measured below 1e-13). Before the accounting fix it was 2e-3.
+double oblique_ledger_error(double deg, bool friction, double steps_per_tcol, double* e0_out) {
+  const double th = deg * M_PI / 180, r = 0.1, m = sphere_mass(r);
+  EngineConfig cfg = open_box(3, 10.0, 10.0);
+  cfg.k_n = 2e5;
+  cfg.k_t = cfg.k_n * 2.0 / 7.0;
+  cfg.gamma_n = hooke_gamma_from_restitution(cfg.k_n, m, 0.9);
+  cfg.gamma_t = 0.5 * cfg.gamma_n;
+  cfg.mu = 0.3;
+  cfg.dt = hooke_collision_time(cfg.k_n, m, cfg.gamma_n) / steps_per_tcol;
+  Grain a{r, m};
+  a.x = {5.0, 5.0, r + std::cos(th) * cfg.dt * 10.5};
+  a.v = {std::sin(th), 0.0, -std::cos(th)};
+  auto e = build(3, ContactLaw::hooke, friction, cfg, {a});
+  const double e0 = e->energy().total();
+  e->advance(static_cast<std::int64_t>(2 * steps_per_tcol));  // the contact lasts steps_per_tcol steps
+  if (e0_out) *e0_out = e0;
+  return (e->energy().total() - e0) / e0;
+}
+
+TEST(PhysicsEnergyLedger, ObliqueImpactsCloseToTheNormalSpringResidual) {
+  for (double deg : {20.0, 45.0, 80.0}) {
+    const double with = oblique_ledger_error(deg, true, 100, nullptr);
+    const double without = oblique_ledger_error(deg, false, 100, nullptr);
+    const double finer = oblique_ledger_error(deg, true, 200, nullptr);
+    std::printf("  %2.0f deg: (total - E0)/E0 after the impact %+.3e, without friction %+.3e, difference %.1e; "
+                "at dt/2 %+.3e (ratio %.2f)\n",
+                deg, with, without, std::fabs(with - without), finer, with / finer);
+    EXPECT_LT(std::fabs(with - without), 1e-10) << deg << " deg";
+    EXPECT_LT(std::fabs(with), 1e-4) << deg << " deg";
+    EXPECT_NEAR(with / finer, 4.0, 1.0) << deg << " deg";
+  }
+}
+
+// The run of the issue: 300 bidisperse grains (2D, 10 columns x 30 layers) collapse onto
+// the wall under gravity, friction on (mu 0.5, e 0.9), for 1 s; then an intruder (R 0.5 m,
+// 5 m/s down) is added with add_intruder and falls into them for 0.3 s. The issue target is
+// 1e-6 of the initial energy. Measured at dt = t_col/50, max over samples every 50 steps,
+// relative to the total at t = 0 (settling) and just after add_intruder (impact):
+// settling 6.1e-5, impact 7.7e-6 (before the accounting fix: 2.5e-3 and 8.8e-4, first
+// order in dt). At dt/2: 1.3e-5 and 2.2e-6 (second order now). The same runs with
+// gamma = 0 and friction off (nothing dissipated, the ledger is K + U) show 9.3e-5 and
+// 8.5e-6: what remains is Verlet's error on the normal springs at the ~10^5 touches and
+// releases of the run (the residual of ObliqueImpactsCloseToTheNormalSpringResidual), not
+// the accounting, and 1e-6 is out of reach at dt = t_col/50. Asserted: impact 2e-5,
+// settling 2e-4 (about 3x the measured values: the run is chaotic and another compiler's
+// rounding gives another trajectory), and the impact error at least halves with dt/2.
+struct ColumnRun {
+  double settle_error = 0, impact_error = 0;
+  EnergyLedger end;
+};
+ColumnRun column_run(bool friction, double gamma_scale, double dt_scale) {
+  const int cols = 10, layers = 30;
+  EngineConfig cfg = column_config(2, cols, layers);
+  cfg.gamma_n *= gamma_scale;
+  cfg.gamma_t *= gamma_scale;
+  cfg.dt *= dt_scale;
+  auto e = build(2, ContactLaw::hooke, friction, cfg, column(2, cols, layers));
+  ColumnRun out;
+  const double e0 = e->energy().total();
+  out.settle_error = max_ledger_error(*e, e0, static_cast<std::int64_t>(1.0 / cfg.dt), 50);
+  Snapshot s;
+  e->snapshot(SnapshotFields{}, s);
+  double top = 0;
+  for (std::size_t i = 0; i < s.particle_count(); ++i) top = std::max(top, s.position[3 * i + 1] + s.radius[i]);
+  e->add_intruder(0.5, sphere_mass(0.5, 32.0), {cols * 0.15, top + 0.6, 0.0}, {0.0, -5.0, 0.0});
+  const double e1 = e->energy().total();
+  out.impact_error = max_ledger_error(*e, e1, static_cast<std::int64_t>(0.3 / cfg.dt), 50);
+  out.end = e->energy();
+  return out;
+}
+
+TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
+  const ColumnRun full = column_run(true, 1.0, 1.0);
+  const ColumnRun half = column_run(true, 1.0, 0.5);
+  const ColumnRun elastic = column_run(false, 0.0, 1.0);
+  std::printf("  friction+damping dt=t_col/50: settle %.2e, impact %.2e; dt/2: settle %.2e, impact %.2e\n",
+              full.settle_error, full.impact_error, half.settle_error, half.impact_error);
+  std::printf("  frictionless undamped dt=t_col/50 (integration error alone): settle %.2e, impact %.2e\n",
+              elastic.settle_error, elastic.impact_error);
+  std::printf("  dissipated by the end: normal %.1f J, tangential %.1f J, sliding %.1f J\n",
+              full.end.dissipated_normal_damping, full.end.dissipated_tangential_damping, full.end.dissipated_sliding);
+  EXPECT_GT(full.end.dissipated_sliding, 100.0);  // every channel is exercised
+  EXPECT_LT(full.impact_error, 2e-5);
+  EXPECT_LT(full.settle_error, 2e-4);
+  EXPECT_LT(half.impact_error, 0.5 * full.impact_error);
+}
+
+}  // namespace
