@@ -1,5 +1,7 @@
 #include "tests/physics/physics_helpers.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -8,6 +10,9 @@
 #include "sim/derived_parameters.hpp"
 
 namespace crater::physics {
+
+// The physics tests run on one thread unless a test asks for more (threads_test.cpp).
+const int kOneThreadByDefault = (omp_set_num_threads(1), 1);
 
 double sphere_mass(double r, double rho) { return rho * 4.0 / 3.0 * M_PI * r * r * r; }
 

@@ -1,0 +1,86 @@
+// Thread-count independence: the engine keeps every neighbour row sorted, writes pair
+// forces to per-entry slots and gathers them per particle in a fixed order, so positions,
+// velocities and spins must be bitwise identical for 1 and 2 OpenMP threads (no tolerance:
+// any reduction whose order depended on the thread count would show in the last bits
+// within a few hundred steps of a chaotic granular run). The run: a column collapsing
+// under gravity with friction, then an intruder falling into it, 3000 + 1500 steps, which
+// includes Verlet-list rebuilds, the spatial re-sort every 1000 steps and the intruder's
+// own list.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "tests/physics/physics_helpers.hpp"
+
+using namespace crater;
+using namespace crater::physics;
+
+namespace {
+
+struct Result {
+  Snapshot snap;
+  EnergyLedger ledger;
+  std::int64_t rebuilds = 0;
+};
+
+Result run(int threads, int dim, ContactLaw law) {
+  omp_set_num_threads(threads);
+  EXPECT_EQ(omp_get_max_threads(), threads);
+  const int cols = dim == 2 ? 12 : 5, layers = dim == 2 ? 25 : 8;
+  EngineConfig cfg = column_config(dim, cols, layers);
+  if (law == ContactLaw::hertz) {  // Pa and 1/(s m): about the Hooke contact at 1 mm overlap
+    cfg.k_n = 2e5 / std::sqrt(0.05 * 1e-3);
+    cfg.k_t = cfg.k_n * 2.0 / 7.0;
+    cfg.gamma_n /= std::sqrt(0.05 * 1e-3);
+    cfg.gamma_t /= std::sqrt(0.05 * 1e-3);
+  }
+  auto e = build(dim, law, true, cfg, column(dim, cols, layers));
+  e->advance(3000);
+  Snapshot top;
+  e->snapshot(SnapshotFields{}, top);
+  double h = 0;
+  for (std::size_t i = 0; i < top.particle_count(); ++i) h = std::max(h, top.position[3 * i + dim - 1] + top.radius[i]);
+  std::array<double, 3> x{cols * 0.15, cols * 0.15, 0.0}, v{};
+  x[dim - 1] = h + 0.55;
+  v[dim - 1] = -5.0;
+  e->add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
+  e->advance(1500);
+  Result r;
+  SnapshotFields all;
+  all.velocities = all.spins = true;
+  e->snapshot(all, r.snap);
+  r.ledger = e->energy();
+  r.rebuilds = e->rebuild_count();
+  omp_set_num_threads(1);
+  return r;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void check(int dim, ContactLaw law) {
+  const Result one = run(1, dim, law), two = run(2, dim, law);
+  ASSERT_EQ(one.snap.id, two.snap.id);
+  EXPECT_TRUE(same_bits(one.snap.position, two.snap.position));
+  EXPECT_TRUE(same_bits(one.snap.velocity, two.snap.velocity));
+  EXPECT_TRUE(same_bits(one.snap.omega, two.snap.omega));
+  EXPECT_EQ(one.rebuilds, two.rebuilds);
+  EXPECT_GT(one.rebuilds, 3);
+  // the ledger's dissipation totals are summed by an OpenMP reduction: not bitwise, but
+  // equal to round-off
+  const double t1 = one.ledger.total(), t2 = two.ledger.total();
+  std::printf("  %dD %s: %zu particles, %lld list builds, positions bitwise equal: %s; ledger total %.17g vs %.17g\n",
+              dim, law == ContactLaw::hooke ? "hooke" : "hertz", one.snap.particle_count(),
+              static_cast<long long>(one.rebuilds), same_bits(one.snap.position, two.snap.position) ? "yes" : "no", t1, t2);
+  EXPECT_NEAR(t1, t2, 1e-12 * std::fabs(t1));
+}
+
+TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdentical2DHooke) { check(2, ContactLaw::hooke); }
+TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdentical3DHertz) { check(3, ContactLaw::hertz); }
+
+}  // namespace
