@@ -787,30 +787,29 @@ class EngineImpl final : public Engine {
       for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
       dissipated_[i] += di;
     }
+    // the serial rest: charges one contact's powers p, returns the energy (J)
+    auto charge = [&](const double* p, bool slid) {
+      dn -= dt * p[0];
+      (slid ? ds : dtd) -= dt * p[1];
+      return -dt * (p[0] + p[1]);
+    };
+    double p[2];
     for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
       if (!wall_touching_[e]) continue;
-      double p[2];
       wall_dashpot_power(e, false, p);
-      dn -= dt * p[0];
-      (wall_sliding_[e] ? ds : dtd) -= dt * p[1];
-      dissipated_[wall_grain_[e]] -= dt * (p[0] + p[1]);
+      dissipated_[wall_grain_[e]] += charge(p, wall_sliding_[e]);
     }
     if (body_.present) {
       for (std::size_t e = 0; e < body_grain_.size(); ++e) {
         if (!body_touching_[e]) continue;
-        double p[2];
         body_dashpot_power(e, false, p);
-        dn -= dt * p[0];
-        (body_sliding_[e] ? ds : dtd) -= dt * p[1];
-        dissipated_[body_grain_[e]] -= 0.5 * dt * (p[0] + p[1]);
-        body_.dissipated -= 0.5 * dt * (p[0] + p[1]);
+        const double w = charge(p, body_sliding_[e]);
+        dissipated_[body_grain_[e]] += 0.5 * w;
+        body_.dissipated += 0.5 * w;
       }
       if (body_wall_touching_) {
-        double p[2];
         body_wall_dashpot_power(false, p);
-        dn -= dt * p[0];
-        (body_wall_sliding_ ? ds : dtd) -= dt * p[1];
-        body_.dissipated -= dt * (p[0] + p[1]);
+        body_.dissipated += charge(p, body_wall_sliding_);
       }
     }
     ledger_acc_.dissipated_normal_damping += dn;
