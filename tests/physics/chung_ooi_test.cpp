@@ -61,12 +61,7 @@ ImpactSpec oblique_spec(double r1, double r2, double e = kE, double dt_fraction 
   s.radius1 = r1; s.mass1 = sphere_mass(r1);
   s.radius2 = r2; s.mass2 = r2 > 0 ? sphere_mass(r2) : 0.0;
   const double meff = r2 > 0 ? s.mass1 * s.mass2 / (s.mass1 + s.mass2) : s.mass1;
-  s.cfg.k_n = kKn;
-  s.cfg.k_t = kKn * 2.0 / 7.0;
-  s.cfg.gamma_n = e < 1 ? hooke_gamma_from_restitution(kKn, meff, e) : 0.0;
-  s.cfg.gamma_t = 0.5 * s.cfg.gamma_n;
-  s.cfg.mu = kMu;
-  s.cfg.dt = hooke_collision_time(kKn, meff, s.cfg.gamma_n) / dt_fraction;
+  set_hooke_contact(s.cfg, meff, e, kMu, dt_fraction);  // k_n = kKn
   return s;
 }
 

@@ -38,22 +38,10 @@ double max_ledger_error(Engine& e, double e0, std::int64_t steps, std::int64_t e
 // off by 7e-3 of E0 here.
 TEST(PhysicsEnergyLedger, SlidingToRollingClosesToRoundOff) {
   for (int dim : {2, 3}) {
-    const double r = 0.1, m = sphere_mass(r), g = 9.8;
-    EngineConfig cfg = open_box(dim, 10.0, 5.0);
-    cfg.gravity = g;
-    cfg.k_n = 2e5;
-    cfg.gamma_n = hooke_gamma_from_restitution(cfg.k_n, m, 0.5);
-    cfg.k_t = cfg.k_n * 2.0 / 7.0;
-    cfg.gamma_t = 0.5 * cfg.gamma_n;
-    cfg.mu = 0.5;
-    cfg.dt = hooke_collision_time(cfg.k_n, m, cfg.gamma_n) / 50;
-    Grain gr{r, m};
-    gr.x = {1.0, 5.0, 0.0};
-    gr.x[dim - 1] = r - m * g / cfg.k_n;
-    gr.v = {1.0, 0, 0};
-    gr.w = {0.0, 0.0, 0.0};
-    gr.w[2] = dim == 2 ? 3.0 : 0.0;  // some spin against the motion in 2D, to slide longer
-    auto e = build(dim, ContactLaw::hooke, true, cfg, {gr});
+    // in 2D some spin against the motion, to slide longer
+    const SlidingGrain sg = sliding_grain(dim, 0.4, 1.0, dim == 2 ? 3.0 : 0.0);
+    auto e = build(dim, ContactLaw::hooke, true, sg.cfg, {sg.grain});
+    const EngineConfig& cfg = sg.cfg;
     const double e0 = e->energy().total();
     const double err = max_ledger_error(*e, e0, static_cast<std::int64_t>(0.6 / cfg.dt), 10);
     const EnergyLedger l = e->energy();
@@ -76,12 +64,7 @@ TEST(PhysicsEnergyLedger, SlidingToRollingClosesToRoundOff) {
 double oblique_ledger_error(double deg, bool friction, double steps_per_tcol, double* e0_out) {
   const double th = deg * M_PI / 180, r = 0.1, m = sphere_mass(r);
   EngineConfig cfg = open_box(3, 10.0, 10.0);
-  cfg.k_n = 2e5;
-  cfg.k_t = cfg.k_n * 2.0 / 7.0;
-  cfg.gamma_n = hooke_gamma_from_restitution(cfg.k_n, m, 0.9);
-  cfg.gamma_t = 0.5 * cfg.gamma_n;
-  cfg.mu = 0.3;
-  cfg.dt = hooke_collision_time(cfg.k_n, m, cfg.gamma_n) / steps_per_tcol;
+  set_hooke_contact(cfg, m, 0.9, 0.3, steps_per_tcol);
   Grain a{r, m};
   a.x = {5.0, 5.0, r + std::cos(th) * cfg.dt * 10.5};
   a.v = {std::sin(th), 0.0, -std::cos(th)};

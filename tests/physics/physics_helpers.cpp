@@ -30,6 +30,30 @@ EngineConfig open_box(int dim, double width, double height) {
   return c;
 }
 
+void set_hooke_contact(EngineConfig& c, double meff, double e, double mu, double steps_per_tcol) {
+  c.k_n = 2e5;
+  c.gamma_n = e < 1 ? hooke_gamma_from_restitution(c.k_n, meff, e) : 0.0;
+  c.k_t = c.k_n * 2.0 / 7.0;
+  c.gamma_t = 0.5 * c.gamma_n;
+  c.mu = mu;
+  c.dt = hooke_collision_time(c.k_n, meff, c.gamma_n) / steps_per_tcol;
+}
+
+SlidingGrain sliding_grain(int dim, double inertia_factor, double v0, double spin_z) {
+  SlidingGrain s;
+  const double r = 0.1, m = sphere_mass(r);
+  s.cfg = open_box(dim, 10.0, 5.0);
+  s.cfg.gravity = 9.8;
+  s.cfg.inertia_factor = inertia_factor;
+  set_hooke_contact(s.cfg, m, 0.5, 0.5);
+  s.grain = Grain{r, m};
+  s.grain.x = {1.0, 5.0, 0.0};
+  s.grain.x[dim - 1] = r - m * s.cfg.gravity / s.cfg.k_n;  // resting overlap: no bounce
+  s.grain.v = {v0, 0.0, 0.0};
+  s.grain.w = {0.0, 0.0, spin_z};
+  return s;
+}
+
 std::unique_ptr<Engine> build(int dim, ContactLaw law, bool friction, const EngineConfig& cfg,
                               const std::vector<Grain>& grains) {
   ParticleInit p;
@@ -191,14 +215,8 @@ std::vector<Grain> column(int dim, int columns, int layers, unsigned seed) {
 
 EngineConfig column_config(int dim, int columns, int layers) {
   EngineConfig c = open_box(dim, columns * 0.3, layers * 0.3 + 20.0);
-  const double m = sphere_mass(0.1, kColumnDensity), meff = 0.5 * m;
   c.gravity = 9.8;
-  c.k_n = 2e5;
-  c.gamma_n = hooke_gamma_from_restitution(c.k_n, meff, 0.9);
-  c.k_t = c.k_n * 2.0 / 7.0;
-  c.gamma_t = 0.5 * c.gamma_n;
-  c.mu = 0.5;
-  c.dt = hooke_collision_time(c.k_n, meff, c.gamma_n) / 50;
+  set_hooke_contact(c, 0.5 * sphere_mass(0.1, kColumnDensity), 0.9, 0.5);
   return c;
 }
 

@@ -34,6 +34,19 @@ struct State {
 };
 State read_state(const Engine& e);
 
+// The suite's Hooke contact: k_n = 2e5 N/m, gamma_n for restitution e at m_eff (0 if e = 1),
+// k_t = 2/7 k_n, gamma_t = gamma_n/2, friction mu, dt = t_col(m_eff)/steps_per_tcol.
+void set_hooke_contact(EngineConfig& c, double meff, double e, double mu, double steps_per_tcol = 50);
+
+// A grain of radius 0.1 m (density 2500) resting on the bottom wall at its static overlap
+// m g / k_n under gravity 9.8, launched along x at v0 with spin spin_z about z (2D only);
+// contact: set_hooke_contact with e = 0.5 on the wall, mu = 0.5.
+struct SlidingGrain {
+  EngineConfig cfg;
+  Grain grain;
+};
+SlidingGrain sliding_grain(int dim, double inertia_factor, double v0, double spin_z = 0);
+
 // A head-on or oblique two-body impact followed step by step. overlap(state) is the
 // signed overlap (> 0 in contact); the run advances until the bodies have separated for a
 // few steps. Contact start and end are the linear interpolations of the overlap's sign

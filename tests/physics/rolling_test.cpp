@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/derived_parameters.hpp"
 #include "tests/physics/physics_helpers.hpp"
 
 using namespace crater;
@@ -21,22 +20,11 @@ using namespace crater::physics;
 namespace {
 
 void roll(int dim, double inertia_factor, double expected_ratio) {
-  const double r = 0.1, m = sphere_mass(r), v0 = 1.0, g = 9.8;
-  EngineConfig cfg = open_box(dim, 10.0, 5.0);
-  cfg.gravity = g;
-  cfg.k_n = 2e5;
-  cfg.gamma_n = hooke_gamma_from_restitution(cfg.k_n, m, 0.5);
-  cfg.k_t = cfg.k_n * 2.0 / 7.0;
-  cfg.gamma_t = 0.5 * cfg.gamma_n;
-  cfg.mu = 0.5;
-  cfg.inertia_factor = inertia_factor;
-  cfg.dt = hooke_collision_time(cfg.k_n, m, cfg.gamma_n) / 50;
-  const int V = dim - 1;
-  Grain gr{r, m};
-  gr.x = {1.0, 5.0, 0.0};
-  gr.x[V] = r - m * g / cfg.k_n;  // resting overlap: no bounce
-  gr.v = {v0, 0, 0};
-  auto e = build(dim, ContactLaw::hooke, true, cfg, {gr});
+  const double v0 = 1.0;
+  const SlidingGrain sg = sliding_grain(dim, inertia_factor, v0);
+  const EngineConfig& cfg = sg.cfg;
+  const double r = sg.grain.radius, m = sg.grain.mass;
+  auto e = build(dim, ContactLaw::hooke, true, cfg, {sg.grain});
   // sliding lasts (v0 - v_f) / (mu g) = 0.06 s; run 0.6 s to let the spring relax
   const auto steps = static_cast<std::int64_t>(0.6 / cfg.dt);
   const double I = inertia_factor * m * r * r;
