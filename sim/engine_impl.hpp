@@ -73,6 +73,7 @@ class EngineImpl final : public Engine {
   void setup() override {
     resort();
     compute_forces(false);
+    dashpots_charged_ = false;
   }
 
   void advance(std::int64_t n) override {
@@ -117,6 +118,7 @@ class EngineImpl final : public Engine {
     add_intruder_with_id(radius, mass, position, velocity, next);
     build_intruder_list();
     compute_forces(false);
+    dashpots_charged_ = false;
   }
 
   void freeze_grains() override {
@@ -245,6 +247,7 @@ class EngineImpl final : public Engine {
       const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
       for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
     }
+    if (ledger_on()) account_damping();
   }
 
   std::int64_t find_bad_state() const {
@@ -387,7 +390,7 @@ class EngineImpl final : public Engine {
     touching_.assign(m, 0);
     sliding_.assign(m, 0);
     if constexpr (Friction) shear_.assign(m * H, 0.0);
-    if (ledger_on()) pair_diss_.assign(m, 0.0);
+    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * 2 * Dim, 0.0); }
 #pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       std::size_t b = nbr_start_[i];
@@ -495,6 +498,7 @@ class EngineImpl final : public Engine {
     wall_touching_.assign(m, 0);
     wall_sliding_.assign(m, 0);
     wall_out_.resize(m);
+    if (ledger_on()) wall_fd_.assign(m * 2 * Dim, 0.0);
     if constexpr (Friction) {
       wall_shear_.assign(m * H, 0.0);
       for (std::size_t e = 0; e < m; ++e)
@@ -545,6 +549,7 @@ class EngineImpl final : public Engine {
     body_touching_.assign(m, 0);
     body_sliding_.assign(m, 0);
     body_out_.resize(m);
+    if (ledger_on()) body_fd_.assign(m * 2 * Dim, 0.0);
     for (int d = 0; d < Dim; ++d) body_.xbuild[d] = body_.x[d];
   }
 
@@ -588,11 +593,21 @@ class EngineImpl final : public Engine {
           const double radsum = radi + radj;
           PairResult& out = pair_out_[e];
           if (in.rsq >= radsum * radsum) {
+            if constexpr (Ledger) {
+              pair_diss_[e] = 0;
+              if (update && touching_[e]) {
+                double vr[Dim];
+                for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
+                double wi[R], wj[R];
+                for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+                pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
+                my_ds += pair_diss_[e];
+              }
+            }
             touching_[e] = 0;
             if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
             for (int d = 0; d < Dim; ++d) out.f[d] = 0;
             for (int d = 0; d < R; ++d) out.tor[d] = 0;
-            if constexpr (Ledger) pair_diss_[e] = 0;
             continue;
           }
           touching_[e] = 1;
@@ -615,6 +630,7 @@ class EngineImpl final : public Engine {
             account(co, in, dt, update, d3);
             my_dn += d3[0]; my_dt += d3[1]; my_ds += d3[2];
             pair_diss_[e] = d3[0] + d3[1] + d3[2];
+            store_dashpots(co, &pair_fd_[e * 2 * Dim]);
           }
         }
       }
@@ -698,16 +714,215 @@ class EngineImpl final : public Engine {
     return 0.5 * law_.k_t * scale * s2;
   }
 
-  // Energy dissipated by one contact in this step: normal damping, tangential damping,
-  // sliding (J). Damping power is evaluated with the half-step velocities the force used.
+  // Energy dissipated by one contact in this step, known at force time: normal damping and
+  // tangential damping are charged later, in account_damping (0 here), sliding is the
+  // shear-spring energy the history update removed (granular_contact.hpp) (J).
   void account(const ContactOutput<Dim>& co, const ContactInput<Dim>& in, double dt, bool update, double* out) const {
+    (void)in; (void)dt;
     out[0] = out[1] = out[2] = 0;
     if (!update) return;
-    out[0] = dt * co.scale * in.meff * law_.gamma_n * co.vn_rate * co.vn_rate;
-    if constexpr (Friction) {
-      out[1] = dt * co.ft_scale * co.scale * in.meff * law_.gamma_t * co.vtr_sq;
-      out[2] = co.slide_loss;
+    if constexpr (Friction) out[2] = co.slide_loss;
+  }
+
+  // Shear-spring energy lost when a contact opens (LAMMPS zeroes the shear at once), J: the
+  // slide_loss formula of granular_contact.hpp with s_post = 0, 1/2 k_t (s + v_t dt).s, with
+  // v_t the slip velocity of this (half-)step. Hooke only: for Hertz the factor
+  // sqrt(delta R) of the last contact step is not kept, so nothing is charged (0).
+  double broken_shear_energy(const double* sh, const double* del, double radi, double radj, const double* vr,
+                             const double* wi, const double* wj) const {
+    if constexpr (!Friction || Law::is_hertz) {
+      (void)sh; (void)del; (void)radi; (void)radj; (void)vr; (void)wi; (void)wj;
+      return 0.0;
+    } else {
+      double rsq = 0, vnnr = 0;
+      for (int d = 0; d < Dim; ++d) { rsq += del[d] * del[d]; vnnr += vr[d] * del[d]; }
+      double vt[Dim];
+      for (int d = 0; d < Dim; ++d) vt[d] = vr[d] - del[d] * vnnr / rsq;
+      double p[2], fd[2 * Dim] = {};
+      // slip velocity: dashpot_power's tangential velocity of vt (its normal part is 0)
+      double acc = 0;
+      for (int k = 0; k < Dim; ++k) {
+        for (int d = 0; d < 2 * Dim; ++d) fd[d] = 0;
+        fd[Dim + k] = 1.0;
+        dashpot_power(del, radi, radj, vt, wi, wj, fd, p);
+        acc += (sh[k] + p[1] * cfg_.dt) * sh[k];
+      }
+      return 0.5 * law_.k_t * acc;
     }
+  }
+
+  // Keeps a contact's dashpot forces (normal, then tangential) for account_damping.
+  static void store_dashpots(const ContactOutput<Dim>& co, double* dst) {
+    for (int d = 0; d < Dim; ++d) { dst[d] = co.fdn[d]; dst[Dim + d] = co.fdt[d]; }
+  }
+
+  // Power of a contact's stored dashpot forces fd (on i) at the current velocities: [0]
+  // normal, [1] tangential (W). del = r_i - r_j (or the wall point), radj = 0 for a wall.
+  static void dashpot_power(const double* del, double radi, double radj, const double* vr, const double* wi,
+                            const double* wj, const double* fd, double* p) {
+    double rsq = 0;
+    for (int d = 0; d < Dim; ++d) rsq += del[d] * del[d];
+    const double rinv = 1.0 / std::sqrt(rsq);
+    double vtr[Dim];
+    if constexpr (Dim == 2) {
+      const double wr3 = (radi * wi[0] + radj * wj[0]) * rinv;
+      vtr[0] = vr[0] + del[1] * wr3;
+      vtr[1] = vr[1] - del[0] * wr3;
+    } else {
+      double wr[3];
+      for (int d = 0; d < 3; ++d) wr[d] = (radi * wi[d] + radj * wj[d]) * rinv;
+      vtr[0] = vr[0] - (del[2] * wr[1] - del[1] * wr[2]);
+      vtr[1] = vr[1] - (del[0] * wr[2] - del[2] * wr[0]);
+      vtr[2] = vr[2] - (del[1] * wr[0] - del[0] * wr[1]);
+    }
+    p[0] = p[1] = 0;
+    for (int d = 0; d < Dim; ++d) { p[0] += fd[d] * vr[d]; p[1] += fd[Dim + d] * vtr[d]; }
+  }
+
+  // The dashpots' work, charged at the end of the step. Velocity Verlet changes the kinetic
+  // energy by exactly the trapezoid of F.v at whole steps, minus a bounded term
+  // dt^2/(8m)(|F_N|^2 - |F_0|^2); the work of the force F_n is dt F_n . v_n with v_n the
+  // end-of-step velocity (half of it over this step's second half kick, half over the
+  // next step's first), not dt F_n . v_{n-1/2} with the half-step velocity the force was
+  // computed from: that leaves a first-order (in dt) gap at every contact. (The dashpot
+  // part of the force is the unscaled one even when the contact slides: see
+  // ContactOutput. In a sliding step the whole tangential force is Coulomb friction, so
+  // the dashpot's share goes to the sliding channel with the rewind loss: the split of
+  // LAMMPS's rewind into an unscaled dashpot and a spring that gives energy back is not
+  // physical, their sum is.) energy() takes back the half not yet done
+  // (pending_dashpot_work).
+  void account_damping() {
+    const double dt = cfg_.dt;
+    double dn = 0, dtd = 0, ds = 0;
+#pragma omp parallel for schedule(static) reduction(+ : dn, dtd, ds) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+        if (!touching_[e]) { pair_damp_[e] = 0; continue; }
+        double p[2];
+        pair_dashpot_power(i, e, false, p);
+        dn -= dt * p[0];
+        (sliding_[e] ? ds : dtd) -= dt * p[1];
+        pair_damp_[e] = -dt * (p[0] + p[1]);
+      }
+    }
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i) {
+      double di = 0;
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) di += 0.5 * pair_damp_[e];
+      for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
+      dissipated_[i] += di;
+    }
+    // the serial rest: charges one contact's powers p, returns the energy (J)
+    auto charge = [&](const double* p, bool slid) {
+      dn -= dt * p[0];
+      (slid ? ds : dtd) -= dt * p[1];
+      return -dt * (p[0] + p[1]);
+    };
+    double p[2];
+    for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
+      if (!wall_touching_[e]) continue;
+      wall_dashpot_power(e, false, p);
+      dissipated_[wall_grain_[e]] += charge(p, wall_sliding_[e]);
+    }
+    if (body_.present) {
+      for (std::size_t e = 0; e < body_grain_.size(); ++e) {
+        if (!body_touching_[e]) continue;
+        body_dashpot_power(e, false, p);
+        const double w = charge(p, body_sliding_[e]);
+        dissipated_[body_grain_[e]] += 0.5 * w;
+        body_.dissipated += 0.5 * w;
+      }
+      if (body_wall_touching_) {
+        body_wall_dashpot_power(false, p);
+        body_.dissipated += charge(p, body_wall_sliding_);
+      }
+    }
+    ledger_acc_.dissipated_normal_damping += dn;
+    ledger_acc_.dissipated_tangential_damping += dtd;
+    ledger_acc_.dissipated_sliding += ds;
+    dashpots_charged_ = true;
+  }
+
+  // The half of the last charge that the next half kick has not yet done: 1/2 dt F_n .
+  // v_{n+1/2}, with v_{n+1/2} = v_n + dt F_n/(2m) (and the spins likewise), J; [0] normal,
+  // [1] tangential damping, [2] sliding (the tangential dashpot of a sliding contact). 0 when
+  // no step has charged the current dashpot forces.
+  void pending_dashpot_work(double* out) const {
+    out[0] = out[1] = out[2] = 0;
+    if (!cfg_.ledger || !dashpots_charged_) return;
+    const double h = 0.5 * cfg_.dt;
+    auto add = [&](const double* p, bool slid) { out[0] -= h * p[0]; out[slid ? 2 : 1] -= h * p[1]; };
+    double p[2];
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+        if (touching_[e]) { pair_dashpot_power(i, e, true, p); add(p, sliding_[e]); }
+    for (std::size_t e = 0; e < wall_grain_.size(); ++e)
+      if (wall_touching_[e]) { wall_dashpot_power(e, true, p); add(p, wall_sliding_[e]); }
+    if (body_.present) {
+      for (std::size_t e = 0; e < body_grain_.size(); ++e)
+        if (body_touching_[e]) { body_dashpot_power(e, true, p); add(p, body_sliding_[e]); }
+      if (body_wall_touching_) { body_wall_dashpot_power(true, p); add(p, body_wall_sliding_); }
+    }
+  }
+
+  // Velocities now or, `ahead`, after the next half kick (the same arithmetic as one_step).
+  double grain_v(int d, std::size_t i, bool ahead) const {
+    return ahead ? v_[d][i] + 0.5 * cfg_.dt / mass_[i] * f_[d][i] : v_[d][i];
+  }
+  double grain_w(int d, std::size_t i, bool ahead) const {
+    return ahead ? w_[d][i] + 0.5 * cfg_.dt / cfg_.inertia_factor / (radius_[i] * radius_[i] * mass_[i]) * t_[d][i]
+                 : w_[d][i];
+  }
+  double body_v(int d, bool ahead) const { return ahead ? body_.v[d] + 0.5 * cfg_.dt / body_.mass * body_.f[d] : body_.v[d]; }
+  double body_w(int d, bool ahead) const {
+    return ahead ? body_.w[d] + 0.5 * cfg_.dt / cfg_.inertia_factor / (body_.radius * body_.radius * body_.mass) * body_.t[d]
+                 : body_.w[d];
+  }
+
+  // Power of one contact's stored dashpot forces (dashpot_power) at those velocities.
+  void pair_dashpot_power(std::size_t i, std::size_t e, bool ahead, double* p) const {
+    const std::uint32_t j = nbr_j_[e];
+    double del[Dim], vr[Dim], wi[R], wj[R];
+    for (int d = 0; d < Dim; ++d) {
+      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                            : x_[d][i] - x_[d][j];
+      vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
+    }
+    for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wj[d] = grain_w(d, j, ahead); }
+    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 2 * Dim], p);
+  }
+  void wall_dashpot_power(std::size_t e, bool ahead, double* p) const {
+    const std::uint32_t i = wall_grain_[e];
+    const int w = wall_id_[e];
+    double del[Dim] = {}, vr[Dim], wi[R];
+    const double zero[R] = {};
+    if (w == 0) del[V] = x_[V][i] - lo_[V];
+    else {
+      const int ax = (w - 1) / 2;
+      del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
+    }
+    for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead);
+    for (int d = 0; d < R; ++d) wi[d] = grain_w(d, i, ahead);
+    dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 2 * Dim], p);
+  }
+  void body_dashpot_power(std::size_t e, bool ahead, double* p) const {
+    const std::uint32_t i = body_grain_[e];
+    double del[Dim], vr[Dim], wi[R], wb[R];
+    for (int d = 0; d < Dim; ++d) {
+      del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+                            : x_[d][i] - body_.x[d];
+      vr[d] = grain_v(d, i, ahead) - body_v(d, ahead);
+    }
+    for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wb[d] = body_w(d, ahead); }
+    dashpot_power(del, radius_[i], body_.radius, vr, wi, wb, &body_fd_[e * 2 * Dim], p);
+  }
+  void body_wall_dashpot_power(bool ahead, double* p) const {
+    double del[Dim] = {}, vr[Dim], wb[R];
+    const double zero[R] = {};
+    del[V] = body_.x[V] - lo_[V];
+    for (int d = 0; d < Dim; ++d) vr[d] = body_v(d, ahead);
+    for (int d = 0; d < R; ++d) wb[d] = body_w(d, ahead);
+    dashpot_power(del, body_.radius, 0.0, vr, wb, zero, body_wall_fd_, p);
   }
 
   void note_overlap(double frac, std::int64_t a, std::int64_t b) {
@@ -740,6 +955,17 @@ class EngineImpl final : public Engine {
       in.rsq = rsq_of(in.del);
       const double radsum = radius_[i] + body_.radius;
       if (in.rsq >= radsum * radsum) {
+        if constexpr (Ledger) {
+          if (update && body_touching_[e]) {
+            double vr[Dim], wi[R];
+            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
+            for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+            const double eb = broken_shear_energy(&body_shear_[e * H], in.del, radius_[i], body_.radius, vr, wi, body_.w);
+            ledger_acc_.dissipated_sliding += eb;
+            dissipated_[i] += 0.5 * eb;
+            body_.dissipated += 0.5 * eb;
+          }
+        }
         body_touching_[e] = 0;
         if constexpr (Friction) for (int d = 0; d < Dim; ++d) body_shear_[e * H + d] = 0.0;
         continue;
@@ -766,6 +992,7 @@ class EngineImpl final : public Engine {
         ledger_acc_.dissipated_tangential_damping += d3[1];
         ledger_acc_.dissipated_sliding += d3[2];
         if (update) { dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]); body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]); }
+        store_dashpots(co, &body_fd_[e * 2 * Dim]);
       }
     }
     // the intruder against the bottom wall
@@ -779,7 +1006,21 @@ class EngineImpl final : public Engine {
   template <bool Ledger>
   void body_wall_contact(bool update) {
     const double dz = body_.x[V] - lo_[V];
-    if (dz * dz > body_.radius * body_.radius) { body_wall_touching_ = false; for (auto& s : body_wall_shear_) s = 0; return; }
+    if (dz * dz > body_.radius * body_.radius) {
+      if constexpr (Ledger) {
+        if (update && body_wall_touching_) {
+          double del[Dim] = {};
+          del[V] = dz;
+          const double zero[R] = {};
+          const double eb = broken_shear_energy(body_wall_shear_, del, body_.radius, 0.0, body_.v, body_.w, zero);
+          ledger_acc_.dissipated_sliding += eb;
+          body_.dissipated += eb;
+        }
+      }
+      body_wall_touching_ = false;
+      for (auto& s : body_wall_shear_) s = 0;
+      return;
+    }
     body_wall_touching_ = true;
     ContactInput<Dim> in{};
     for (int d = 0; d < Dim; ++d) in.del[d] = 0;
@@ -792,6 +1033,7 @@ class EngineImpl final : public Engine {
     in.meff = body_.mass;
     ContactOutput<Dim> co;
     evaluate_contact<Dim, Law, Friction, true>(law_, in, Friction ? body_wall_shear_ : nullptr, cfg_.dt, update, co);
+    body_wall_sliding_ = co.sliding;
     for (int d = 0; d < Dim; ++d) { body_.f[d] += co.f[d]; body_.fc[d] += co.f[d]; wall_force_[d] -= co.f[d]; }
     for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * co.tor[d];
     if constexpr (Ledger) {
@@ -800,6 +1042,8 @@ class EngineImpl final : public Engine {
       ledger_acc_.dissipated_normal_damping += d3[0];
       ledger_acc_.dissipated_tangential_damping += d3[1];
       ledger_acc_.dissipated_sliding += d3[2];
+      if (update) body_.dissipated += d3[0] + d3[1] + d3[2];
+      store_dashpots(co, body_wall_fd_);
     }
   }
 
@@ -821,6 +1065,17 @@ class EngineImpl final : public Engine {
       in.rsq = rsq_of(in.del);
       const double rad = radius_[i];
       if (in.rsq > rad * rad) {
+        if constexpr (Ledger) {
+          if (update && wall_touching_[e]) {
+            double vr[Dim], wi[R];
+            const double zero[R] = {};
+            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
+            for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+            const double eb = broken_shear_energy(&wall_shear_[e * H], in.del, rad, 0.0, vr, wi, zero);
+            ledger_acc_.dissipated_sliding += eb;
+            dissipated_[i] += eb;
+          }
+        }
         wall_touching_[e] = 0;
         if constexpr (Friction) for (int d = 0; d < Dim; ++d) wall_shear_[e * H + d] = 0.0;
         continue;
@@ -847,6 +1102,7 @@ class EngineImpl final : public Engine {
         ledger_acc_.dissipated_tangential_damping += d3[1];
         ledger_acc_.dissipated_sliding += d3[2];
         if (update) dissipated_[i] += d3[0] + d3[1] + d3[2];
+        store_dashpots(co, &wall_fd_[e * 2 * Dim]);
       }
     }
   }
@@ -876,13 +1132,14 @@ class EngineImpl final : public Engine {
   std::vector<std::int8_t> nbr_shift_;
   std::vector<PairResult> pair_out_;
   std::vector<std::uint8_t> touching_, sliding_;
-  std::vector<double> shear_, pair_diss_;
+  std::vector<double> shear_, pair_diss_, pair_damp_, pair_fd_;
 
   std::vector<std::uint32_t> wall_grain_;
   std::vector<int> wall_id_;
   std::vector<std::uint8_t> wall_touching_, wall_sliding_;
   std::vector<double> wall_shear_;
   std::vector<PairResult> wall_out_;
+  std::vector<double> wall_fd_;
 
   std::vector<std::uint32_t> body_grain_;
   std::vector<std::int64_t> body_id_of_;
@@ -890,8 +1147,12 @@ class EngineImpl final : public Engine {
   std::vector<std::uint8_t> body_touching_, body_sliding_;
   std::vector<double> body_shear_;
   std::vector<PairResult> body_out_;
+  std::vector<double> body_fd_;
   bool body_wall_touching_ = false;
   double body_wall_shear_[Dim]{};
+  double body_wall_fd_[2 * Dim]{};
+  bool dashpots_charged_ = false;
+  bool body_wall_sliding_ = false;  // the stored dashpot forces were charged by account_damping
 
   PairHistoryTable<Dim> history_;
   double wall_force_[Dim]{};
@@ -912,24 +1173,37 @@ namespace crater {
 template <int Dim, class Law, bool Friction>
 EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   EnergyLedger e = ledger_acc_;
-  double kt = 0, kr = 0, pg = 0;
+  {
+    double pending[3];
+    pending_dashpot_work(pending);
+    e.dissipated_normal_damping -= pending[0];
+    e.dissipated_tangential_damping -= pending[1];
+    e.dissipated_sliding -= pending[2];
+  }
+  double kt = 0, kr = 0, pg = 0, kc = 0;
   const double g = cfg_.gravity;
+  const double h2 = cfg_.dt * cfg_.dt / 8.0;
   for (std::size_t i = 0; i < n_; ++i) {
-    double v2 = 0, w2 = 0;
-    for (int d = 0; d < Dim; ++d) v2 += v_[d][i] * v_[d][i];
-    for (int d = 0; d < R; ++d) w2 += w_[d][i] * w_[d][i];
+    double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
+    for (int d = 0; d < Dim; ++d) { v2 += v_[d][i] * v_[d][i]; f2 += f_[d][i] * f_[d][i]; }
+    for (int d = 0; d < R; ++d) { w2 += w_[d][i] * w_[d][i]; t2 += t_[d][i] * t_[d][i]; }
+    const double inertia = cfg_.inertia_factor * mass_[i] * radius_[i] * radius_[i];
     kt += 0.5 * mass_[i] * v2;
-    kr += 0.5 * cfg_.inertia_factor * mass_[i] * radius_[i] * radius_[i] * w2;
+    kr += 0.5 * inertia * w2;
+    kc -= h2 * (f2 / mass_[i] + t2 / inertia);
     pg += mass_[i] * g * (x_[V][i] - lo_[V]);
   }
   if (body_.present) {
-    double v2 = 0, w2 = 0;
-    for (int d = 0; d < Dim; ++d) v2 += body_.v[d] * body_.v[d];
-    for (int d = 0; d < R; ++d) w2 += body_.w[d] * body_.w[d];
+    double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
+    for (int d = 0; d < Dim; ++d) { v2 += body_.v[d] * body_.v[d]; f2 += body_.f[d] * body_.f[d]; }
+    for (int d = 0; d < R; ++d) { w2 += body_.w[d] * body_.w[d]; t2 += body_.t[d] * body_.t[d]; }
+    const double inertia = cfg_.inertia_factor * body_.mass * body_.radius * body_.radius;
     kt += 0.5 * body_.mass * v2;
-    kr += 0.5 * cfg_.inertia_factor * body_.mass * body_.radius * body_.radius * w2;
+    kr += 0.5 * inertia * w2;
+    kc -= h2 * (f2 / body_.mass + t2 / inertia);
     pg += body_.mass * g * (body_.x[V] - lo_[V]);
   }
+  e.verlet_kinetic_correction = kc;
   e.kinetic_translation = kt;
   e.kinetic_rotation = kr;
   e.gravitational = pg;
@@ -1148,6 +1422,9 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   for (auto k : s.kind) ng += k == 0;
   resize(ng);
   body_ = Body{};
+  // the dashpot forces of the saved step are not in the checkpoint: until the next step,
+  // energy() reports the dissipation including the half of their work still to come
+  dashpots_charged_ = false;
   std::size_t g = 0;
   for (std::size_t k = 0; k < np; ++k) {
     if (s.kind[k] == 1) {
