@@ -10,6 +10,7 @@ add_executable(crater
   impact.cpp
   cmd_sweep.cpp
   cmd_analyze.cpp
+  run_sinks.cpp
 )
 # `crater render`'s argument parsing is a library of its own so tests can use it.
 add_library(crater_render_cli STATIC render_arguments.cpp)

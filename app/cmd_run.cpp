@@ -9,7 +9,7 @@
 #include "app/bed_source.hpp"
 #include "app/impact.hpp"
 #include "app/run_directory.hpp"
-#include "io/output_sinks.hpp"
+#include "app/run_sinks.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/derived_parameters.hpp"
@@ -57,7 +57,7 @@ int cmd_run(const std::vector<std::string>& args) {
   DerivedParameters p = derive_parameters(scene);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   // sinks are built (and their options checked) before anything is written
-  std::vector<std::unique_ptr<SnapshotSink>> sinks = make_output_sinks(scene.output);
+  std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
 
   prepare_run_directory(a.dir);
   write_text_file(a.dir + "/scene.toml", scene.source_text);

@@ -15,7 +15,7 @@
 #include "app/command.hpp"
 #include "app/impact.hpp"
 #include "app/run_directory.hpp"
-#include "io/output_sinks.hpp"
+#include "app/run_sinks.hpp"
 #include "sim/run_setup.hpp"
 
 namespace crater {
@@ -93,7 +93,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
     scenes.push_back(scene_at(v));
     params.push_back(derive_parameters(scenes.back()));
   }
-  for (const auto& s : scenes) (void)make_output_sinks(s.output);  // options checked before any work
+  for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
 
   prepare_run_directory(dir);
   write_text_file(dir + "/scene.toml", base.source_text);
@@ -134,7 +134,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
         run_log.line(describe(scenes[k], params[k]));
         auto e = make_scene_engine(scenes[k], params[k], ParticleInit{});
         e->restore(bed);
-        results[k] = run_impact(scenes[k], params[k], *e, sub, make_output_sinks(scenes[k].output), run_log);
+        results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
       } catch (const std::exception& ex) {
         errors[k] = ex.what();
       }

@@ -194,14 +194,6 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     const double fr = st[1] / static_cast<double>(n) / weight;
     if (++chunks % 10 == 0) {
       log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest speed %.3g m/s", settled, fr, st[0]);
-      if (std::getenv("CRATER_DEBUG_SETTLE")) {
-        Snapshot sn; SnapshotFields ff; ff.velocities = true; ff.spins = true; ff.contacts = true;
-        e->snapshot(ff, sn);
-        std::size_t best = 0; double bv = 0;
-        for (std::size_t k = 0; k < sn.particle_count(); ++k) { double v2 = sn.velocity[3*k]*sn.velocity[3*k] + sn.velocity[3*k+1]*sn.velocity[3*k+1]; if (v2 > bv) { bv = v2; best = k; } }
-        int nc = 0; for (std::size_t c2 = 0; c2 < sn.contact_count(); ++c2) nc += (sn.contact_i[c2] == (int)best) + (sn.contact_j[c2] == (int)best);
-        log.printf("  fastest id %lld at (%.4g, %.4g) v = (%.3g, %.3g) w = %.3g, contacts %d", (long long)sn.id[best], sn.position[3*best], sn.position[3*best+1], sn.velocity[3*best], sn.velocity[3*best+1], sn.omega[3*best+2], nc);
-      }
     }
     if (fr < 1e-9 || settled > settle_limit) break;
   }

@@ -68,7 +68,7 @@ struct IntruderSpec {
   std::optional<double> v0;           // m/s, downward
   std::optional<double> v0_over_va;
   double gap_over_dp = 0.05;          // gap above the highest grain under it, in D_p
-  double rest_speed = 0.0;            // m/s; 0 = 1e-3 V0
+  double rest_speed = 0.0;            // m/s; 0 = 0.02 V0
   double rest_time = 0.0;             // s; 0 = 50 t_col
   std::optional<double> max_time;     // s
 };

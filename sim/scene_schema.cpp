@@ -52,7 +52,7 @@ constexpr SceneKey kKeys[] = {
   {"intruder", "v0", K::number, "m/s", "-", "> 0", "Launch speed, downward. Give v0 or v0_over_va."},
   {"intruder", "v0_over_va", K::number, "", "-", "> 0", "Launch speed in units of V_a = sqrt(k_n/m_g)."},
   {"intruder", "gap_over_dp", K::number, "", "0.05", ">= 0", "Gap between the intruder and the highest grain under it at launch, in D_p."},
-  {"intruder", "rest_speed", K::number, "m/s", "1e-3 V0", "> 0", "The intruder is at rest when slower than this ..."},
+  {"intruder", "rest_speed", K::number, "m/s", "0.02 V0", "> 0", "The intruder is at rest when slower than this ... (the bed rings after the impact: with e = 0.9 the intruder keeps jiggling at about 1% of V0 long after it has stopped penetrating)"},
   {"intruder", "rest_time", K::number, "s", "50 t_col", "> 0", "... for this long."},
   {"intruder", "max_time", K::number, "s", "-", "> 0", "Stop the impact at this time even if the intruder moves."},
 
