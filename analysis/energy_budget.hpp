@@ -19,7 +19,9 @@ inline const std::vector<std::string>& energy_channels() {
                                              "elastic_tangential",
                                              "dissipated_normal_damping",
                                              "dissipated_tangential_damping",
-                                             "dissipated_sliding"};
+                                             "dissipated_sliding",
+                                             "verlet_kinetic_correction",
+                                             "integration_loss"};
   return k;
 }
 

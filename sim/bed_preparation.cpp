@@ -177,9 +177,10 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     Snapshot snap;
     e->snapshot(SnapshotFields{}, snap);
     floor = highest_top(snap, v) + 0.2 * p.d_max;
-    log.progress(L + 1, layers, e->time(), 0);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    log.printf("layer %d/%d poured: %zu grains, bed top %.4g m, simulated %.4g s, %.0f s elapsed, ETA of the pouring %.0f s",
+               L + 1, layers, placed, floor - 0.2 * p.d_max, e->time(), wall, wall * (layers - L - 1) / (L + 1));
   }
-  log.end_progress();
   // settle: damped relaxation until the net forces are tiny
   const double weight = p.m_g * g;
   e->set_local_damping(kAlpha);

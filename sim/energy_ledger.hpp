@@ -1,6 +1,7 @@
 #pragma once
 // The energy ledger of DESIGN.md: state energies and running totals of the work of the
-// dissipative forces, in J. total() is conserved up to the integration error.
+// dissipative forces, in J. total() is conserved to round-off for Hooke (integration_loss
+// holds Verlet's error at contact onsets and releases; see docs/engine.md).
 
 namespace crater {
 
@@ -18,10 +19,16 @@ struct EnergyLedger {
   // (and the same for spin): its change over a step is exactly the work of the forces over the
   // step's displacement. This is the (small, <= 0) difference, summed over particles.
   double verlet_kinetic_correction = 0;
+  // Verlet's own error on the normal springs at the steps where contacts close or open: the
+  // energy those steps removed (negative when they added energy), a running total. It
+  // vanishes as dt^2 (the first and last step of a contact are where the discrete force
+  // departs from the spring's), and tells how far a run's dt is from energy-exact.
+  double integration_loss = 0;
 
   double total() const {
     return kinetic_translation + kinetic_rotation + gravitational + elastic_normal + elastic_tangential +
-           dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding + verlet_kinetic_correction;
+           dissipated_normal_damping + dissipated_tangential_damping + dissipated_sliding + verlet_kinetic_correction +
+           integration_loss;
   }
 };
 

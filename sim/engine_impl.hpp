@@ -570,12 +570,12 @@ class EngineImpl final : public Engine {
     std::size_t worst_e = 0;
     worst_step_fraction_ = 0;
     bad_frac_ = 0;
-    double dn = 0, dtd = 0, ds = 0;
+    double dn = 0, dtd = 0, ds = 0, il = 0;
 #pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
       std::size_t my_e = 0;
-      double my_dn = 0, my_dt = 0, my_ds = 0;
+      double my_dn = 0, my_dt = 0, my_ds = 0, my_il = 0;
 #pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n_; ++i) {
         const double radi = radius_[i];
@@ -595,13 +595,16 @@ class EngineImpl final : public Engine {
           if (in.rsq >= radsum * radsum) {
             if constexpr (Ledger) {
               pair_diss_[e] = 0;
-              if (update && touching_[e]) {
+              if (update) {
                 double vr[Dim];
                 for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
-                double wi[R], wj[R];
-                for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
-                pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
-                my_ds += pair_diss_[e];
+                my_il += spring_loss<false>(in.del, vr, radi, radj, false);
+                if (touching_[e]) {
+                  double wi[R], wj[R];
+                  for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+                  pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
+                  my_ds += pair_diss_[e];
+                }
               }
             }
             touching_[e] = 0;
@@ -629,6 +632,7 @@ class EngineImpl final : public Engine {
             double d3[3];
             account(co, in, dt, update, d3);
             my_dn += d3[0]; my_dt += d3[1]; my_ds += d3[2];
+            if (update) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
             pair_diss_[e] = d3[0] + d3[1] + d3[2];
             store_dashpots(co, &pair_fd_[e * 2 * Dim]);
           }
@@ -637,7 +641,7 @@ class EngineImpl final : public Engine {
 #pragma omp critical
       {
         if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
-        dn += my_dn; dtd += my_dt; ds += my_ds;
+        dn += my_dn; dtd += my_dt; ds += my_ds; il += my_il;
       }
 #pragma omp barrier
       // gather in a fixed order: row entries (i as first) then transposed entries
@@ -670,7 +674,7 @@ class EngineImpl final : public Engine {
       std::size_t i = static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), worst_e) - nbr_start_.begin()) - 1;
       note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
     }
-    if constexpr (Ledger) if (update) { ledger_acc_.dissipated_normal_damping += dn; ledger_acc_.dissipated_tangential_damping += dtd; ledger_acc_.dissipated_sliding += ds; }
+    if constexpr (Ledger) if (update) { ledger_acc_.dissipated_normal_damping += dn; ledger_acc_.dissipated_tangential_damping += dtd; ledger_acc_.dissipated_sliding += ds; ledger_acc_.integration_loss += il; }
 
     intruder_forces<Ledger>(update);
     wall_forces<Ledger>(update);
@@ -722,6 +726,45 @@ class EngineImpl final : public Engine {
     out[0] = out[1] = out[2] = 0;
     if (!update) return;
     if constexpr (Friction) out[2] = co.slide_loss;
+  }
+
+  // Verlet's error on a normal spring over one step, J (the ledger's integration_loss).
+  // Velocity Verlet's kinetic term changes by the trapezoid work 1/2 (F_n + F_{n+1}).dr of
+  // each step, the spring's energy by U(delta_{n+1}) - U(delta_n); this returns
+  // -(W + dU), the energy the step removed. It is largest at the steps where a contact
+  // closes or opens (the force is zero at one end: O(k delta^2) each), and elsewhere of
+  // third order (the normal turns; Hertz's spring is not linear). del and vr at step n+1
+  // (vr the half-step velocity, so del_n = del - vr dt exactly; a wall's del has one
+  // nonzero axis, radj = 0).
+  template <bool IsWall>
+  double spring_loss(const double* del, const double* vr, double radi, double radj, bool touching_now) const {
+    const double dt = cfg_.dt;
+    const double radsum = IsWall ? radi : radi + radj;
+    const double reff = IsWall ? radi : radi * radj / radsum;
+    double prev[Dim], r0sq = 0, r1sq = 0;
+    for (int d = 0; d < Dim; ++d) {
+      prev[d] = (IsWall && del[d] == 0.0) ? 0.0 : del[d] - vr[d] * dt;
+      r0sq += prev[d] * prev[d];
+      r1sq += del[d] * del[d];
+    }
+    const bool touching_before = IsWall ? r0sq <= radsum * radsum : r0sq < radsum * radsum;
+    if (!touching_before && !touching_now) return 0.0;
+    // spring force along the normal times the normal velocity, and energy, at one end
+    auto end = [&](const double* at, double rsq, double& power, double& energy) {
+      const double r = std::sqrt(rsq);
+      const double ov = radsum - r;
+      power = energy = 0;
+      if (!(ov > 0) || r == 0.0) return;
+      const double scale = IsWall ? Law::wall_scale(ov, radi) : Law::pair_scale(ov, radi, radj, radsum);
+      double vn = 0;
+      for (int d = 0; d < Dim; ++d) vn += at[d] * vr[d];
+      power = law_.k_n * scale * ov * vn / r;
+      energy = law_.normal_energy(ov, reff);
+    };
+    double p0 = 0, u0 = 0, p1 = 0, u1 = 0;
+    if (touching_before) end(prev, r0sq, p0, u0);
+    if (touching_now) end(del, r1sq, p1, u1);
+    return -(0.5 * (p0 + p1) * dt + (u1 - u0));
   }
 
   // Shear-spring energy lost when a contact opens (LAMMPS zeroes the shear at once), J: the
@@ -956,6 +999,11 @@ class EngineImpl final : public Engine {
       const double radsum = radius_[i] + body_.radius;
       if (in.rsq >= radsum * radsum) {
         if constexpr (Ledger) {
+          if (update) {
+            double vr[Dim];
+            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
+            ledger_acc_.integration_loss += spring_loss<false>(in.del, vr, radius_[i], body_.radius, false);
+          }
           if (update && body_touching_[e]) {
             double vr[Dim], wi[R];
             for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
@@ -991,7 +1039,11 @@ class EngineImpl final : public Engine {
         ledger_acc_.dissipated_normal_damping += d3[0];
         ledger_acc_.dissipated_tangential_damping += d3[1];
         ledger_acc_.dissipated_sliding += d3[2];
-        if (update) { dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]); body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]); }
+        if (update) {
+          dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]);
+          body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]);
+          ledger_acc_.integration_loss += spring_loss<false>(in.del, in.vr, in.radi, in.radj, true);
+        }
         store_dashpots(co, &body_fd_[e * 2 * Dim]);
       }
     }
@@ -1008,6 +1060,11 @@ class EngineImpl final : public Engine {
     const double dz = body_.x[V] - lo_[V];
     if (dz * dz > body_.radius * body_.radius) {
       if constexpr (Ledger) {
+        if (update) {
+          double del[Dim] = {};
+          del[V] = dz;
+          ledger_acc_.integration_loss += spring_loss<true>(del, body_.v, body_.radius, 0.0, false);
+        }
         if (update && body_wall_touching_) {
           double del[Dim] = {};
           del[V] = dz;
@@ -1042,7 +1099,10 @@ class EngineImpl final : public Engine {
       ledger_acc_.dissipated_normal_damping += d3[0];
       ledger_acc_.dissipated_tangential_damping += d3[1];
       ledger_acc_.dissipated_sliding += d3[2];
-      if (update) body_.dissipated += d3[0] + d3[1] + d3[2];
+      if (update) {
+        body_.dissipated += d3[0] + d3[1] + d3[2];
+        ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, in.radi, 0.0, true);
+      }
       store_dashpots(co, body_wall_fd_);
     }
   }
@@ -1066,6 +1126,11 @@ class EngineImpl final : public Engine {
       const double rad = radius_[i];
       if (in.rsq > rad * rad) {
         if constexpr (Ledger) {
+          if (update) {
+            double vr[Dim];
+            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
+            ledger_acc_.integration_loss += spring_loss<true>(in.del, vr, rad, 0.0, false);
+          }
           if (update && wall_touching_[e]) {
             double vr[Dim], wi[R];
             const double zero[R] = {};
@@ -1101,7 +1166,10 @@ class EngineImpl final : public Engine {
         ledger_acc_.dissipated_normal_damping += d3[0];
         ledger_acc_.dissipated_tangential_damping += d3[1];
         ledger_acc_.dissipated_sliding += d3[2];
-        if (update) dissipated_[i] += d3[0] + d3[1] + d3[2];
+        if (update) {
+          dissipated_[i] += d3[0] + d3[1] + d3[2];
+          ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, rad, 0.0, true);
+        }
         store_dashpots(co, &wall_fd_[e * 2 * Dim]);
       }
     }
@@ -1410,7 +1478,7 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
     if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
   }
   const EnergyLedger& l = ledger_acc_;
-  s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, l.dissipated_sliding};
+  s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, l.dissipated_sliding, l.integration_loss};
   return s;
 }
 
@@ -1450,10 +1518,11 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   for (double r : radius_) max_radius_ = std::max(max_radius_, r);
   step_ = s.step;
   time_ = s.time;
-  if (s.ledger.size() == 3) {
+  if (s.ledger.size() >= 3) {
     ledger_acc_.dissipated_normal_damping = s.ledger[0];
     ledger_acc_.dissipated_tangential_damping = s.ledger[1];
     ledger_acc_.dissipated_sliding = s.ledger[2];
+    ledger_acc_.integration_loss = s.ledger.size() >= 4 ? s.ledger[3] : 0.0;
   }
   ncells_total_ = 0;
   setup_cells();

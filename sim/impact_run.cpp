@@ -49,7 +49,8 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
     if (s.output.energy_csv)
       energy_csv = CsvSeries(plan.dir + "/energy.csv",
                              "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,elastic_tangential,"
-                             "dissipated_normal_damping,dissipated_tangential_damping,dissipated_sliding,total");
+                             "dissipated_normal_damping,dissipated_tangential_damping,dissipated_sliding,verlet_kinetic_correction,"
+                             "integration_loss,total");
   }
   RunInfo info{&s, &p, plan.dir};
   for (auto& sink : plan.sinks) sink->begin(info);
@@ -70,7 +71,8 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
     if (energy_csv.open()) {
       EnergyLedger l = e.energy();
       energy_csv.row(st, {t, l.kinetic_translation, l.kinetic_rotation, l.gravitational, l.elastic_normal, l.elastic_tangential,
-                          l.dissipated_normal_damping, l.dissipated_tangential_damping, l.dissipated_sliding, l.total()});
+                          l.dissipated_normal_damping, l.dissipated_tangential_damping, l.dissipated_sliding,
+                          l.verlet_kinetic_correction, l.integration_loss, l.total()});
     }
   };
   Snapshot frame;

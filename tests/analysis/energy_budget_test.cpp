@@ -23,7 +23,7 @@ CsvTable ledger(double leak_per_row) {
     // 100 J of kinetic energy handed over to the other channels, plus a leak
     const double moved = 20.0 * i;
     const std::vector<double> c = {100 - moved, 0, 50, 0.25 * moved, 0.25 * moved, 0.5 * moved + leak_per_row * i,
-                                   0,           0};
+                                   0,           0, 0, 0};
     t.columns[0].push_back(0.1 * i);
     double sum = 0;
     for (std::size_t k = 0; k < c.size(); ++k) {

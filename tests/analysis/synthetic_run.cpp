@@ -66,7 +66,7 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
   std::fprintf(energy,
                "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,"
                "elastic_tangential,dissipated_normal_damping,dissipated_tangential_damping,"
-               "dissipated_sliding,total\n");
+               "dissipated_sliding,verlet_kinetic_correction,integration_loss,total\n");
   std::mt19937_64 rng(static_cast<std::uint64_t>(v0_over_va * 1e6));
   std::normal_distribution<double> wall_noise(0, 1e-5);
   const double weight = 1700.0, bed_potential = 4000.0, elastic = 2.5;
@@ -95,7 +95,7 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
     }
     const double kinetic = 0.5 * m * v * v, grav = m * g * y + bed_potential;
     const double dissipated = e0 - 0.5 * m * v * v - m * g * y;
-    std::fprintf(energy, "%ld,%.17g,%.17g,0,%.17g,%.17g,0,%.17g,0,0,%.17g\n", row * 10, t, kinetic, grav, elastic,
+    std::fprintf(energy, "%ld,%.17g,%.17g,0,%.17g,%.17g,0,%.17g,0,0,0,0,%.17g\n", row * 10, t, kinetic, grav, elastic,
                  dissipated, kinetic + grav + elastic + dissipated);
     if (v >= 0) {
       ++rest_rows;

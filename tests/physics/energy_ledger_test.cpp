@@ -54,14 +54,15 @@ TEST(PhysicsEnergyLedger, SlidingToRollingClosesToRoundOff) {
 
 // Damped oblique impacts on the wall (Chung & Ooi test 4 geometry: sticking at 20 deg, the
 // threshold region at 45, gross sliding at 80), Hooke, e = 0.9, g = 0, dt = t_col/100.
-// What is left after the impact is Verlet's residual of the normal spring at touch and
-// release (1/2 k delta^2 against the trapezoid work of the first and last contact steps,
-// O((omega dt)^2) of the impact energy: 4.4e-5 here, falling by 4.0 per halving of dt).
-// The normal motion does not depend on friction (the wall's normal is fixed), so the same
-// impact without friction has the same residual, and the difference measures the whole
-// tangential accounting (shear spring, rewind, dashpot, deleted history): 1e-10 of E0
-// (measured below 1e-13). Before the accounting fix it was 2e-3.
-double oblique_ledger_error(double deg, bool friction, double steps_per_tcol, double* e0_out) {
+// The ledger closes to round-off (measured 1e-15 of E0; before the accounting of Verlet's
+// spring error it was 4.4e-5, and 2e-3 before the exact dashpot accounting). Verlet's error
+// itself is the integration_loss channel: 1/2 k delta^2 against the trapezoid work of the
+// first and last contact steps, O((omega dt)^2) of the impact energy, so it falls by 4 per
+// halving of dt; the wall's normal is fixed, so friction does not change it.
+struct ObliqueImpact {
+  double closure, integration_loss;
+};
+ObliqueImpact oblique_impact(double deg, bool friction, double steps_per_tcol) {
   const double th = deg * M_PI / 180, r = 0.1, m = sphere_mass(r);
   EngineConfig cfg = open_box(3, 10.0, 10.0);
   set_hooke_contact(cfg, m, 0.9, 0.3, steps_per_tcol);
@@ -71,21 +72,25 @@ double oblique_ledger_error(double deg, bool friction, double steps_per_tcol, do
   auto e = build(3, ContactLaw::hooke, friction, cfg, {a});
   const double e0 = e->energy().total();
   e->advance(static_cast<std::int64_t>(2 * steps_per_tcol));  // the contact lasts steps_per_tcol steps
-  if (e0_out) *e0_out = e0;
-  return (e->energy().total() - e0) / e0;
+  const EnergyLedger l = e->energy();
+  return {(l.total() - e0) / e0, l.integration_loss / e0};
 }
 
-TEST(PhysicsEnergyLedger, ObliqueImpactsCloseToTheNormalSpringResidual) {
+TEST(PhysicsEnergyLedger, ObliqueImpactsCloseToRoundOff) {
   for (double deg : {20.0, 45.0, 80.0}) {
-    const double with = oblique_ledger_error(deg, true, 100, nullptr);
-    const double without = oblique_ledger_error(deg, false, 100, nullptr);
-    const double finer = oblique_ledger_error(deg, true, 200, nullptr);
-    std::printf("  %2.0f deg: (total - E0)/E0 after the impact %+.3e, without friction %+.3e, difference %.1e; "
-                "at dt/2 %+.3e (ratio %.2f)\n",
-                deg, with, without, std::fabs(with - without), finer, with / finer);
-    EXPECT_LT(std::fabs(with - without), 1e-10) << deg << " deg";
-    EXPECT_LT(std::fabs(with), 1e-4) << deg << " deg";
-    EXPECT_NEAR(with / finer, 4.0, 1.0) << deg << " deg";
+    const ObliqueImpact with = oblique_impact(deg, true, 100);
+    const ObliqueImpact without = oblique_impact(deg, false, 100);
+    const ObliqueImpact finer = oblique_impact(deg, true, 200);
+    std::printf("  %2.0f deg: (total - E0)/E0 after the impact %+.3e (without friction %+.3e, at dt/2 %+.3e); "
+                "integration loss %+.3e of E0, at dt/2 %+.3e (ratio %.2f)\n",
+                deg, with.closure, without.closure, finer.closure, with.integration_loss, finer.integration_loss,
+                with.integration_loss / finer.integration_loss);
+    EXPECT_LT(std::fabs(with.closure), 1e-12) << deg << " deg";
+    EXPECT_LT(std::fabs(without.closure), 1e-12) << deg << " deg";
+    EXPECT_LT(std::fabs(finer.closure), 1e-12) << deg << " deg";
+    EXPECT_GT(std::fabs(with.integration_loss), 1e-6) << deg << " deg: the channel holds Verlet's error";
+    EXPECT_NEAR(with.integration_loss / finer.integration_loss, 4.0, 1.0) << deg << " deg";
+    EXPECT_NEAR(with.integration_loss, without.integration_loss, 1e-12) << deg << " deg";
   }
 }
 
@@ -94,14 +99,17 @@ TEST(PhysicsEnergyLedger, ObliqueImpactsCloseToTheNormalSpringResidual) {
 // 5 m/s down) is added with add_intruder and falls into them for 0.3 s. The issue target is
 // 1e-6 of the initial energy. Measured at dt = t_col/50, max over samples every 50 steps,
 // relative to the total at t = 0 (settling) and just after add_intruder (impact):
-// settling 6.1e-5, impact 7.7e-6 (before the accounting fix: 2.5e-3 and 8.8e-4, first
-// order in dt). At dt/2: 1.3e-5 and 2.2e-6 (second order now). The same runs with
-// gamma = 0 and friction off (nothing dissipated, the ledger is K + U) show 9.3e-5 and
-// 8.5e-6: what remains is Verlet's error on the normal springs at the ~10^5 touches and
-// releases of the run (the residual of ObliqueImpactsCloseToTheNormalSpringResidual), not
-// the accounting, and 1e-6 is out of reach at dt = t_col/50. Asserted: impact 2e-5,
-// settling 2e-4 (about 3x the measured values: the run is chaotic and another compiler's
-// rounding gives another trajectory), and the impact error at least halves with dt/2.
+//   friction and damping   settling 4.2e-6, impact 1.9e-7 (dt/2: 2.6e-6, 4.0e-7)
+//   neither                settling 2.1e-13, impact 1.6e-14 (Verlet's spring error is all
+//                          in integration_loss: round-off)
+//   damping only           settling 2.7e-13, impact 2.7e-7
+//   friction only          settling 2.6e-5, impact 8.6e-6
+// (before integration_loss: 6.1e-5 and 7.7e-6; before the exact dashpot accounting 2.5e-3
+// and 8.8e-4). What is left comes with friction where the contact normal turns (the single
+// contacts on a wall above close to 1e-15 with friction): the shear-spring energy is charged
+// along the new tangent plane, while its force did its work along the old one. Asserted:
+// impact below the issue's 1e-6, settling below 2e-5 (the run is chaotic: another compiler's
+// rounding gives another trajectory), and round-off without friction and damping.
 struct ColumnRun {
   double settle_error = 0, impact_error = 0;
   EnergyLedger end;
@@ -131,6 +139,10 @@ TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
   const ColumnRun full = column_run(true, 1.0, 1.0);
   const ColumnRun half = column_run(true, 1.0, 0.5);
   const ColumnRun elastic = column_run(false, 0.0, 1.0);
+  const ColumnRun damped = column_run(false, 1.0, 1.0);
+  const ColumnRun frictional = column_run(true, 0.0, 1.0);
+  std::printf("  damping only: settle %.2e, impact %.2e; friction only: settle %.2e, impact %.2e\n",
+              damped.settle_error, damped.impact_error, frictional.settle_error, frictional.impact_error);
   std::printf("  friction+damping dt=t_col/50: settle %.2e, impact %.2e; dt/2: settle %.2e, impact %.2e\n",
               full.settle_error, full.impact_error, half.settle_error, half.impact_error);
   std::printf("  frictionless undamped dt=t_col/50 (integration error alone): settle %.2e, impact %.2e\n",
@@ -138,9 +150,12 @@ TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
   std::printf("  dissipated by the end: normal %.1f J, tangential %.1f J, sliding %.1f J\n",
               full.end.dissipated_normal_damping, full.end.dissipated_tangential_damping, full.end.dissipated_sliding);
   EXPECT_GT(full.end.dissipated_sliding, 100.0);  // every channel is exercised
-  EXPECT_LT(full.impact_error, 2e-5);
-  EXPECT_LT(full.settle_error, 2e-4);
-  EXPECT_LT(half.impact_error, 0.5 * full.impact_error);
+  EXPECT_LT(full.impact_error, 1e-6);
+  EXPECT_LT(half.impact_error, 1e-6);
+  EXPECT_LT(full.settle_error, 2e-5);
+  EXPECT_LT(elastic.settle_error, 1e-11);
+  EXPECT_LT(elastic.impact_error, 1e-11);
+  EXPECT_LT(damped.settle_error, 1e-11);
 }
 
 }  // namespace
