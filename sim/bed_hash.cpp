@@ -9,7 +9,7 @@ namespace crater {
 std::string bed_hash(const Scene& s, const DerivedParameters& p) {
   std::ostringstream o;
   o.precision(17);
-  o << "crater-bed-v1|" << s.dimension << '|' << s.grains.count << '|';
+  o << "crater-bed-v2|" << s.dimension << '|' << s.grains.count << '|';
   for (double d : s.grains.diameters) o << d << ',';
   o << '|';
   for (double f : s.grains.fractions) o << f << ',';

@@ -128,8 +128,15 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   const double h_est = solid / (phi * (dim == 2 ? s.box.width : s.box.width * s.box.depth));
   const double c = p.d_p * std::sqrt(p.stiffness_scale / p.m_g);
   const double rate = 2.0 * (2.0 * M_PI / (4.0 * h_est / c));  // 1/s, about critical for the slowest mode
-  log.printf("prepare: %zu grains in %d layers; estimated bed height %.4g m (%.4g D_p); settling damping rate %.4g 1/s",
-             n, layers, h_est, h_est / p.d_p, rate);
+  // Pouring and settling only need a stable integration, not the run's accuracy: the static
+  // packing they end in does not depend on dt. So they run at about t_col/10 (a quarter of
+  // Verlet's single-contact limit 2/omega, room for several contacts per grain), and the
+  // run's own dt takes over for the last relaxation and the undisturbed check.
+  DerivedParameters pp = p;
+  pp.dt = std::max(p.dt, std::min(0.1 * p.t_col, 0.15 * p.dt_stable));
+  log.printf("prepare: %zu grains in %d layers; estimated bed height %.4g m (%.4g D_p); settling damping rate %.4g 1/s; "
+             "pouring at dt = %.4g s (t_col/%.3g), checked at the run's dt",
+             n, layers, h_est, h_est / p.d_p, rate, pp.dt, p.t_col / pp.dt);
 
   std::unique_ptr<Engine> e;
   CheckpointState state;
@@ -145,7 +152,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     for (std::size_t k = placed; k < placed + count; ++k)
       layer.add(all.id[k], ParticleKind::grain, all.radius[k], all.mass[k], &all.position[3 * k], &all.velocity[3 * k]);
     if (!e) {
-      e = make_scene_engine(s, p, layer);
+      e = make_scene_engine(s, pp, layer);
       e->setup();
     } else {
       state = e->checkpoint();
@@ -162,7 +169,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
         }
         for (int d = 0; d < (dim == 2 ? 1 : 3); ++d) { state.omega.push_back(0); state.torque.push_back(0); }
       }
-      e = make_scene_engine(s, p, ParticleInit{});
+      e = make_scene_engine(s, pp, ParticleInit{});
       e->restore(state);
     }
     placed += count;
@@ -173,7 +180,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     const double fall = 0.75 * p.d_max + rows * (1.15 * p.d_max - p.d_p);
     const double t_fall = 1.5 * std::sqrt(2.0 * fall / ((1.0 - kAlpha) * g)) + 50.0 * p.t_col;
     e->set_local_damping(kAlpha);
-    e->advance(static_cast<std::int64_t>(t_fall / p.dt));
+    e->advance(static_cast<std::int64_t>(t_fall / pp.dt));
     Snapshot snap;
     e->snapshot(SnapshotFields{}, snap);
     floor = highest_top(snap, v) + 0.2 * p.d_max;
@@ -190,7 +197,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   int chunks = 0;
   for (;;) {
     e->advance(chunk);
-    settled += static_cast<double>(chunk) * p.dt;
+    settled += static_cast<double>(chunk) * pp.dt;
     auto st = e->grain_motion_stats();
     const double fr = st[1] / static_cast<double>(n) / weight;
     if (++chunks % 10 == 0) {
@@ -198,7 +205,12 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     }
     if (fr < 1e-9 || settled > settle_limit) break;
   }
-  // remove the last motion, then the real law alone
+  // the run's dt from here on; remove the last motion, then the real law alone
+  {
+    CheckpointState poured = e->checkpoint();
+    e = make_scene_engine(s, p, ParticleInit{});
+    e->restore(poured);
+  }
   e->set_local_damping(0.0);
   e->freeze_grains();
   e->advance(2000);
