@@ -32,6 +32,7 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
     ref.derived_text = describe(scene, p);
     write_checkpoint(dir + "/reference.h5", ref);
     engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity);
+    engine.reset_clock();
     plan.surface_height = ip.surface_height;
     log.printf("intruder placed at height %.6g m (%.4g D_p above first touch), launched at %.6g m/s",
                ip.position[scene.dimension - 1], scene.intruder.gap_over_dp, p.v0);

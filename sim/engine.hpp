@@ -55,6 +55,8 @@ class Engine {
 
   // Displacements are measured from the state at this call (the pre-impact reference).
   virtual void set_reference() = 0;
+  // time() counts from this step on (0 now): an impact's clock starts at the launch.
+  virtual void reset_clock() = 0;
   // Adds the intruder (kind intruder) at position with velocity; id = max id + 1.
   virtual void add_intruder(double radius, double mass, const std::array<double, 3>& position,
                             const std::array<double, 3>& velocity) = 0;

@@ -104,6 +104,11 @@ class EngineImpl final : public Engine {
     return out;
   }
 
+  void reset_clock() override {
+    clock_origin_ = step_;
+    time_ = 0;
+  }
+
   void set_reference() override {
     for (int d = 0; d < Dim; ++d)
       for (std::size_t i = 0; i < n_; ++i) xref_[d][i] = unwrapped(d, i);
@@ -218,7 +223,7 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
     }
     ++step_;
-    time_ = static_cast<double>(step_) * dt;
+    time_ = static_cast<double>(step_ - clock_origin_) * dt;
     if (bad >= 0) fail_state(bad);
     check_box();
 
@@ -1231,6 +1236,7 @@ class EngineImpl final : public Engine {
   double bad_frac_ = 0;
   std::int64_t step_ = 0, rebuilds_ = 0;
   double time_ = 0;
+  std::int64_t clock_origin_ = 0;  // step at which time() was 0
   double local_damping_ = 0.0;
 };
 
@@ -1518,6 +1524,7 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   for (double r : radius_) max_radius_ = std::max(max_radius_, r);
   step_ = s.step;
   time_ = s.time;
+  clock_origin_ = s.step - std::llround(s.time / cfg_.dt);
   if (s.ledger.size() >= 3) {
     ledger_acc_.dissipated_normal_damping = s.ledger[0];
     ledger_acc_.dissipated_tangential_damping = s.ledger[1];
