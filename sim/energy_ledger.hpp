@@ -1,7 +1,7 @@
 #pragma once
 // The energy ledger of DESIGN.md: state energies and running totals of the work of the
-// dissipative forces, in J. total() is conserved to round-off for Hooke (integration_loss
-// holds Verlet's error at contact onsets and releases; see docs/engine.md).
+// dissipative forces, in J. total() is conserved to round-off (integration_loss holds
+// Verlet's own error on the normal springs; see docs/engine.md).
 
 namespace crater {
 
@@ -14,7 +14,8 @@ struct EnergyLedger {
   double dissipated_normal_damping = 0;
   double dissipated_tangential_damping = 0;
   double dissipated_sliding = 0;       // shear-spring energy lost: Coulomb rewind, rotation of the
-                                       // history into the tangent plane, history deleted at separation
+                                       // history into the tangent plane, history deleted at separation,
+                                       // (Hertz) the work of the stiffness that follows the overlap
   // Velocity Verlet's kinetic energy is 1/2 m v_{n-1/2}.v_{n+1/2} = 1/2 m v_n^2 - dt^2 |F_n|^2/(8m)
   // (and the same for spin): its change over a step is exactly the work of the forces over the
   // step's displacement. This is the (small, <= 0) difference, summed over particles.

@@ -74,6 +74,7 @@ class EngineImpl final : public Engine {
     resort();
     compute_forces(false);
     dashpots_charged_ = false;
+    rebase_sliding();
   }
 
   void advance(std::int64_t n) override {
@@ -104,6 +105,18 @@ class EngineImpl final : public Engine {
     return out;
   }
 
+  // Folds the shear springs' running work into the sliding channel, so that the channel is
+  // continuous where the stored forces are dropped (set-up, a new intruder).
+  void rebase_sliding() {
+    if constexpr (Friction) {
+      if (!ledger_on()) return;
+      const double et = energy().elastic_tangential;
+      ledger_acc_.dissipated_sliding += spring_absorbed_ - et + sliding_offset_;
+      spring_absorbed_ = 0;
+      sliding_offset_ = et;
+    }
+  }
+
   void reset_clock() override {
     clock_origin_ = step_;
     time_ = 0;
@@ -122,8 +135,10 @@ class EngineImpl final : public Engine {
     for (auto i : id_) next = std::max(next, i + 1);
     add_intruder_with_id(radius, mass, position, velocity, next);
     build_intruder_list();
+    // the grains' forces are recomputed unchanged (same state), so the dashpot and spring
+    // charges of the last step stand, with their pending halves
     compute_forces(false);
-    dashpots_charged_ = false;
+    rebase_sliding();
   }
 
   void freeze_grains() override {
@@ -395,7 +410,7 @@ class EngineImpl final : public Engine {
     touching_.assign(m, 0);
     sliding_.assign(m, 0);
     if constexpr (Friction) shear_.assign(m * H, 0.0);
-    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * 2 * Dim, 0.0); }
+    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * 3 * Dim, 0.0); }
 #pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       std::size_t b = nbr_start_[i];
@@ -503,7 +518,7 @@ class EngineImpl final : public Engine {
     wall_touching_.assign(m, 0);
     wall_sliding_.assign(m, 0);
     wall_out_.resize(m);
-    if (ledger_on()) wall_fd_.assign(m * 2 * Dim, 0.0);
+    if (ledger_on()) wall_fd_.assign(m * 3 * Dim, 0.0);
     if constexpr (Friction) {
       wall_shear_.assign(m * H, 0.0);
       for (std::size_t e = 0; e < m; ++e)
@@ -554,7 +569,7 @@ class EngineImpl final : public Engine {
     body_touching_.assign(m, 0);
     body_sliding_.assign(m, 0);
     body_out_.resize(m);
-    if (ledger_on()) body_fd_.assign(m * 2 * Dim, 0.0);
+    if (ledger_on()) body_fd_.assign(m * 3 * Dim, 0.0);
     for (int d = 0; d < Dim; ++d) body_.xbuild[d] = body_.x[d];
   }
 
@@ -639,7 +654,7 @@ class EngineImpl final : public Engine {
             my_dn += d3[0]; my_dt += d3[1]; my_ds += d3[2];
             if (update) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
             pair_diss_[e] = d3[0] + d3[1] + d3[2];
-            store_dashpots(co, &pair_fd_[e * 2 * Dim]);
+            store_dashpots(co, &pair_fd_[e * 3 * Dim]);
           }
         }
       }
@@ -679,7 +694,7 @@ class EngineImpl final : public Engine {
       std::size_t i = static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), worst_e) - nbr_start_.begin()) - 1;
       note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
     }
-    if constexpr (Ledger) if (update) { ledger_acc_.dissipated_normal_damping += dn; ledger_acc_.dissipated_tangential_damping += dtd; ledger_acc_.dissipated_sliding += ds; ledger_acc_.integration_loss += il; }
+    if constexpr (Ledger) if (update) { ledger_acc_.dissipated_normal_damping += dn; ledger_acc_.dissipated_tangential_damping += dtd; ledger_acc_.integration_loss += il; (void)ds; }
 
     intruder_forces<Ledger>(update);
     wall_forces<Ledger>(update);
@@ -786,11 +801,11 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < Dim; ++d) { rsq += del[d] * del[d]; vnnr += vr[d] * del[d]; }
       double vt[Dim];
       for (int d = 0; d < Dim; ++d) vt[d] = vr[d] - del[d] * vnnr / rsq;
-      double p[2], fd[2 * Dim] = {};
+      double p[3], fd[3 * Dim] = {};
       // slip velocity: dashpot_power's tangential velocity of vt (its normal part is 0)
       double acc = 0;
       for (int k = 0; k < Dim; ++k) {
-        for (int d = 0; d < 2 * Dim; ++d) fd[d] = 0;
+        for (int d = 0; d < 3 * Dim; ++d) fd[d] = 0;
         fd[Dim + k] = 1.0;
         dashpot_power(del, radi, radj, vt, wi, wj, fd, p);
         acc += (sh[k] + p[1] * cfg_.dt) * sh[k];
@@ -801,7 +816,7 @@ class EngineImpl final : public Engine {
 
   // Keeps a contact's dashpot forces (normal, then tangential) for account_damping.
   static void store_dashpots(const ContactOutput<Dim>& co, double* dst) {
-    for (int d = 0; d < Dim; ++d) { dst[d] = co.fdn[d]; dst[Dim + d] = co.fdt[d]; }
+    for (int d = 0; d < Dim; ++d) { dst[d] = co.fdn[d]; dst[Dim + d] = co.fdt[d]; dst[2 * Dim + d] = co.fst[d]; }
   }
 
   // Power of a contact's stored dashpot forces fd (on i) at the current velocities: [0]
@@ -823,8 +838,8 @@ class EngineImpl final : public Engine {
       vtr[1] = vr[1] - (del[0] * wr[2] - del[2] * wr[0]);
       vtr[2] = vr[2] - (del[1] * wr[0] - del[0] * wr[1]);
     }
-    p[0] = p[1] = 0;
-    for (int d = 0; d < Dim; ++d) { p[0] += fd[d] * vr[d]; p[1] += fd[Dim + d] * vtr[d]; }
+    p[0] = p[1] = p[2] = 0;
+    for (int d = 0; d < Dim; ++d) { p[0] += fd[d] * vr[d]; p[1] += fd[Dim + d] * vtr[d]; p[2] += fd[2 * Dim + d] * vtr[d]; }
   }
 
   // The dashpots' work, charged at the end of the step. Velocity Verlet changes the kinetic
@@ -841,15 +856,16 @@ class EngineImpl final : public Engine {
   // (pending_dashpot_work).
   void account_damping() {
     const double dt = cfg_.dt;
-    double dn = 0, dtd = 0, ds = 0;
-#pragma omp parallel for schedule(static) reduction(+ : dn, dtd, ds) if (n_ > kParallelMin)
+    double dn = 0, dtd = 0, ds = 0, sa = 0;
+#pragma omp parallel for schedule(static) reduction(+ : dn, dtd, ds, sa) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
         if (!touching_[e]) { pair_damp_[e] = 0; continue; }
-        double p[2];
+        double p[3];
         pair_dashpot_power(i, e, false, p);
         dn -= dt * p[0];
         (sliding_[e] ? ds : dtd) -= dt * p[1];
+        sa -= dt * p[2];
         pair_damp_[e] = -dt * (p[0] + p[1]);
       }
     }
@@ -864,9 +880,10 @@ class EngineImpl final : public Engine {
     auto charge = [&](const double* p, bool slid) {
       dn -= dt * p[0];
       (slid ? ds : dtd) -= dt * p[1];
+      sa -= dt * p[2];
       return -dt * (p[0] + p[1]);
     };
-    double p[2];
+    double p[3];
     for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
       if (!wall_touching_[e]) continue;
       wall_dashpot_power(e, false, p);
@@ -888,6 +905,7 @@ class EngineImpl final : public Engine {
     ledger_acc_.dissipated_normal_damping += dn;
     ledger_acc_.dissipated_tangential_damping += dtd;
     ledger_acc_.dissipated_sliding += ds;
+    spring_absorbed_ += sa;
     dashpots_charged_ = true;
   }
 
@@ -896,11 +914,15 @@ class EngineImpl final : public Engine {
   // [1] tangential damping, [2] sliding (the tangential dashpot of a sliding contact). 0 when
   // no step has charged the current dashpot forces.
   void pending_dashpot_work(double* out) const {
-    out[0] = out[1] = out[2] = 0;
+    out[0] = out[1] = out[2] = out[3] = 0;
     if (!cfg_.ledger || !dashpots_charged_) return;
     const double h = 0.5 * cfg_.dt;
-    auto add = [&](const double* p, bool slid) { out[0] -= h * p[0]; out[slid ? 2 : 1] -= h * p[1]; };
-    double p[2];
+    auto add = [&](const double* p, bool slid) {
+      out[0] -= h * p[0];
+      out[slid ? 2 : 1] -= h * p[1];
+      out[3] -= h * p[2];
+    };
+    double p[3];
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
         if (touching_[e]) { pair_dashpot_power(i, e, true, p); add(p, sliding_[e]); }
@@ -937,7 +959,7 @@ class EngineImpl final : public Engine {
       vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
     }
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wj[d] = grain_w(d, j, ahead); }
-    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 2 * Dim], p);
+    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 3 * Dim], p);
   }
   void wall_dashpot_power(std::size_t e, bool ahead, double* p) const {
     const std::uint32_t i = wall_grain_[e];
@@ -951,7 +973,7 @@ class EngineImpl final : public Engine {
     }
     for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead);
     for (int d = 0; d < R; ++d) wi[d] = grain_w(d, i, ahead);
-    dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 2 * Dim], p);
+    dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 3 * Dim], p);
   }
   void body_dashpot_power(std::size_t e, bool ahead, double* p) const {
     const std::uint32_t i = body_grain_[e];
@@ -962,7 +984,7 @@ class EngineImpl final : public Engine {
       vr[d] = grain_v(d, i, ahead) - body_v(d, ahead);
     }
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wb[d] = body_w(d, ahead); }
-    dashpot_power(del, radius_[i], body_.radius, vr, wi, wb, &body_fd_[e * 2 * Dim], p);
+    dashpot_power(del, radius_[i], body_.radius, vr, wi, wb, &body_fd_[e * 3 * Dim], p);
   }
   void body_wall_dashpot_power(bool ahead, double* p) const {
     double del[Dim] = {}, vr[Dim], wb[R];
@@ -1014,7 +1036,6 @@ class EngineImpl final : public Engine {
             for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
             for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
             const double eb = broken_shear_energy(&body_shear_[e * H], in.del, radius_[i], body_.radius, vr, wi, body_.w);
-            ledger_acc_.dissipated_sliding += eb;
             dissipated_[i] += 0.5 * eb;
             body_.dissipated += 0.5 * eb;
           }
@@ -1043,13 +1064,12 @@ class EngineImpl final : public Engine {
         account(co, in, dt, update, d3);
         ledger_acc_.dissipated_normal_damping += d3[0];
         ledger_acc_.dissipated_tangential_damping += d3[1];
-        ledger_acc_.dissipated_sliding += d3[2];
         if (update) {
           dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]);
           body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]);
           ledger_acc_.integration_loss += spring_loss<false>(in.del, in.vr, in.radi, in.radj, true);
         }
-        store_dashpots(co, &body_fd_[e * 2 * Dim]);
+        store_dashpots(co, &body_fd_[e * 3 * Dim]);
       }
     }
     // the intruder against the bottom wall
@@ -1075,7 +1095,6 @@ class EngineImpl final : public Engine {
           del[V] = dz;
           const double zero[R] = {};
           const double eb = broken_shear_energy(body_wall_shear_, del, body_.radius, 0.0, body_.v, body_.w, zero);
-          ledger_acc_.dissipated_sliding += eb;
           body_.dissipated += eb;
         }
       }
@@ -1103,7 +1122,6 @@ class EngineImpl final : public Engine {
       account(co, in, cfg_.dt, update, d3);
       ledger_acc_.dissipated_normal_damping += d3[0];
       ledger_acc_.dissipated_tangential_damping += d3[1];
-      ledger_acc_.dissipated_sliding += d3[2];
       if (update) {
         body_.dissipated += d3[0] + d3[1] + d3[2];
         ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, in.radi, 0.0, true);
@@ -1142,7 +1160,6 @@ class EngineImpl final : public Engine {
             for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
             for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
             const double eb = broken_shear_energy(&wall_shear_[e * H], in.del, rad, 0.0, vr, wi, zero);
-            ledger_acc_.dissipated_sliding += eb;
             dissipated_[i] += eb;
           }
         }
@@ -1170,12 +1187,11 @@ class EngineImpl final : public Engine {
         account(co, in, dt, update, d3);
         ledger_acc_.dissipated_normal_damping += d3[0];
         ledger_acc_.dissipated_tangential_damping += d3[1];
-        ledger_acc_.dissipated_sliding += d3[2];
         if (update) {
           dissipated_[i] += d3[0] + d3[1] + d3[2];
           ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, rad, 0.0, true);
         }
-        store_dashpots(co, &wall_fd_[e * 2 * Dim]);
+        store_dashpots(co, &wall_fd_[e * 3 * Dim]);
       }
     }
   }
@@ -1223,8 +1239,14 @@ class EngineImpl final : public Engine {
   std::vector<double> body_fd_;
   bool body_wall_touching_ = false;
   double body_wall_shear_[Dim]{};
-  double body_wall_fd_[2 * Dim]{};
+  double body_wall_fd_[3 * Dim]{};
   bool dashpots_charged_ = false;
+  // The sliding channel, exactly: the shear springs' forces are charged like the dashpots
+  // (spring_absorbed_: minus their work, J), and what they did not store is lost:
+  // sliding = charged dashpot shares + spring_absorbed_ - elastic_tangential + sliding_offset_.
+  // (The per-grain map keeps the per-step formula slide_loss of granular_contact.hpp.)
+  double spring_absorbed_ = 0;
+  double sliding_offset_ = 0;
   bool body_wall_sliding_ = false;  // the stored dashpot forces were charged by account_damping
 
   PairHistoryTable<Dim> history_;
@@ -1248,11 +1270,12 @@ template <int Dim, class Law, bool Friction>
 EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   EnergyLedger e = ledger_acc_;
   {
-    double pending[3];
+    double pending[4];
     pending_dashpot_work(pending);
     e.dissipated_normal_damping -= pending[0];
     e.dissipated_tangential_damping -= pending[1];
     e.dissipated_sliding -= pending[2];
+    e.dissipated_sliding += spring_absorbed_ - pending[3] + sliding_offset_;  // minus elastic_tangential, below
   }
   double kt = 0, kr = 0, pg = 0, kc = 0;
   const double g = cfg_.gravity;
@@ -1328,6 +1351,7 @@ EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   }
   e.elastic_normal = en;
   e.elastic_tangential = et;
+  e.dissipated_sliding -= et;
   return e;
 }
 
@@ -1484,7 +1508,9 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
     if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
   }
   const EnergyLedger& l = ledger_acc_;
-  s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, l.dissipated_sliding, l.integration_loss};
+  double sliding = l.dissipated_sliding;
+  if constexpr (Friction) if (ledger_on()) sliding += spring_absorbed_ - energy().elastic_tangential + sliding_offset_;
+  s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, sliding, l.integration_loss};
   return s;
 }
 
@@ -1554,6 +1580,9 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
         if (history_.get(id_[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
     }
   }
+  spring_absorbed_ = 0;
+  sliding_offset_ = 0;
+  if constexpr (Friction) if (ledger_on()) sliding_offset_ = energy().elastic_tangential;
 }
 
 }  // namespace crater

@@ -51,6 +51,8 @@ struct ContactOutput {
   double slide_loss;          // J: shear-spring energy removed by the history update (above)
   double fdn[Dim];            // N: normal dashpot force on i (part of f)
   double fdt[Dim];            // N: tangential dashpot force on i (part of f)
+  double fst[Dim];            // N: the rest of the tangential force on i (the shear spring,
+                              // Coulomb-capped when sliding; part of f), for the ledger
   bool sliding;
 };
 
@@ -86,7 +88,7 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
   out.slide_loss = 0;
   {
     const double dn = Law::is_hertz ? damp * poly : damp;
-    for (int d = 0; d < Dim; ++d) { out.fdn[d] = -in.del[d] * dn; out.fdt[d] = 0.0; }
+    for (int d = 0; d < Dim; ++d) { out.fdn[d] = -in.del[d] * dn; out.fdt[d] = 0.0; out.fst[d] = 0.0; }
   }
 
   if constexpr (!Friction) {
@@ -168,7 +170,7 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
       out.slide_loss = 0.5 * law.k_t * poly * loss;
     }
 
-    for (int d = 0; d < Dim; ++d) out.f[d] = in.del[d] * ccel + fs[d];
+    for (int d = 0; d < Dim; ++d) { out.f[d] = in.del[d] * ccel + fs[d]; out.fst[d] = fs[d] - out.fdt[d]; }
     if constexpr (Dim == 2) {
       out.tor[0] = rinv * (in.del[0] * fs[1] - in.del[1] * fs[0]);
     } else {

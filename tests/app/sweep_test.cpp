@@ -2,6 +2,7 @@
 // row per speed, and the peak force grows with the impact speed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,26 @@ TEST(Sweep, FiveSpeedsFromOneBed) {
   for (const char* sub : {"v0va_0.0040", "v0va_0.0080", "v0va_0.0150", "v0va_0.0300", "v0va_0.0600"}) {
     for (const char* f : {"intruder.csv", "wall.csv", "energy.csv", "summary.csv", "reference.h5", "log.txt"})
       EXPECT_TRUE(fs::exists(dir / "sweep" / sub / f)) << sub << "/" << f;
+  }
+  // the energy ledger of every impact closes to 1e-6 of its initial total (energy.csv's
+  // total column, and crater analyze's recomputed sum of the channels)
+  const std::string analyze = std::string(CRATER_BINARY) + " analyze '" + (dir / "sweep").string() + "' --no-plots > '" +
+                              (dir / "analyze.txt").string() + "' 2>&1";
+  ASSERT_EQ(run(analyze), 0) << std::ifstream(dir / "analyze.txt").rdbuf();
+  for (const char* sub : {"v0va_0.0040", "v0va_0.0080", "v0va_0.0150", "v0va_0.0300", "v0va_0.0600"}) {
+    std::string h;
+    const auto energy = read_csv(dir / "sweep" / sub / "energy.csv", &h);
+    ASSERT_GT(energy.size(), 10u) << sub;
+    const double e0 = energy.front().back();
+    double worst = 0;
+    for (const auto& r : energy) worst = std::max(worst, std::fabs(r.back() - e0) / std::fabs(e0));
+    EXPECT_LT(worst, 1e-6) << sub << ": energy.csv total drifts";
+    const auto budget = read_csv(dir / "sweep" / sub / "plots" / "energy_budget.csv", &h);
+    ASSERT_FALSE(budget.empty()) << sub;
+    ASSERT_EQ(h.substr(h.rfind(',') + 1), "closure") << h;
+    double worst_budget = 0;
+    for (const auto& r : budget) worst_budget = std::max(worst_budget, std::fabs(r.back()));
+    EXPECT_LT(worst_budget, 1e-6) << sub << ": crater analyze's energy budget does not close";
   }
   // the bed was prepared once and cached by its hash
   int cached = 0;

@@ -98,18 +98,17 @@ TEST(PhysicsEnergyLedger, ObliqueImpactsCloseToRoundOff) {
 // the wall under gravity, friction on (mu 0.5, e 0.9), for 1 s; then an intruder (R 0.5 m,
 // 5 m/s down) is added with add_intruder and falls into them for 0.3 s. The issue target is
 // 1e-6 of the initial energy. Measured at dt = t_col/50, max over samples every 50 steps,
-// relative to the total at t = 0 (settling) and just after add_intruder (impact):
-//   friction and damping   settling 4.2e-6, impact 1.9e-7 (dt/2: 2.6e-6, 4.0e-7)
-//   neither                settling 2.1e-13, impact 1.6e-14 (Verlet's spring error is all
-//                          in integration_loss: round-off)
-//   damping only           settling 2.7e-13, impact 2.7e-7
-//   friction only          settling 2.6e-5, impact 8.6e-6
-// (before integration_loss: 6.1e-5 and 7.7e-6; before the exact dashpot accounting 2.5e-3
-// and 8.8e-4). What is left comes with friction where the contact normal turns (the single
-// contacts on a wall above close to 1e-15 with friction): the shear-spring energy is charged
-// along the new tangent plane, while its force did its work along the old one. Asserted:
-// impact below the issue's 1e-6, settling below 2e-5 (the run is chaotic: another compiler's
-// rounding gives another trajectory), and round-off without friction and damping.
+// relative to the total at t = 0 (collapse) and just after add_intruder (impact):
+//   friction and damping   collapse 2.0e-13, impact 1.2e-14 (dt/2: 4.4e-13, 6.8e-14)
+//   neither                collapse 2.1e-13, impact 1.6e-14
+//   damping only           collapse 2.7e-13, impact 2.7e-14
+//   friction only          collapse 2.3e-13, impact 2.8e-14
+// History of this test: 2.5e-3 and 8.8e-4 before the exact dashpot accounting (first order
+// in dt); 6.1e-5 and 7.7e-6 before Verlet's spring error had its channel
+// (integration_loss); 4.2e-6 and 1.9e-7 while the sliding channel was charged by a
+// per-step formula along the current tangent plane (the shear force does its work along
+// the previous one when the normal turns) and add_intruder dropped the pending dashpot
+// halves. Asserted: round-off (1e-11) in all four.
 struct ColumnRun {
   double settle_error = 0, impact_error = 0;
   EnergyLedger end;
@@ -150,12 +149,10 @@ TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
   std::printf("  dissipated by the end: normal %.1f J, tangential %.1f J, sliding %.1f J\n",
               full.end.dissipated_normal_damping, full.end.dissipated_tangential_damping, full.end.dissipated_sliding);
   EXPECT_GT(full.end.dissipated_sliding, 100.0);  // every channel is exercised
-  EXPECT_LT(full.impact_error, 1e-6);
-  EXPECT_LT(half.impact_error, 1e-6);
-  EXPECT_LT(full.settle_error, 2e-5);
-  EXPECT_LT(elastic.settle_error, 1e-11);
-  EXPECT_LT(elastic.impact_error, 1e-11);
-  EXPECT_LT(damped.settle_error, 1e-11);
+  for (const ColumnRun* r : {&full, &half, &elastic, &damped, &frictional}) {
+    EXPECT_LT(r->settle_error, 1e-11);
+    EXPECT_LT(r->impact_error, 1e-11);
+  }
 }
 
 }  // namespace

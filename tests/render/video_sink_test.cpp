@@ -97,12 +97,13 @@ TEST(VideoSink, FromASceneVideoTable) {
        << "\n[[video]]\nview = \"displacement\"\nfile = \"d.mp4\"\ninterval = 50\nwidth = 640\nheight = 360\n"
           "magnify = 20\ncamera = \"follow\"\n";
   const Scene scene = parse_scene(text.str(), "demo+video.toml");
-  ASSERT_EQ(scene.videos.size(), 1u);
-  const auto sink = VideoSink::from_spec(scene.videos[0]);
+  ASSERT_GE(scene.videos.size(), 1u);
+  const VideoSpec& added = scene.videos.back();  // after the demo's own videos
+  const auto sink = VideoSink::from_spec(added);
   EXPECT_EQ(sink->interval(), 50);
   EXPECT_TRUE(sink->fields().displacements);
   EXPECT_FALSE(sink->fields().contacts);
-  const RenderOptions o = render_options_from(scene.videos[0]);
+  const RenderOptions o = render_options_from(added);
   EXPECT_EQ(o.width, 640);
   EXPECT_EQ(o.magnify, 20.0);
   EXPECT_EQ(o.camera, CameraMode::follow);
