@@ -48,8 +48,11 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   }
   log.line(summary_line(sum));
   log_overlap(log, engine);
-  log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial, sum.energy_final,
-             (sum.energy_final - sum.energy_initial) / sum.energy_initial);
+  if (scene_needs_ledger(scene))
+    log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial,
+               sum.energy_final, (sum.energy_final - sum.energy_initial) / sum.energy_initial);
+  else
+    log.line("energy ledger: not kept ([output] energy_csv = false and no frames or videos)");
   if (p.has_intruder) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
   return sum;
 }

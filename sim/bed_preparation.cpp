@@ -152,7 +152,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     for (std::size_t k = placed; k < placed + count; ++k)
       layer.add(all.id[k], ParticleKind::grain, all.radius[k], all.mass[k], &all.position[3 * k], &all.velocity[3 * k]);
     if (!e) {
-      e = make_scene_engine(s, pp, layer);
+      e = make_scene_engine(s, pp, layer, false);
       e->setup();
     } else {
       state = e->checkpoint();
@@ -169,7 +169,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
         }
         for (int d = 0; d < (dim == 2 ? 1 : 3); ++d) { state.omega.push_back(0); state.torque.push_back(0); }
       }
-      e = make_scene_engine(s, pp, ParticleInit{});
+      e = make_scene_engine(s, pp, ParticleInit{}, false);
       e->restore(state);
     }
     placed += count;
@@ -208,7 +208,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   // the run's dt from here on; remove the last motion, then the real law alone
   {
     CheckpointState poured = e->checkpoint();
-    e = make_scene_engine(s, p, ParticleInit{});
+    e = make_scene_engine(s, p, ParticleInit{}, false);
     e->restore(poured);
   }
   e->set_local_damping(0.0);

@@ -28,11 +28,22 @@ EngineConfig engine_config(const Scene& s, const DerivedParameters& p) {
   c.intruder_skin = c.skin + 1.0 * p.d_p;
   c.max_overlap_fraction = s.guards.max_overlap;
   c.clip_normal_force = s.contact.clip_normal_force;
+  c.ledger = scene_needs_ledger(s);
   return c;
+}
+
+bool scene_needs_ledger(const Scene& s) {
+  return s.output.energy_csv || s.output.hdf5_interval > 0 || s.output.vtu_interval > 0 || !s.videos.empty();
 }
 
 std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& bed) {
   return make_engine(s.dimension, s.contact.law, scene_has_friction(s), engine_config(s, p), bed);
+}
+
+std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& bed, bool ledger) {
+  EngineConfig c = engine_config(s, p);
+  c.ledger = ledger;
+  return make_engine(s.dimension, s.contact.law, scene_has_friction(s), c, bed);
 }
 
 ParticleInit bed_from_lammps_data(const Scene& s, const DerivedParameters& p) {
