@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
         lmp_rate[cores].push_back(atoms * static_cast<double>(steps) / ref.loop_seconds);
 
         omp_set_num_threads(cores);
-        auto e = make_scene_engine(scene, p, start_read.particles);
+        auto e = make_scene_engine(scene, p, start_read.particles, false);  // no ledger: LAMMPS keeps none
         e->setup();
         auto t0 = std::chrono::steady_clock::now();
         e->advance(steps);

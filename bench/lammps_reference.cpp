@@ -20,13 +20,14 @@ std::string lammps_input(const LammpsRun& r) {
   o << "units si\ndimension " << r.dimension << "\natom_style sphere\n";
   o << "boundary " << (c.periodic[0] ? "p" : "f") << " " << (d2 ? "f" : (c.periodic[1] ? "p" : "f")) << " "
     << (d2 ? "p" : "f") << "\n";
+  // neighbor before comm_modify: LAMMPS checks that mode multi has multi neighbour lists
+  o << "neighbor " << c.skin << (r.multi ? " multi" : " bin") << "\nneigh_modify delay 0 every 1 check yes\n";
   o << (r.multi ? "comm_modify mode multi vel yes\n" : "comm_modify vel yes\n");
   if (r.ranks == 2) o << "processors " << (d2 ? "2 1 1" : "2 1 1") << "\n";
   o << "read_data " << r.data_file << "\n";
   if (r.mass_model == MassModel::disc) o << "set group all density/disc " << r.disc_density << "\n";
   o << "pair_style gran/" << style << " " << c.k_n << " " << c.k_t << " " << c.gamma_n << " " << c.gamma_t << " "
     << c.mu << " 1\npair_coeff * *\n";
-  o << "neighbor " << c.skin << (r.multi ? " multi" : " bin") << "\nneigh_modify delay 0 every 1 check yes\n";
   o << "timestep " << c.dt << "\n";
   o << "fix integ all nve/sphere" << (r.mass_model == MassModel::disc ? " disc" : "") << "\n";
   if (c.gravity > 0) o << "fix grav all gravity " << c.gravity << " vector 0 " << (d2 ? "-1 0" : "0 -1") << "\n";

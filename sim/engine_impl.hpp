@@ -642,7 +642,7 @@ class EngineImpl final : public Engine {
           in.meff = mi * mj / (mi + mj);
           ContactOutput<Dim> co;
           double* sh = Friction ? &shear_[e * H] : nullptr;
-          evaluate_contact<Dim, Law, Friction, false>(law_, in, sh, dt, update, co);
+          evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
           sliding_[e] = co.sliding;
           for (int d = 0; d < Dim; ++d) out.f[d] = co.f[d];
           for (int d = 0; d < R; ++d) out.tor[d] = co.tor[d];
@@ -1052,7 +1052,7 @@ class EngineImpl final : public Engine {
       in.meff = mass_[i] * body_.mass / (mass_[i] + body_.mass);
       double* sh = Friction ? &body_shear_[e * H] : nullptr;
       ContactOutput<Dim> co;
-      evaluate_contact<Dim, Law, Friction, false>(law_, in, sh, dt, update, co);
+      evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
       body_sliding_[e] = co.sliding;
       auto& o = body_out_[e];
       for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; f_[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
@@ -1113,7 +1113,7 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < R; ++d) { in.wi[d] = body_.w[d]; in.wj[d] = 0; }
     in.meff = body_.mass;
     ContactOutput<Dim> co;
-    evaluate_contact<Dim, Law, Friction, true>(law_, in, Friction ? body_wall_shear_ : nullptr, cfg_.dt, update, co);
+    evaluate_contact<Dim, Law, Friction, true, Ledger>(law_, in, Friction ? body_wall_shear_ : nullptr, cfg_.dt, update, co);
     body_wall_sliding_ = co.sliding;
     for (int d = 0; d < Dim; ++d) { body_.f[d] += co.f[d]; body_.fc[d] += co.f[d]; wall_force_[d] -= co.f[d]; }
     for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * co.tor[d];
@@ -1175,7 +1175,7 @@ class EngineImpl final : public Engine {
       in.meff = mass_[i];
       double* sh = Friction ? &wall_shear_[e * H] : nullptr;
       ContactOutput<Dim> co;
-      evaluate_contact<Dim, Law, Friction, true>(law_, in, sh, dt, update, co);
+      evaluate_contact<Dim, Law, Friction, true, Ledger>(law_, in, sh, dt, update, co);
       wall_sliding_[e] = co.sliding;
       auto& o = wall_out_[e];
       for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; f_[d][i] += co.f[d]; if (w == 0) wall_force_[d] -= co.f[d]; }

@@ -59,8 +59,10 @@ struct ContactOutput {
 // Evaluates a touching contact (rsq < radsum^2 checked by the caller). `shear` points at
 // Dim history components (ignored when !Friction). `is_wall` selects the wall form of the
 // Hertz factor and radsum = radi. `update` is false during set-up (LAMMPS setupflag).
-template <int Dim, class Law, bool Friction, bool IsWall>
-inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double* shear, double dt,
+// `Ledger` false skips what only the energy ledger reads (the dashpot and spring parts of
+// the force, slide_loss, vn_rate, vtr_sq, scale, ft_scale); the forces are the same.
+template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
+[[gnu::always_inline]] inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double* shear, double dt,
                              bool update, ContactOutput<Dim>& out) {
   const double r = std::sqrt(in.rsq);
   const double rinv = 1.0 / r;
@@ -80,13 +82,13 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
   if constexpr (Law::is_hertz) ccel *= poly;
 
   out.overlap = radsum - r;
-  out.scale = poly;
-  out.vn_rate = vnnr * rinv;
   out.sliding = false;
-  out.ft_scale = 1.0;
-  out.vtr_sq = 0;
-  out.slide_loss = 0;
-  {
+  if constexpr (Ledger) {
+    out.scale = poly;
+    out.vn_rate = vnnr * rinv;
+    out.ft_scale = 1.0;
+    out.vtr_sq = 0;
+    out.slide_loss = 0;
     const double dn = Law::is_hertz ? damp * poly : damp;
     for (int d = 0; d < Dim; ++d) { out.fdn[d] = -in.del[d] * dn; out.fdt[d] = 0.0; out.fst[d] = 0.0; }
   }
@@ -145,9 +147,11 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
     const double fn = law.mu * std::fabs(ccel * r);
 
     // the dashpot part of fs (computed as fs is, so the split is exact)
-    for (int d = 0; d < Dim; ++d) {
-      if constexpr (Law::is_hertz) out.fdt[d] = -poly * (in.meff * law.gamma_t * vtr[d]);
-      else out.fdt[d] = -(in.meff * law.gamma_t * vtr[d]);
+    if constexpr (Ledger) {
+      for (int d = 0; d < Dim; ++d) {
+        if constexpr (Law::is_hertz) out.fdt[d] = -poly * (in.meff * law.gamma_t * vtr[d]);
+        else out.fdt[d] = -(in.meff * law.gamma_t * vtr[d]);
+      }
     }
     if (fsm > fn) {
       out.sliding = true;
@@ -158,19 +162,24 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
                      in.meff * law.gamma_t * vtr[d] / law.k_t;
           fs[d] *= fn / fsm;
         }
-        out.ft_scale = ratio;
+        if constexpr (Ledger) out.ft_scale = ratio;
+        (void)ratio;
       } else {
-        for (int d = 0; d < Dim; ++d) { fs[d] = 0.0; out.fdt[d] = 0.0; }
-        out.ft_scale = 0.0;
+        for (int d = 0; d < Dim; ++d) fs[d] = 0.0;
+        if constexpr (Ledger) {
+          for (int d = 0; d < Dim; ++d) out.fdt[d] = 0.0;
+          out.ft_scale = 0.0;
+        }
       }
     }
-    if (update) {
+    if (Ledger && update) {
       double loss = 0;
       for (int d = 0; d < Dim; ++d) loss += (s_inc[d] - shear[d]) * (s_old[d] + shear[d]);
       out.slide_loss = 0.5 * law.k_t * poly * loss;
     }
 
-    for (int d = 0; d < Dim; ++d) { out.f[d] = in.del[d] * ccel + fs[d]; out.fst[d] = fs[d] - out.fdt[d]; }
+    for (int d = 0; d < Dim; ++d) out.f[d] = in.del[d] * ccel + fs[d];
+    if constexpr (Ledger) for (int d = 0; d < Dim; ++d) out.fst[d] = fs[d] - out.fdt[d];
     if constexpr (Dim == 2) {
       out.tor[0] = rinv * (in.del[0] * fs[1] - in.del[1] * fs[0]);
     } else {
@@ -178,9 +187,11 @@ inline void evaluate_contact(const Law& law, const ContactInput<Dim>& in, double
       out.tor[1] = rinv * (in.del[2] * fs[0] - in.del[0] * fs[2]);
       out.tor[2] = rinv * (in.del[0] * fs[1] - in.del[1] * fs[0]);
     }
-    double v2 = 0;
-    for (int d = 0; d < Dim; ++d) v2 += vtr[d] * vtr[d];
-    out.vtr_sq = v2;
+    if constexpr (Ledger) {
+      double v2 = 0;
+      for (int d = 0; d < Dim; ++d) v2 += vtr[d] * vtr[d];
+      out.vtr_sq = v2;
+    }
   }
 }
 
