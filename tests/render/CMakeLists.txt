@@ -21,3 +21,11 @@ target_link_libraries(test_render_command PRIVATE GTest::gtest_main)
 target_compile_definitions(test_render_command PRIVATE CRATER_BINARY="$<TARGET_FILE:crater>")
 add_dependencies(test_render_command crater)
 gtest_discover_tests(test_render_command DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
+
+# The demo run's videos end to end (runs the crater binary: a poured bed, in-situ videos,
+# crater render of run.h5, ffprobe).
+add_executable(test_demo_videos demo_video_test.cpp)
+target_link_libraries(test_demo_videos PRIVATE GTest::gtest_main)
+target_compile_definitions(test_demo_videos PRIVATE CRATER_BINARY="$<TARGET_FILE:crater>" CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_demo_videos crater)
+gtest_discover_tests(test_demo_videos DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=" TIMEOUT 900)
