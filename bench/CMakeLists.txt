@@ -20,3 +20,8 @@ target_link_libraries(lammps_comparison PRIVATE crater_lammps_reference crater_s
 # Cost of a rendered frame (docs/rendering.md) for synthetic beds of reference size.
 add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE crater_render crater_synthetic_frame)
+
+# Cost per step and memory per grain against the grain count (BENCHMARKS.md table 2).
+add_executable(cost_growth cost_growth.cpp)
+target_link_libraries(cost_growth PRIVATE crater_sim crater_synthetic_frame)
+target_compile_definitions(cost_growth PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
