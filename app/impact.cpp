@@ -52,7 +52,7 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
     log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial,
                sum.energy_final, (sum.energy_final - sum.energy_initial) / sum.energy_initial);
   else
-    log.line("energy ledger: not kept ([output] energy_csv = false and no frames or videos)");
+    log.line("energy ledger: not kept ([output] energy_csv = false, no frames, no video of the dissipated energy)");
   if (p.has_intruder) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
   return sum;
 }

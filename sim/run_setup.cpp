@@ -33,7 +33,10 @@ EngineConfig engine_config(const Scene& s, const DerivedParameters& p) {
 }
 
 bool scene_needs_ledger(const Scene& s) {
-  return s.output.energy_csv || s.output.hdf5_interval > 0 || s.output.vtu_interval > 0 || !s.videos.empty();
+  if (s.output.energy_csv || s.output.hdf5_interval > 0 || s.output.vtu_interval > 0) return true;
+  for (const VideoSpec& v : s.videos)
+    if (v.view == "quantity" && v.quantity == "dissipated") return true;
+  return false;
 }
 
 std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& bed) {

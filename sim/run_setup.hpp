@@ -19,7 +19,7 @@ std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const DerivedParam
 // The same with the energy ledger on or off regardless of the scene (bed preparation keeps none).
 std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const DerivedParameters& p, const ParticleInit& bed, bool ledger);
 // The ledger costs time in every contact; it is kept when something reads it: energy.csv,
-// or frames (run.h5, vtu/, videos) that carry the per-grain dissipated energy.
+// frames (run.h5, vtu/) that carry the per-grain dissipated energy, or a video of it.
 bool scene_needs_ledger(const Scene& scene);
 
 // Initial particles from [bed] source = "lammps_data". Checks that the file's grains fit

@@ -63,7 +63,7 @@ constexpr SceneKey kKeys[] = {
 
   {"output", "interval", K::integer, "steps", "100", ">= 1", "Interval of intruder.csv and energy.csv rows."},
   {"output", "intruder_csv", K::boolean, "", "true", "true or false", "Write intruder.csv (needs an intruder)."},
-  {"output", "energy_csv", K::boolean, "", "true", "true or false", "Write energy.csv. With it false and no frames (run.h5, vtu/, videos) the energy ledger is not kept at all, which makes each step cheaper."},
+  {"output", "energy_csv", K::boolean, "", "true", "true or false", "Write energy.csv. With it false, no frames (run.h5, vtu/) and no video of the dissipated energy, the energy ledger is not kept at all, which makes each step cheaper."},
   {"output", "hdf5_interval", K::integer, "steps", "0", ">= 0", "Frame interval of run.h5; 0 writes none."},
   {"output", "vtu_interval", K::integer, "steps", "0", ">= 0", "Frame interval of vtu/; 0 writes none."},
 
