@@ -192,7 +192,9 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   const double weight = p.m_g * g;
   e->set_local_damping(kAlpha);
   const std::int64_t chunk = 2000;
-  double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 200.0 * (4.0 * h_est / c);
+  // The limit only stops a bed that never settles: 3D beds creep for longer than 2D ones
+  // (the 3D reference bed was still at 2e-3 after 200 periods).
+  double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / c);
   double settled = 0;
   int chunks = 0;
   for (;;) {
@@ -203,7 +205,11 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     if (++chunks % 10 == 0) {
       log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest speed %.3g m/s", settled, fr, st[0]);
     }
-    if (fr < 1e-9 || settled > settle_limit) break;
+    if (fr < 1e-9) break;
+    if (settled > settle_limit) {
+      log.printf("settle: stopped at the limit t = %.4g s ([bed] settle_time) with mean |F|/(m g) = %.3g", settled, fr);
+      break;
+    }
   }
   // the run's dt from here on; remove the last motion, then the real law alone
   {
