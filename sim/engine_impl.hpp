@@ -110,12 +110,21 @@ class EngineImpl final : public Engine {
   void rebase_sliding() {
     if constexpr (Friction) {
       if (!ledger_on()) return;
-      const double et = energy().elastic_tangential;
-      ledger_acc_.dissipated_sliding += spring_absorbed_ - et + sliding_offset_;
+      const double et = elastic_energies()[1];
+      ledger_acc_.dissipated_sliding = sliding_before_pending(et);
       spring_absorbed_ = 0;
       sliding_offset_ = et;
     }
   }
+
+  // The sliding channel before the pending half of the last charge is taken back (J), with
+  // et the shear springs' energy now.
+  double sliding_before_pending(double et) const {
+    return ledger_acc_.dissipated_sliding + (spring_absorbed_ - et + sliding_offset_);
+  }
+
+  // Elastic energy of every touching contact's springs, J: [0] normal, [1] tangential.
+  std::array<double, 2> elastic_energies() const;
 
   void reset_clock() override {
     clock_origin_ = step_;
@@ -590,12 +599,12 @@ class EngineImpl final : public Engine {
     std::size_t worst_e = 0;
     worst_step_fraction_ = 0;
     bad_frac_ = 0;
-    double dn = 0, dtd = 0, ds = 0, il = 0;
+    double il = 0;
 #pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
       std::size_t my_e = 0;
-      double my_dn = 0, my_dt = 0, my_ds = 0, my_il = 0;
+      double my_il = 0;
 #pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n_; ++i) {
         const double radi = radius_[i];
@@ -623,7 +632,6 @@ class EngineImpl final : public Engine {
                   double wi[R], wj[R];
                   for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
                   pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
-                  my_ds += pair_diss_[e];
                 }
               }
             }
@@ -649,11 +657,8 @@ class EngineImpl final : public Engine {
           const double frac = co.overlap / (2.0 * std::min(radi, radj));
           if (frac > my_worst) { my_worst = frac; my_e = e; }
           if constexpr (Ledger) {
-            double d3[3];
-            account(co, in, dt, update, d3);
-            my_dn += d3[0]; my_dt += d3[1]; my_ds += d3[2];
             if (update) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
-            pair_diss_[e] = d3[0] + d3[1] + d3[2];
+            pair_diss_[e] = slide_loss(co, update);
             store_dashpots(co, &pair_fd_[e * 3 * Dim]);
           }
         }
@@ -661,7 +666,7 @@ class EngineImpl final : public Engine {
 #pragma omp critical
       {
         if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
-        dn += my_dn; dtd += my_dt; ds += my_ds; il += my_il;
+        il += my_il;
       }
 #pragma omp barrier
       // gather in a fixed order: row entries (i as first) then transposed entries
@@ -694,7 +699,7 @@ class EngineImpl final : public Engine {
       std::size_t i = static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), worst_e) - nbr_start_.begin()) - 1;
       note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
     }
-    if constexpr (Ledger) if (update) { ledger_acc_.dissipated_normal_damping += dn; ledger_acc_.dissipated_tangential_damping += dtd; ledger_acc_.integration_loss += il; (void)ds; }
+    if constexpr (Ledger) if (update) ledger_acc_.integration_loss += il;
 
     intruder_forces<Ledger>(update);
     wall_forces<Ledger>(update);
@@ -738,14 +743,13 @@ class EngineImpl final : public Engine {
     return 0.5 * law_.k_t * scale * s2;
   }
 
-  // Energy dissipated by one contact in this step, known at force time: normal damping and
-  // tangential damping are charged later, in account_damping (0 here), sliding is the
-  // shear-spring energy the history update removed (granular_contact.hpp) (J).
-  void account(const ContactOutput<Dim>& co, const ContactInput<Dim>& in, double dt, bool update, double* out) const {
-    (void)in; (void)dt;
-    out[0] = out[1] = out[2] = 0;
-    if (!update) return;
-    if constexpr (Friction) out[2] = co.slide_loss;
+  // The shear-spring energy the history update of this step removed (granular_contact.hpp
+  // slide_loss), J: the per-grain dissipation map's share of sliding. The ledger's channels
+  // are charged in account_damping.
+  static double slide_loss(const ContactOutput<Dim>& co, bool update) {
+    if constexpr (Friction) return update ? co.slide_loss : 0.0;
+    (void)co; (void)update;
+    return 0.0;
   }
 
   // Verlet's error on a normal spring over one step, J (the ledger's integration_loss).
@@ -1030,14 +1034,13 @@ class EngineImpl final : public Engine {
             double vr[Dim];
             for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
             ledger_acc_.integration_loss += spring_loss<false>(in.del, vr, radius_[i], body_.radius, false);
-          }
-          if (update && body_touching_[e]) {
-            double vr[Dim], wi[R];
-            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
-            for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-            const double eb = broken_shear_energy(&body_shear_[e * H], in.del, radius_[i], body_.radius, vr, wi, body_.w);
-            dissipated_[i] += 0.5 * eb;
-            body_.dissipated += 0.5 * eb;
+            if (body_touching_[e]) {
+              double wi[R];
+              for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+              const double eb = broken_shear_energy(&body_shear_[e * H], in.del, radius_[i], body_.radius, vr, wi, body_.w);
+              dissipated_[i] += 0.5 * eb;
+              body_.dissipated += 0.5 * eb;
+            }
           }
         }
         body_touching_[e] = 0;
@@ -1060,13 +1063,10 @@ class EngineImpl final : public Engine {
       const double frac = co.overlap / (2.0 * radius_[i]);
       if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, id_[i], body_.id);
       if constexpr (Ledger) {
-        double d3[3];
-        account(co, in, dt, update, d3);
-        ledger_acc_.dissipated_normal_damping += d3[0];
-        ledger_acc_.dissipated_tangential_damping += d3[1];
         if (update) {
-          dissipated_[i] += 0.5 * (d3[0] + d3[1] + d3[2]);
-          body_.dissipated += 0.5 * (d3[0] + d3[1] + d3[2]);
+          const double sl = slide_loss(co, update);
+          dissipated_[i] += 0.5 * sl;
+          body_.dissipated += 0.5 * sl;
           ledger_acc_.integration_loss += spring_loss<false>(in.del, in.vr, in.radi, in.radj, true);
         }
         store_dashpots(co, &body_fd_[e * 3 * Dim]);
@@ -1089,13 +1089,10 @@ class EngineImpl final : public Engine {
           double del[Dim] = {};
           del[V] = dz;
           ledger_acc_.integration_loss += spring_loss<true>(del, body_.v, body_.radius, 0.0, false);
-        }
-        if (update && body_wall_touching_) {
-          double del[Dim] = {};
-          del[V] = dz;
-          const double zero[R] = {};
-          const double eb = broken_shear_energy(body_wall_shear_, del, body_.radius, 0.0, body_.v, body_.w, zero);
-          body_.dissipated += eb;
+          if (body_wall_touching_) {
+            const double zero[R] = {};
+            body_.dissipated += broken_shear_energy(body_wall_shear_, del, body_.radius, 0.0, body_.v, body_.w, zero);
+          }
         }
       }
       body_wall_touching_ = false;
@@ -1118,12 +1115,8 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d) { body_.f[d] += co.f[d]; body_.fc[d] += co.f[d]; wall_force_[d] -= co.f[d]; }
     for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * co.tor[d];
     if constexpr (Ledger) {
-      double d3[3];
-      account(co, in, cfg_.dt, update, d3);
-      ledger_acc_.dissipated_normal_damping += d3[0];
-      ledger_acc_.dissipated_tangential_damping += d3[1];
       if (update) {
-        body_.dissipated += d3[0] + d3[1] + d3[2];
+        body_.dissipated += slide_loss(co, update);
         ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, in.radi, 0.0, true);
       }
       store_dashpots(co, body_wall_fd_);
@@ -1153,14 +1146,12 @@ class EngineImpl final : public Engine {
             double vr[Dim];
             for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
             ledger_acc_.integration_loss += spring_loss<true>(in.del, vr, rad, 0.0, false);
-          }
-          if (update && wall_touching_[e]) {
-            double vr[Dim], wi[R];
-            const double zero[R] = {};
-            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
-            for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-            const double eb = broken_shear_energy(&wall_shear_[e * H], in.del, rad, 0.0, vr, wi, zero);
-            dissipated_[i] += eb;
+            if (wall_touching_[e]) {
+              double wi[R];
+              const double zero[R] = {};
+              for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
+              dissipated_[i] += broken_shear_energy(&wall_shear_[e * H], in.del, rad, 0.0, vr, wi, zero);
+            }
           }
         }
         wall_touching_[e] = 0;
@@ -1183,12 +1174,8 @@ class EngineImpl final : public Engine {
       const double frac = co.overlap / (2.0 * rad);
       if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, id_[i], -1);
       if constexpr (Ledger) {
-        double d3[3];
-        account(co, in, dt, update, d3);
-        ledger_acc_.dissipated_normal_damping += d3[0];
-        ledger_acc_.dissipated_tangential_damping += d3[1];
         if (update) {
-          dissipated_[i] += d3[0] + d3[1] + d3[2];
+          dissipated_[i] += slide_loss(co, update);
           ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, rad, 0.0, true);
         }
         store_dashpots(co, &wall_fd_[e * 3 * Dim]);
@@ -1240,14 +1227,14 @@ class EngineImpl final : public Engine {
   bool body_wall_touching_ = false;
   double body_wall_shear_[Dim]{};
   double body_wall_fd_[3 * Dim]{};
-  bool dashpots_charged_ = false;
+  bool dashpots_charged_ = false;  // the stored dashpot forces were charged by account_damping
   // The sliding channel, exactly: the shear springs' forces are charged like the dashpots
   // (spring_absorbed_: minus their work, J), and what they did not store is lost:
   // sliding = charged dashpot shares + spring_absorbed_ - elastic_tangential + sliding_offset_.
   // (The per-grain map keeps the per-step formula slide_loss of granular_contact.hpp.)
   double spring_absorbed_ = 0;
   double sliding_offset_ = 0;
-  bool body_wall_sliding_ = false;  // the stored dashpot forces were charged by account_damping
+  bool body_wall_sliding_ = false;
 
   PairHistoryTable<Dim> history_;
   double wall_force_[Dim]{};
@@ -1304,6 +1291,15 @@ EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   e.kinetic_translation = kt;
   e.kinetic_rotation = kr;
   e.gravitational = pg;
+  const std::array<double, 2> el = elastic_energies();
+  e.elastic_normal = el[0];
+  e.elastic_tangential = el[1];
+  e.dissipated_sliding -= el[1];
+  return e;
+}
+
+template <int Dim, class Law, bool Friction>
+std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
   double en = 0, et = 0;
   auto add = [&](double overlap, double reff, double scale, const double* sh) {
     en += law_.normal_energy(overlap, reff);
@@ -1349,10 +1345,7 @@ EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
       if (ov > 0) add(ov, body_.radius, Law::wall_scale(ov, body_.radius), Friction ? body_wall_shear_ : nullptr);
     }
   }
-  e.elastic_normal = en;
-  e.elastic_tangential = et;
-  e.dissipated_sliding -= et;
-  return e;
+  return {en, et};
 }
 
 template <int Dim, class Law, bool Friction>
@@ -1509,7 +1502,7 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   }
   const EnergyLedger& l = ledger_acc_;
   double sliding = l.dissipated_sliding;
-  if constexpr (Friction) if (ledger_on()) sliding += spring_absorbed_ - energy().elastic_tangential + sliding_offset_;
+  if constexpr (Friction) if (ledger_on()) sliding = sliding_before_pending(elastic_energies()[1]);
   s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, sliding, l.integration_loss};
   return s;
 }
@@ -1582,7 +1575,7 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   }
   spring_absorbed_ = 0;
   sliding_offset_ = 0;
-  if constexpr (Friction) if (ledger_on()) sliding_offset_ = energy().elastic_tangential;
+  if constexpr (Friction) if (ledger_on()) sliding_offset_ = elastic_energies()[1];
 }
 
 }  // namespace crater
