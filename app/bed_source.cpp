@@ -47,8 +47,7 @@ std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, R
     }
   }
   CheckpointState st = read_checkpoint(path, hash);
-  auto e = make_scene_engine(s, p, ParticleInit{});
-  e->restore(st);
+  auto e = restored_scene_engine(s, p, st, scene_needs_ledger(s));
   log.printf("bed: %s (checkpoint, hash %s, %zu particles)", path.c_str(), hash.c_str(), st.id.size());
   return e;
 }

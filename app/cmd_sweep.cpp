@@ -132,8 +132,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
         write_text_file(sub + "/scene.toml", "# sweep run: " + list_opt.substr(2) + " = " + std::to_string(speeds[k]) + "\n" + base.source_text);
         RunLog run_log(sub + "/log.txt", true);
         run_log.line(describe(scenes[k], params[k]));
-        auto e = make_scene_engine(scenes[k], params[k], ParticleInit{});
-        e->restore(bed);
+        auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));
         results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
       } catch (const std::exception& ex) {
         errors[k] = ex.what();

@@ -169,8 +169,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
         }
         for (int d = 0; d < (dim == 2 ? 1 : 3); ++d) { state.omega.push_back(0); state.torque.push_back(0); }
       }
-      e = make_scene_engine(s, pp, ParticleInit{}, false);
-      e->restore(state);
+      e = restored_scene_engine(s, pp, state, false);
     }
     placed += count;
     // The layer falls as a block onto the bed and compacts row by row: the time to fall
@@ -212,11 +211,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     }
   }
   // the run's dt from here on; remove the last motion, then the real law alone
-  {
-    CheckpointState poured = e->checkpoint();
-    e = make_scene_engine(s, p, ParticleInit{}, false);
-    e->restore(poured);
-  }
+  e = restored_scene_engine(s, p, e->checkpoint(), false);
   e->set_local_damping(0.0);
   e->freeze_grains();
   e->advance(2000);
@@ -245,8 +240,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     }
   }
   // the bed handed on is the one before the check (the check only verifies it)
-  e = make_scene_engine(s, p, ParticleInit{});
-  e->restore(ready);
+  e = restored_scene_engine(s, p, ready, scene_needs_ledger(s));
   auto st = e->grain_motion_stats();
   rep.mean_force_ratio = st[1] / static_cast<double>(n) / weight;
   rep.mean_torque_ratio = st[2] / static_cast<double>(n) / weight;

@@ -40,13 +40,20 @@ bool scene_needs_ledger(const Scene& s) {
 }
 
 std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& bed) {
-  return make_engine(s.dimension, s.contact.law, scene_has_friction(s), engine_config(s, p), bed);
+  return make_scene_engine(s, p, bed, scene_needs_ledger(s));
 }
 
 std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& bed, bool ledger) {
   EngineConfig c = engine_config(s, p);
   c.ledger = ledger;
   return make_engine(s.dimension, s.contact.law, scene_has_friction(s), c, bed);
+}
+
+std::unique_ptr<Engine> restored_scene_engine(const Scene& s, const DerivedParameters& p, const CheckpointState& state,
+                                              bool ledger) {
+  auto e = make_scene_engine(s, p, ParticleInit{}, ledger);
+  e->restore(state);
+  return e;
 }
 
 ParticleInit bed_from_lammps_data(const Scene& s, const DerivedParameters& p) {

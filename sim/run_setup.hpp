@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "sim/derived_parameters.hpp"
+#include "sim/checkpoint_state.hpp"
 #include "sim/engine.hpp"
 #include "sim/scene.hpp"
 
@@ -18,6 +19,9 @@ bool scene_has_friction(const Scene& scene);
 std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const DerivedParameters& p, const ParticleInit& bed);
 // The same with the energy ledger on or off regardless of the scene (bed preparation keeps none).
 std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const DerivedParameters& p, const ParticleInit& bed, bool ledger);
+// An engine for the scene (ledger on or off) continuing from a saved state.
+std::unique_ptr<Engine> restored_scene_engine(const Scene& scene, const DerivedParameters& p, const CheckpointState& state,
+                                              bool ledger);
 // The ledger costs time in every contact; it is kept when something reads it: energy.csv,
 // frames (run.h5, vtu/) that carry the per-grain dissipated energy, or a video of it.
 bool scene_needs_ledger(const Scene& scene);
