@@ -7,25 +7,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/read_text.hpp"
 
 namespace fs = std::filesystem;
 
-namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
 
 TEST(RunGuards, TooFastAnImpactStopsOnTheOverlapGuard) {
   const fs::path dir = fs::temp_directory_path() / "crater_run_guard_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::string scene = slurp(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
+  std::string scene = crater::test::read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
   const std::string from = "v0_over_va = 0.03";
   ASSERT_NE(scene.find(from), std::string::npos);
   scene.replace(scene.find(from), from.size(), "v0_over_va = 1.0");
@@ -34,7 +27,7 @@ TEST(RunGuards, TooFastAnImpactStopsOnTheOverlapGuard) {
                           (dir / "fast.toml").string() + "' -o '" + (dir / "run").string() + "' -q 2> '" +
                           (dir / "err.txt").string() + "'";
   const int status = WEXITSTATUS(std::system(cmd.c_str()));
-  const std::string err = slurp(dir / "err.txt");
+  const std::string err = crater::test::read_text(dir / "err.txt");
   EXPECT_EQ(status, 1) << err;
   EXPECT_NE(err.find("overlap of grains"), std::string::npos) << err;
   EXPECT_NE(err.find("[guards] max_overlap"), std::string::npos) << err;
@@ -43,10 +36,10 @@ TEST(RunGuards, TooFastAnImpactStopsOnTheOverlapGuard) {
   EXPECT_TRUE(fs::exists(dir / "run" / "FAILED"));
   EXPECT_FALSE(fs::exists(dir / "run" / "summary.csv")) << "a stopped run must not look complete";
   for (const char* f : {"intruder.csv", "energy.csv", "wall.csv"}) {
-    const std::string text = slurp(dir / "run" / f);
+    const std::string text = crater::test::read_text(dir / "run" / f);
     EXPECT_FALSE(text.empty()) << f;
     EXPECT_EQ(text.find("nan"), std::string::npos) << f;
     EXPECT_EQ(text.find("inf"), std::string::npos) << f;
   }
-  EXPECT_NE(slurp(dir / "run" / "log.txt").find("largest overlap"), std::string::npos);
+  EXPECT_NE(crater::test::read_text(dir / "run" / "log.txt").find("largest overlap"), std::string::npos);
 }

@@ -4,43 +4,18 @@
 // as H.264, yuv420p, of the asked size, with one frame per interval.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <regex>
-#include <sstream>
 #include <string>
+
+#include "tests/read_text.hpp"
+#include "tests/render/ffprobe.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::map<std::string, std::string> ffprobe(const fs::path& path) {
-  const std::string command =
-      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" + path.string() + "'";
-  std::map<std::string, std::string> fields;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return fields;
-  std::array<char, 256> line;
-  while (std::fgets(line.data(), line.size(), pipe)) {
-    std::string l = line.data();
-    while (!l.empty() && (l.back() == '\n' || l.back() == '\r')) l.pop_back();
-    const auto eq = l.find('=');
-    if (eq != std::string::npos) fields[l.substr(0, eq)] = l.substr(eq + 1);
-  }
-  pclose(pipe);
-  return fields;
-}
 
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
@@ -48,7 +23,7 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 
 void expect_video(const fs::path& p, int width, int height, long frames) {
   ASSERT_TRUE(fs::exists(p)) << p;
-  const auto f = ffprobe(p);
+  const auto f = crater::test::ffprobe(p.string());
   EXPECT_EQ(f.count("codec_name") ? f.at("codec_name") : "", "h264") << p;
   EXPECT_EQ(f.count("pix_fmt") ? f.at("pix_fmt") : "", "yuv420p") << p;
   EXPECT_EQ(f.count("width") ? f.at("width") : "", std::to_string(width)) << p;
@@ -63,7 +38,7 @@ TEST(DemoVideos, InSituAndOfflineMp4sAreH264WithEveryFrame) {
   const fs::path dir = fs::temp_directory_path() / "crater_demo_video_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::string scene = slurp(fs::path(CRATER_SOURCE_DIR) / "scenes/demo_2d_1000.toml");
+  std::string scene = crater::test::read_text(fs::path(CRATER_SOURCE_DIR) / "scenes/demo_2d_1000.toml");
   replace_all(scene, "max_time = 0.5", "max_time = 0.03");
   replace_all(scene, "width = 1280", "width = 320");
   replace_all(scene, "height = 720", "height = 180");
@@ -72,9 +47,9 @@ TEST(DemoVideos, InSituAndOfflineMp4sAreH264WithEveryFrame) {
   const std::string run = "CRATER_BED_CACHE='" + (dir / "cache").string() + "' " + CRATER_BINARY + " run '" +
                           (dir / "demo_short.toml").string() + "' -o '" + (dir / "run").string() + "' -q > '" +
                           (dir / "run.txt").string() + "' 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(run.c_str())), 0) << slurp(dir / "run.txt");
+  ASSERT_EQ(WEXITSTATUS(std::system(run.c_str())), 0) << crater::test::read_text(dir / "run.txt");
   std::smatch m;
-  const std::string log = slurp(dir / "run" / "log.txt");
+  const std::string log = crater::test::read_text(dir / "run" / "log.txt");
   ASSERT_TRUE(std::regex_search(log, m, std::regex("summary: .* (\\d+) steps in"))) << log;
   const long steps = std::stol(m[1]);
   // in situ: one frame at the launch and one every 25 steps
@@ -84,6 +59,6 @@ TEST(DemoVideos, InSituAndOfflineMp4sAreH264WithEveryFrame) {
   const std::string render = std::string(CRATER_BINARY) + " render '" + (dir / "run").string() +
                              "' --view force-chains --size 640x360 -o '" + (dir / "offline.mp4").string() + "' > '" +
                              (dir / "render.txt").string() + "' 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(render.c_str())), 0) << slurp(dir / "render.txt");
+  ASSERT_EQ(WEXITSTATUS(std::system(render.c_str())), 0) << crater::test::read_text(dir / "render.txt");
   expect_video(dir / "offline.mp4", 640, 360, steps / 250 + 1);
 }

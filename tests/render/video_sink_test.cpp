@@ -9,34 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include "ffprobe.hpp"
 #include "pixel_probe.hpp"
 #include "render/video_sink.hpp"
 #include "sim/scene.hpp"
 
 using namespace crater;
 using namespace crater::test;
-
-namespace {
-
-std::map<std::string, std::string> ffprobe(const std::string& path) {
-  const std::string command =
-      "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of default=noprint_wrappers=1 '" + path + "'";
-  std::map<std::string, std::string> fields;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return fields;
-  std::array<char, 256> line;
-  while (std::fgets(line.data(), line.size(), pipe)) {
-    std::string l = line.data();
-    while (!l.empty() && (l.back() == '\n' || l.back() == '\r')) l.pop_back();
-    const auto eq = l.find('=');
-    if (eq != std::string::npos) fields[l.substr(0, eq)] = l.substr(eq + 1);
-  }
-  pclose(pipe);
-  return fields;
-}
-
-}  // namespace
 
 TEST(VideoSink, WritesH264Yuv420pWithEveryFrame) {
   const auto dir = std::filesystem::temp_directory_path() / ("crater-video-test-" + std::to_string(getpid()));
