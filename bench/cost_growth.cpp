@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/spread.hpp"
 #include "bench/synthetic_frame.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/run_setup.hpp"
@@ -71,13 +72,13 @@ int main(int argc, char** argv) {
         e->advance(steps);
         ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(steps));
       }
-      std::sort(ms.begin(), ms.end());
+      const bench::Spread t = bench::spread(ms);
       Snapshot c;
       SnapshotFields f;
       f.contacts = true;
       e->snapshot(f, c);
-      std::printf("| %d | %zu | %zu | %.3f [%.3f, %.3f] | %.1f | %.0f |\n", dim, bed.size(), c.contact_count(), ms[ms.size() / 2],
-                  ms.front(), ms.back(), 1e6 * ms[ms.size() / 2] / static_cast<double>(bed.size()), bytes);
+      std::printf("| %d | %zu | %zu | %.3f [%.3f, %.3f] | %.1f | %.0f |\n", dim, bed.size(), c.contact_count(), t.median,
+                  t.min, t.max, 1e6 * t.median / static_cast<double>(bed.size()), bytes);
       std::fflush(stdout);
     }
   }

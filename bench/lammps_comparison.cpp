@@ -18,21 +18,13 @@
 #include <vector>
 
 #include "bench/lammps_reference.hpp"
+#include "bench/spread.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/lammps_data.hpp"
 #include "sim/run_setup.hpp"
 
 using namespace crater;
 
-namespace {
-struct Stat {
-  double median, min, max;
-};
-Stat stats(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return {v[v.size() / 2], v.front(), v.back()};
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -124,7 +116,7 @@ int main(int argc, char** argv) {
     std::printf("| cores | LAMMPS atom-steps/s (median [min, max]) | crater atom-steps/s (median [min, max]) | crater / LAMMPS (medians) |\n");
     std::printf("|---|---|---|---|\n");
     for (int cores : {1, 2}) {
-      Stat l = stats(lmp_rate[cores]), c = stats(crater_rate[cores]);
+      const bench::Spread l = bench::spread(lmp_rate[cores]), c = bench::spread(crater_rate[cores]);
       std::printf("| %d | %.3e [%.3e, %.3e] | %.3e [%.3e, %.3e] | %.2f |\n", cores, l.median, l.min, l.max, c.median, c.min, c.max,
                   c.median / l.median);
     }

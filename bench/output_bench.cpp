@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/spread.hpp"
 #include "bench/synthetic_frame.hpp"
 #include "io/hdf5_archive_sink.hpp"
 #include "io/vtu_sink.hpp"
@@ -28,12 +29,6 @@ struct Measurement {
   double median_seconds = 0, min_seconds = 0, max_seconds = 0;
   double bytes_per_frame = 0;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::uintmax_t tree_bytes(const fs::path& p) {
   if (fs::is_regular_file(p)) return fs::file_size(p);
@@ -64,9 +59,10 @@ Measurement measure(const std::function<std::unique_ptr<SnapshotSink>()>& make_s
     per_run.push_back(total / frames);
     m.bytes_per_frame = static_cast<double>(tree_bytes(output)) / frames;
   }
-  m.median_seconds = median(per_run);
-  m.min_seconds = *std::min_element(per_run.begin(), per_run.end());
-  m.max_seconds = *std::max_element(per_run.begin(), per_run.end());
+  const crater::bench::Spread t = crater::bench::spread(per_run);
+  m.median_seconds = t.median;
+  m.min_seconds = t.min;
+  m.max_seconds = t.max;
   return m;
 }
 

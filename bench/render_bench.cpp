@@ -10,16 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "bench/spread.hpp"
 #include "bench/synthetic_frame.hpp"
 #include "render/frame_renderer.hpp"
 #include "render/png_still.hpp"
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 void run_case(const char* name, const crater::Snapshot& s, crater::RenderOptions options, int runs,
               const std::string& png) {
@@ -44,9 +40,10 @@ void run_case(const char* name, const crater::Snapshot& s, crater::RenderOptions
   }
   std::string views;
   for (auto v : options.views) views += std::string(views.empty() ? "" : "+") + crater::view_kind_name(v);
+  const crater::bench::Spread t = crater::bench::spread(ms);
   std::printf("%-28s %-40s %dx%d particles %zu contacts %zu: first %.1f ms, median %.1f ms (min %.1f, max %.1f, %d runs)\n",
               name, views.c_str(), options.width, options.height, s.particle_count(), s.contact_count(), first,
-              median(ms), *std::min_element(ms.begin(), ms.end()), *std::max_element(ms.begin(), ms.end()), runs);
+              t.median, t.min, t.max, runs);
   std::fflush(stdout);
   if (!png.empty()) crater::write_png(png + name + ".png", renderer.rgb(), renderer.width(), renderer.height());
 }
