@@ -24,11 +24,12 @@ const std::vector<Command>& commands() {
        cmd_info},
       {"prepare", "pour and settle a scene's bed, verify it is static, save it",
        "usage: crater prepare SCENE.toml -o DIR [--threads N] [--quiet]\n\n"
-       "Pours the scene's grains in [bed] layers under gravity, settles them (damped relaxation,\n"
-       "then the real contact law alone), and checks the bed: 10000 undisturbed steps with the\n"
-       "real law in which no grain may move more than 1e-6 D_p. Reports the bed height (D_p),\n"
-       "packing fraction, mean force and torque per grain relative to its weight, kinetic\n"
-       "energy and the preparation time. Writes DIR/log.txt, DIR/scene.toml, DIR/bed.data.\n"
+       "Pours the scene's grains in [bed] layers under gravity (friction [bed] pour_mu), settles\n"
+       "them (FIRE relaxation, then the real contact law alone), and checks the bed: 10000\n"
+       "undisturbed steps with the real law in which no grain may move more than 1e-6 D_p.\n"
+       "Reports the bed height (D_p), packing fraction, mean force and torque per grain\n"
+       "relative to its weight, kinetic energy and the preparation time. Writes DIR/log.txt,\n"
+       "DIR/scene.toml, DIR/bed.data.\n"
        "Exit status 1 if the check fails.\n",
        cmd_prepare},
       {"run", "run a scene into a run directory",

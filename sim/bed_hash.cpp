@@ -17,6 +17,8 @@ std::string bed_hash(const Scene& s, const DerivedParameters& p) {
     << s.box.depth << '|' << s.box.height << '|' << s.box.periodic_x << s.box.periodic_y << '|' << static_cast<int>(s.contact.law)
     << '|' << p.k_n << '|' << p.k_t << '|' << p.gamma_n << '|' << p.gamma_t << '|' << p.mu << '|' << s.contact.clip_normal_force << '|'
     << s.gravity << '|' << p.dt << '|' << s.bed.layers << '|' << s.bed.settle_time;
+  // added after v2 beds were cached: only scenes that set it hash differently
+  if (s.bed.pour_mu) o << "|pour_mu=" << *s.bed.pour_mu;
   // FNV-1a, 64 bit
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : o.str()) { h ^= c; h *= 1099511628211ull; }

@@ -127,16 +127,24 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   for (double r : all.radius) solid += dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
   const double h_est = solid / (phi * (dim == 2 ? s.box.width : s.box.width * s.box.depth));
   const double c = p.d_p * std::sqrt(p.stiffness_scale / p.m_g);
-  const double rate = 2.0 * (2.0 * M_PI / (4.0 * h_est / c));  // 1/s, about critical for the slowest mode
   // Pouring and settling only need a stable integration, not the run's accuracy: the static
   // packing they end in does not depend on dt. So they run at about t_col/10 (a quarter of
   // Verlet's single-contact limit 2/omega, room for several contacts per grain), and the
   // run's own dt takes over for the last relaxation and the undisturbed check.
   DerivedParameters pp = p;
   pp.dt = std::max(p.dt, std::min(0.1 * p.t_col, 0.15 * p.dt_stable));
-  log.printf("prepare: %zu grains in %d layers; estimated bed height %.4g m (%.4g D_p); settling damping rate %.4g 1/s; "
-             "pouring at dt = %.4g s (t_col/%.3g), checked at the run's dt",
-             n, layers, h_est, h_est / p.d_p, rate, pp.dt, p.t_col / pp.dt);
+  // Pouring friction ([bed] pour_mu): frictionless pouring needs no shear springs at all
+  // (the engine without history), packs denser and settles without the frictional creep
+  // of a loose packing; the resting bed then gets the scene's friction, which a static
+  // packing with no tangential forces does not disturb.
+  Scene ps = s;
+  if (s.bed.pour_mu) {
+    ps.contact.mu = pp.mu = *s.bed.pour_mu;
+    if (*s.bed.pour_mu == 0) ps.contact.k_t = pp.k_t = 0;
+  }
+  log.printf("prepare: %zu grains in %d layers; estimated bed height %.4g m (%.4g D_p); Cundall local damping %.2g; "
+             "pouring at dt = %.4g s (t_col/%.3g) with friction mu = %.3g%s, checked at the run's dt with mu = %.3g",
+             n, layers, h_est, h_est / p.d_p, kAlpha, pp.dt, p.t_col / pp.dt, pp.mu, pp.k_t == 0 ? " (no shear springs)" : "", p.mu);
 
   std::unique_ptr<Engine> e;
   CheckpointState state;
@@ -152,7 +160,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     for (std::size_t k = placed; k < placed + count; ++k)
       layer.add(all.id[k], ParticleKind::grain, all.radius[k], all.mass[k], &all.position[3 * k], &all.velocity[3 * k]);
     if (!e) {
-      e = make_scene_engine(s, pp, layer, false);
+      e = make_scene_engine(ps, pp, layer, false);
       e->setup();
     } else {
       state = e->checkpoint();
@@ -169,12 +177,12 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
         }
         for (int d = 0; d < (dim == 2 ? 1 : 3); ++d) { state.omega.push_back(0); state.torque.push_back(0); }
       }
-      e = restored_scene_engine(s, pp, state, false);
+      e = restored_scene_engine(ps, pp, state, false);
     }
     placed += count;
     // The layer falls as a block onto the bed and compacts row by row: the time to fall
-    // the gap plus the rows' free space, with margin, under damping at a quarter of the
-    // settling rate (so the falling grains are barely slowed but the bed stops ringing).
+    // the gap plus the rows' free space, with margin, under the local damping (falling
+    // grains accelerate at (1 - alpha) g).
     const double rows = std::ceil((top - floor) / (1.15 * p.d_max));
     const double fall = 0.75 * p.d_max + rows * (1.15 * p.d_max - p.d_p);
     const double t_fall = 1.5 * std::sqrt(2.0 * fall / ((1.0 - kAlpha) * g)) + 50.0 * p.t_col;
@@ -189,7 +197,9 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   }
   // settle: damped relaxation until the net forces are tiny
   const double weight = p.m_g * g;
-  e->set_local_damping(kAlpha);
+  const bool fire = std::getenv("CRATER_SETTLE_CUNDALL") == nullptr;
+  e->set_local_damping(fire ? 0.0 : kAlpha);
+  e->set_fire_relaxation(fire);
   const std::int64_t chunk = 2000;
   // The limit only stops a bed that never settles: 3D beds creep for longer than 2D ones
   // (the 3D reference bed was still at 2e-3 after 200 periods).
@@ -210,7 +220,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
       break;
     }
   }
-  // the run's dt from here on; remove the last motion, then the real law alone
+  // the run's dt and the scene's friction from here on; remove the last motion, then the real law alone
   e = restored_scene_engine(s, p, e->checkpoint(), false);
   e->set_local_damping(0.0);
   e->freeze_grains();

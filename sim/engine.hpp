@@ -69,6 +69,12 @@ class Engine {
   // none (the default, and LAMMPS's integrator); it vanishes with the net force, so the
   // packing it relaxes to is static under the real law.
   virtual void set_local_damping(double alpha) = 0;
+  // Bed preparation only: FIRE relaxation (Bitzek et al., PRL 97, 170201, 2006) at the fixed
+  // dt: after each step the grain velocities are turned towards the net forces (gravity
+  // included) by a mixing factor that grows while the power F.v stays positive; when it
+  // turns negative every grain and spin is stopped. It ends in the same static packings as
+  // damped dynamics, in far fewer steps when the bed creeps.
+  virtual void set_fire_relaxation(bool on) = 0;
   // Largest grain speed (m/s) and the sum of |F| and |torque|/r over grains (N).
   virtual std::array<double, 3> grain_motion_stats() const = 0;
 

@@ -155,6 +155,11 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < R; ++d) std::fill(w_[d].begin(), w_[d].end(), 0.0);
   }
   void set_local_damping(double alpha) override { local_damping_ = alpha; }
+  void set_fire_relaxation(bool on) override {
+    fire_.on = on;
+    fire_.alpha = FireState::kAlphaStart;
+    fire_.positive_steps = 0;
+  }
   void scale_grain_velocities(double s) override {
     for (int d = 0; d < Dim; ++d) for (auto& x : v_[d]) x *= s;
     for (int d = 0; d < R; ++d) for (auto& x : w_[d]) x *= s;
@@ -277,6 +282,38 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
     }
     if (ledger_on()) account_damping();
+    if (fire_.on) fire_mix();
+  }
+
+  // FIRE's velocity update (Bitzek et al. 2006, with their N_min, f_alpha and alpha_start;
+  // dt is not adapted: bed preparation already runs near the stable step).
+  struct FireState {
+    static constexpr double kAlphaStart = 0.1, kAlphaShrink = 0.99;
+    static constexpr int kMinPositive = 5;
+    bool on = false;
+    double alpha = kAlphaStart;
+    int positive_steps = 0;
+  };
+  void fire_mix() {
+    double power = 0, f2 = 0, v2 = 0;
+#pragma omp parallel for schedule(static) reduction(+ : power, f2, v2) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int d = 0; d < Dim; ++d) {
+        power += f_[d][i] * v_[d][i];
+        f2 += f_[d][i] * f_[d][i];
+        v2 += v_[d][i] * v_[d][i];
+      }
+    if (power > 0 && f2 > 0) {
+      const double a = fire_.alpha, turn = a * std::sqrt(v2 / f2);
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+      for (std::size_t i = 0; i < n_; ++i)
+        for (int d = 0; d < Dim; ++d) v_[d][i] = (1.0 - a) * v_[d][i] + turn * f_[d][i];
+      if (++fire_.positive_steps > FireState::kMinPositive) fire_.alpha *= FireState::kAlphaShrink;
+    } else {
+      freeze_grains();
+      fire_.alpha = FireState::kAlphaStart;
+      fire_.positive_steps = 0;
+    }
   }
 
   std::int64_t find_bad_state() const {
@@ -1247,6 +1284,7 @@ class EngineImpl final : public Engine {
   double time_ = 0;
   std::int64_t clock_origin_ = 0;  // step at which time() was 0
   double local_damping_ = 0.0;
+  FireState fire_;
 };
 
 }  // namespace crater

@@ -78,6 +78,7 @@ struct BedSpec {
   std::string file;                   // LAMMPS data file or checkpoint (resolved path)
   int layers = 10;
   double settle_time = 0;             // s; 0 = automatic
+  std::optional<double> pour_mu;      // Coulomb friction while pouring and settling; unset = [contact] mu
 };
 
 struct OutputSpec {

@@ -342,6 +342,7 @@ void read_scene(Reader& r, Scene& s) {
       s.bed.layers = static_cast<int>(*l);
     }
     if (auto st = r.number(bd, "settle_time", "bed", "settle_time")) { c.non_negative("bed", "settle_time", *st); s.bed.settle_time = *st; }
+    if (auto pm = r.number(bd, "pour_mu", "bed", "pour_mu")) { c.non_negative("bed", "pour_mu", *pm); s.bed.pour_mu = *pm; }
   }
 
   // output

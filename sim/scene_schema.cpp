@@ -60,6 +60,7 @@ constexpr SceneKey kKeys[] = {
   {"bed", "file", K::string, "", "-", "a path, relative to the scene file", "LAMMPS data file (atom_style sphere) or crater checkpoint."},
   {"bed", "layers", K::integer, "", "10", "1 to 10000", "Pouring: number of layers the grains are poured in."},
   {"bed", "settle_time", K::number, "s", "automatic", ">= 0", "Pouring: the longest settling after the last layer; it ends earlier, when the mean force per grain is below 1e-9 of its weight. Automatic: 2000 times the bed's slowest period 4 H/c."},
+  {"bed", "pour_mu", K::number, "", "[contact] mu", ">= 0", "Pouring: Coulomb friction coefficient while the grains are poured and settled. 0 pours them frictionless (no shear springs): a denser packing that settles fast; the scene's friction is switched on in the resting bed, before the undisturbed check with the real law."},
 
   {"output", "interval", K::integer, "steps", "100", ">= 1", "Interval of intruder.csv and energy.csv rows."},
   {"output", "intruder_csv", K::boolean, "", "true", "true or false", "Write intruder.csv (needs an intruder)."},
