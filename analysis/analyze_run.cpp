@@ -3,6 +3,7 @@
 // and the dissipation map.
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "analysis/analyze_directory.hpp"
 #include "analysis/energy_budget.hpp"
@@ -142,6 +143,12 @@ AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& optio
   AnalysisOutput out;
   out.directory = (std::filesystem::path(run.path) / "plots").string();
   std::filesystem::create_directories(out.directory);
+  // a run a guard stopped is analysed as far as it got, and says so first
+  {
+    std::ifstream failed(std::filesystem::path(run.path) / "FAILED");
+    std::string why;
+    if (failed && std::getline(failed, why)) out.note("run stopped early by a guard (FAILED): " + why);
+  }
   const double impact = impact_time(run.intruder, run.parameters, run.path + "/intruder.csv");
   intruder_outputs(run, impact, out);
   wall_outputs(run, impact, options.arrival, out);

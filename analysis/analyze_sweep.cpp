@@ -223,9 +223,14 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
                                           const FrameOpener& open_frames) {
   std::vector<AnalysisOutput> outputs;
   std::vector<RunDirectory> runs;
+  std::vector<std::string> stopped;
   for (const auto& path : sweep_runs(dir)) {
-    runs.push_back(load_run_directory(path));
-    outputs.push_back(analyze_run(runs.back(), options, open_frames));
+    RunDirectory run = load_run_directory(path);
+    outputs.push_back(analyze_run(run, options, open_frames));
+    // A run a guard stopped has no summary row in sweep.csv and its scene.toml does not
+    // carry the sweep's speed: it is analysed alone but kept out of the sweep's curves.
+    if (fs::exists(fs::path(path) / "FAILED")) stopped.push_back(fs::path(path).filename().string());
+    else runs.push_back(std::move(run));
   }
   std::sort(runs.begin(), runs.end(), [](const RunDirectory& a, const RunDirectory& b) {
     return a.parameters.v0_over_va < b.parameters.v0_over_va;
@@ -234,7 +239,8 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
   out.directory = (fs::path(dir) / "plots").string();
   fs::create_directories(out.directory);
   const CsvTable sweep = read_csv((fs::path(dir) / "sweep.csv").string());
-  out.note(format("sweep: %zu rows in sweep.csv, %zu run directories", sweep.rows(), runs.size()));
+  out.note(format("sweep: %zu rows in sweep.csv, %zu run directories", sweep.rows(), runs.size() + stopped.size()));
+  for (const auto& name : stopped) out.note("left out of the sweep's curves: " + name + " (stopped by a guard, see its FAILED)");
   peak_force_outputs(sweep, options, out);
   overlap_outputs(sweep, out);
   if (runs.empty()) {
