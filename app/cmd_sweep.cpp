@@ -10,6 +10,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "app/bed_source.hpp"
 #include "app/command.hpp"
@@ -21,6 +22,44 @@
 namespace crater {
 
 namespace {
+
+// The scene text with `key = value` in [section], replacing any of the keys in `drop`
+// there (a run directory's scene.toml must reproduce that run on its own).
+std::string with_key(const std::string& text, const std::string& section, const std::string& key, const std::string& value,
+                     const std::vector<std::string>& drop) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string line, current;
+  bool placed = false;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line[first] == '[') {
+      const auto close = line.find(']', first);
+      current = close == std::string::npos ? "" : line.substr(first + 1, close - first - 1);
+      out << line << '\n';
+      if (current == section && !placed) {
+        out << key << " = " << value << "   # set by crater sweep\n";
+        placed = true;
+      }
+      continue;
+    }
+    if (current == section && first != std::string::npos) {
+      const auto eq = line.find('=');
+      std::string k = eq == std::string::npos ? "" : line.substr(first, eq - first);
+      while (!k.empty() && (k.back() == ' ' || k.back() == '\t')) k.pop_back();
+      if (std::find(drop.begin(), drop.end(), k) != drop.end()) continue;
+    }
+    out << line << '\n';
+  }
+  if (!placed) out << "\n[" << section << "]\n" << key << " = " << value << "   # set by crater sweep\n";
+  return out.str();
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 std::vector<double> parse_list(const std::string& opt, const std::string& text) {
   std::vector<double> out;
@@ -94,6 +133,13 @@ int cmd_sweep(const std::vector<std::string>& args) {
     params.push_back(derive_parameters(scenes.back()));
   }
   for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
+  std::vector<std::string> run_text;
+  for (double v : speeds) {
+    std::string text = with_key(base.source_text, "intruder", ratio ? "v0_over_va" : "v0", number_text(v), {"v0", "v0_over_va"});
+    if (base.time.reference_speed)
+      text = with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"});
+    run_text.push_back(text);
+  }
 
   prepare_run_directory(dir);
   write_text_file(dir + "/scene.toml", base.source_text);
@@ -129,7 +175,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
       const std::string sub = dir + "/" + run_name(speeds[k], ratio);
       try {
         prepare_run_directory(sub);
-        write_text_file(sub + "/scene.toml", "# sweep run: " + list_opt.substr(2) + " = " + std::to_string(speeds[k]) + "\n" + base.source_text);
+        write_text_file(sub + "/scene.toml", run_text[k]);
         RunLog run_log(sub + "/log.txt", true);
         run_log.line(describe(scenes[k], params[k]));
         auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -54,6 +55,16 @@ TEST(Sweep, FiveSpeedsFromOneBed) {
   for (const char* sub : {"v0va_0.0040", "v0va_0.0080", "v0va_0.0150", "v0va_0.0300", "v0va_0.0600"}) {
     for (const char* f : {"intruder.csv", "wall.csv", "energy.csv", "summary.csv", "reference.h5", "log.txt"})
       EXPECT_TRUE(fs::exists(dir / "sweep" / sub / f)) << sub << "/" << f;
+  }
+  // each run's scene.toml reproduces that run: crater info reads its own speed from it
+  for (const auto& [sub, speed] : {std::pair<const char*, const char*>{"v0va_0.0040", "0.004"}, {"v0va_0.0600", "0.06"}}) {
+    const fs::path out = dir / (std::string(sub) + "_info.txt");
+    ASSERT_EQ(run(std::string(CRATER_BINARY) + " info '" + (dir / "sweep" / sub / "scene.toml").string() + "' > '" + out.string() + "' 2>&1"), 0);
+    std::ifstream in(out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_NE(ss.str().find(std::string("V0/V_a = ") + speed + "\n"), std::string::npos)
+        << sub << ":\n" << ss.str();
   }
   // the energy ledger of every impact closes to 1e-6 of its initial total (energy.csv's
   // total column, and crater analyze's recomputed sum of the channels)
