@@ -148,11 +148,11 @@ std::string summary_line(const RunSummary& s) {
   char buf[512];
   if (s.intruder)
     std::snprintf(buf, sizeof buf,
-                  "summary: F_max = %.6g N at %.6g s, penetration %.6g m, %s at %.6g s, largest overlap %.4g D, %lld steps in %.1f s",
+                  "summary: F_max = %.6g N at %.6g s, penetration %.6g m, %s at %.6g s, largest overlap %.4g D, %lld steps in %.4g s",
                   s.f_max, s.time_to_peak, s.penetration_depth, s.rested ? "at rest" : "stopped (limit)", s.stop_time,
                   s.max_overlap, static_cast<long long>(s.steps), s.wall_seconds);
   else
-    std::snprintf(buf, sizeof buf, "summary: %lld steps (%.6g s) in %.1f s, largest overlap %.4g D", static_cast<long long>(s.steps),
+    std::snprintf(buf, sizeof buf, "summary: %lld steps (%.6g s) in %.4g s, largest overlap %.4g D", static_cast<long long>(s.steps),
                   s.sim_time, s.wall_seconds, s.max_overlap);
   return buf;
 }
