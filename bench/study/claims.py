@@ -1,0 +1,242 @@
+#!/usr/bin/env python3
+"""The study's claims measured on crater's sweeps (bench/study/reproduce.sh claims).
+
+Reads each sweep directory written by `crater sweep` and analysed by `crater analyze`
+(sweep.csv, plots/*.csv, RUN/intruder.csv, RUN/wall.csv, RUN/log.txt) and prints one
+block per claim, with the numbers docs/REPRODUCTION.md quotes. Plain Python 3, no numpy.
+
+Units: SI. Vertical is y in 2D and z in 3D; forces on the intruder are positive up.
+"""
+import csv
+import math
+import os
+import re
+import sys
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def runs_of(sweep):
+    out = []
+    for name in sorted(os.listdir(sweep)):
+        d = os.path.join(sweep, name)
+        if os.path.isfile(os.path.join(d, "intruder.csv")) and os.path.isfile(os.path.join(d, "summary.csv")):
+            out.append(d)
+    return out
+
+
+def failed_runs(sweep):
+    """Run directories a guard stopped (FAILED), with the reason's first line."""
+    out = []
+    for name in sorted(os.listdir(sweep)):
+        f = os.path.join(sweep, name, "FAILED")
+        if os.path.isfile(f):
+            out.append((name, open(f).read().strip().splitlines()[0]))
+    return out
+
+
+def early_anisotropy(run, window):
+    """The largest a_n within `window` s of the launch and its time, and a_n before impact."""
+    rs = rows(os.path.join(run, "plots", "anisotropy.csv"))
+    early = [r for r in rs if float(r["time_s"]) <= window]
+    best = max(early, key=lambda r: float(r["a_n"]))
+    return float(rs[0]["a_n"]), float(best["a_n"]), float(best["time_s"]), float(best["theta_f_deg"]), len(early)
+
+
+def run_facts(run):
+    """V0/V_a, intruder mass (kg), gravity (m/s^2), dimension, t_col (s) from the run's log."""
+    text = open(os.path.join(run, "log.txt")).read()
+    mass = float(re.search(r"^intruder .*mass ([0-9.eE+-]+) kg", text, re.M).group(1))
+    g = float(re.search(r"^gravity\s+([0-9.eE+-]+)", text, re.M).group(1))
+    tcol = float(re.search(r"^t_col\s+([0-9.eE+-]+)", text, re.M).group(1))
+    dim = 3 if re.search(r"^dimension = 3", open(os.path.join(run, "scene.toml")).read(), re.M) else 2
+    s = rows(os.path.join(run, "summary.csv"))[0]
+    return float(s["v0_over_va"]), mass, g, dim, tcol, s
+
+
+def series(run, dim):
+    r = rows(os.path.join(run, "intruder.csv"))
+    v = "z" if dim == 3 else "y"
+    t = [float(x["time"]) for x in r]
+    h = [float(x[v]) for x in r]
+    vel = [float(x["v" + v]) for x in r]
+    f = [float(x["f" + v]) for x in r]
+    return t, h, vel, f
+
+
+def linear_fit(xs, ys):
+    n = len(xs)
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs)
+    sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+    b = sxy / sxx
+    a = my - b * mx
+    rss = sum((y - a - b * x) ** 2 for x, y in zip(xs, ys))
+    se = math.sqrt(rss / (n - 2) / sxx) if n > 2 else float("nan")
+    return a, b, se
+
+
+def pearson(a, b):
+    n = len(a)
+    ma, mb = sum(a) / n, sum(b) / n
+    sab = sum((x - ma) * (y - mb) for x, y in zip(a, b))
+    saa = sum((x - ma) ** 2 for x in a)
+    sbb = sum((y - mb) ** 2 for y in b)
+    return sab / math.sqrt(saa * sbb) if saa > 0 and sbb > 0 else float("nan")
+
+
+def concavity(t, h, vel, f, mass, g):
+    """Chord ratio of speed against depth from the impact to the deepest point: the area
+    under v(z) over the area under the straight chord from (0, V0) to (z_end, v_end).
+    Below 1: the curve sags under its chord (concave up, the study's finding)."""
+    impact = next(i for i, x in enumerate(f) if x != 0.0)
+    deepest = min(range(len(h)), key=lambda i: h[i])
+    z = [h[impact] - h[i] for i in range(impact, deepest + 1)]
+    v = [-vel[i] for i in range(impact, deepest + 1)]
+    if len(z) < 3 or z[-1] <= 0:
+        return float("nan")
+    area = sum(0.5 * (v[i] + v[i + 1]) * (z[i + 1] - z[i]) for i in range(len(z) - 1))
+    chord = 0.5 * (v[0] + v[-1]) * z[-1]
+    return area / chord
+
+
+def stop_and_go(t, f, vel, mass, g, tcol):
+    """After the force peak, while the intruder still moves down: the share of time and the
+    number of episodes (longer than 2 t_col) in which the contact force is below a tenth
+    of the intruder's weight, i.e. it falls nearly freely inside the bed."""
+    peak = max(range(len(f)), key=lambda i: f[i])
+    end = len(f) - 1
+    while end > peak and -vel[end] <= 0.02 * -vel[0]:
+        end -= 1
+    free_time = total = 0.0
+    episodes, run_start = 0, None
+    for i in range(peak, end):
+        dt = t[i + 1] - t[i]
+        total += dt
+        free = f[i] < 0.1 * mass * g
+        if free:
+            free_time += dt
+            if run_start is None:
+                run_start = t[i]
+        elif run_start is not None:
+            if t[i] - run_start > 2 * tcol:
+                episodes += 1
+            run_start = None
+    return (free_time / total if total > 0 else float("nan")), episodes, total
+
+
+def wall_mirror(run, t, f, dim):
+    """How closely the wall's extra load (above its pre-impact value) follows the intruder
+    force: the largest Pearson correlation over shifts of the wall series from 0 to half
+    the record (each compared over at least half of it; nan when the record after the
+    impact is too short for that), the shift that gives it, the measured travel time of
+    the first disturbance (RUN/plots/wall_arrival.csv), and the ratio of the two peaks."""
+    w = rows(os.path.join(run, "wall.csv"))
+    v = "fz" if dim == 3 else "fy"
+    load = [-float(x[v]) for x in w]
+    tw = [float(x["time"]) for x in w]
+    extra = [x - load[0] for x in load]
+    dt = tw[1] - tw[0]
+    arrival = os.path.join(run, "plots", "wall_arrival.csv")
+    travel = float(rows(arrival)[0]["travel_time_s"]) if os.path.isfile(arrival) else float("nan")
+    impact = next(i for i, x in enumerate(f) if x != 0.0)
+    n = len(f) - impact
+    best = (float("nan"), float("nan"))
+    for shift in range(0, n // 2 + 1):
+        m = min(n, len(extra) - impact - shift)
+        if m < max(20, n // 2):
+            break
+        r = pearson(f[impact:impact + m], extra[impact + shift:impact + shift + m])
+        if not r <= best[0]:
+            best = (r, shift * dt)
+    # a best shift shorter than the travel time is no echo of the intruder force
+    if best[1] == best[1] and travel == travel and best[1] < travel:
+        best = (float("nan"), best[1])
+    return best[0], best[1], travel, max(extra) / max(f)
+
+
+def at_peak(t, h, vel, f):
+    """Speed at the force peak over V0, and the depth (m) reached by then."""
+    peak = max(range(len(f)), key=lambda i: f[i])
+    impact = next(i for i, x in enumerate(f) if x != 0.0)
+    return vel[peak] / vel[0], h[impact] - h[peak]
+
+
+def block(title):
+    print()
+    print("== " + title)
+
+
+def main(sweeps, together):
+    for sw in ([] if together else sweeps):
+        block("sweep " + sw)
+        fit = rows(os.path.join(sw, "plots", "peak_force_fit.csv"))[0]
+        print("peak force: F_max/(k_n D) = %.4g (V0/V_a)^%.3f +- %.3f (95%% CI %.3f .. %.3f, %s runs, V0/V_a %s .. %s)" % (
+            float(fit["prefactor"]), float(fit["exponent"]), float(fit["exponent_se"]), float(fit["exponent_ci_low"]),
+            float(fit["exponent_ci_high"]), fit["points"], fit["fit_v0_over_va_min"], fit["fit_v0_over_va_max"]))
+        print("columns: F/(knD) = F_max/(k_n D); t_peak_s = time to peak after impact; v_pk/V0 = speed at the peak;")
+        print("  z_pk_m = depth at the peak; depth_m = penetration; chord = area under v(z) over its chord (< 1: concave up);")
+        print("  free = share of the time after the peak with contact force < 0.1 m g; episodes = such spells > 2 t_col;")
+        print("  wall_r = best correlation of the wall's extra load with the intruder force, the wall shifted by")
+        print("  wall_lag s; travel_s = travel time of the first disturbance; wall/F = ratio of their peaks")
+        print("%-8s %-9s %-9s %-8s %-8s %-10s %-8s %-8s %-9s %-9s %-9s %-8s %-8s %-8s" % (
+            "V0/V_a", "F/(knD)", "t_peak_s", "v_pk/V0", "z_pk_m", "depth_m", "chord", "free", "episodes", "wall_r", "wall_lag",
+            "travel_s", "wall/F", "overlap"))
+        for run in runs_of(sw):
+            ratio, mass, g, dim, tcol, s = run_facts(run)
+            t, h, vel, f = series(run, dim)
+            ch = concavity(t, h, vel, f, mass, g)
+            fr, ep, _ = stop_and_go(t, f, vel, mass, g, tcol)
+            wr, wl, wo, wp = wall_mirror(run, t, f, dim) if os.path.isfile(os.path.join(run, "wall.csv")) else (float("nan"),) * 4
+            vp, zp = at_peak(t, h, vel, f)
+            print("%-8.4g %-9.4g %-9.4g %-8.3f %-8.3f %-10.4g %-8.3f %-8.3f %-9d %-9.3f %-9.4g %-8.3g %-8.3f %-8.3f" % (
+                ratio, float(s["f_max_over_knd"]), float(s["time_to_peak"]), vp, zp, float(s["penetration_depth"]), ch, fr, ep, wr,
+                wl, wo, wp, float(s["max_overlap_over_d"])))
+        for name, why in failed_runs(sw):
+            print("stopped by a guard, left out: %s: %s" % (name, why))
+        ps = os.path.join(sw, "plots", "propagation_speed.csv")
+        if os.path.isfile(ps):
+            c = [float(r["propagation_speed_m_per_s"]) for r in rows(ps)]
+            c = [x for x in c if x == x]
+            if c:
+                mean = sum(c) / len(c)
+                sd = math.sqrt(sum((x - mean) ** 2 for x in c) / (len(c) - 1)) if len(c) > 1 else 0.0
+                print("propagation speed (wall time of flight): mean %.4g m/s, sd %.3g m/s over %d runs, range %.4g .. %.4g" % (
+                    mean, sd, len(c), min(c), max(c)))
+        for run in runs_of(sw):
+            if not os.path.isfile(os.path.join(run, "plots", "anisotropy.csv")):
+                continue
+            ratio, _, _, _, _, s = run_facts(run)
+            a0, a1, t1, th, frames = early_anisotropy(run, 0.06)
+            ag = max(rows(os.path.join(run, "plots", "anisotropy.csv")), key=lambda r: float(r["a_n"]))
+            t_force = float(s["time_to_peak"])
+            print("anisotropy V0/V_a %.4g: a_n %.3f before impact; in the first 60 ms (%d frames) largest %.3f at %.4g s "
+                  "(theta_f %.0f deg), force peak at %.4g s, so the force peak leads it by %.4g s; over the whole run largest "
+                  "%.3f at %.4g s" % (ratio, a0, frames, a1, t1, th, t_force, t1 - t_force, float(ag["a_n"]), float(ag["time_s"])))
+        dl = os.path.join(sw, "plots", "drag_law_test.csv")
+        if os.path.isfile(dl):
+            print("drag law: " + rows(dl)[0]["verdict"])
+    # exponents of sweeps fitted together (size, stiffness, law: one line or not)
+    if together:
+        block("sweeps fitted together")
+        xs, ys = [], []
+        for sw in sweeps:
+            for r in rows(os.path.join(sw, "sweep.csv")):
+                if float(r["f_max_over_knd"]) > 0:
+                    xs.append(math.log(float(r["v0_over_va"])))
+                    ys.append(math.log(float(r["f_max_over_knd"])))
+        a, b, se = linear_fit(xs, ys)
+        print("F_max/(k_n D) = %.4g (V0/V_a)^%.3f +- %.3f (%d runs of %s)" % (math.exp(a), b, se, len(xs), ", ".join(sweeps)))
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    together = bool(args) and args[0] == "--together"
+    if together:
+        args = args[1:]
+    if not args:
+        sys.exit("usage: claims.py [--together] SWEEP_DIR [SWEEP_DIR ...]")
+    main(args, together)
