@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <cstdlib>
@@ -113,6 +114,24 @@ double highest_top(const Snapshot& b, int v) {
 
 }  // namespace
 
+double settle_force_floor(const Scene& s, const DerivedParameters& p) {
+  // A position near the top of the bed is known to eps H, so each contact force carries a
+  // round-off of about k eps H: the mean |F|/(m g) cannot settle much below that.
+  const int dim = s.dimension;
+  double solid = 0;
+  for (double r : grains_of_scene(s, p).radius) solid += dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+  const double h_est = solid / ((dim == 2 ? 0.82 : 0.6) * (dim == 2 ? s.box.width : s.box.width * s.box.depth));
+  return p.stiffness_scale * std::numeric_limits<double>::epsilon() * h_est / (p.m_g * std::max(s.gravity, 1e-9));
+}
+
+double settle_force_target(const Scene& s, const DerivedParameters& p) {
+  // 1e-9 is reached while the floor is within a factor 2 of it (measured: the 40000-disk
+  // bed, floor 1.9e-9); stiffer or taller beds settle to the floor itself (the 2D bed with
+  // k_n = 2e6 N/m, floor 9.7e-9, hovered between 1.4e-9 and 2.9e-9 for 32 s of settling).
+  const double f = settle_force_floor(s, p);
+  return f > 2e-9 ? f : 1e-9;
+}
+
 std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, RunLog& log, BedReport& rep) {
   const auto t0 = std::chrono::steady_clock::now();
   const int dim = s.dimension, v = dim - 1;
@@ -204,6 +223,11 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   // The limit only stops a bed that never settles: 3D beds creep for longer than 2D ones
   // (the 3D reference bed was still at 2e-3 after 200 periods).
   double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / c);
+  // The settled target: mean |F| below 1e-9 of the weight, unless round-off forbids it.
+  const double floor_ratio = settle_force_floor(s, p);
+  const double target = settle_force_target(s, p);
+  log.printf("settle: FIRE until the mean |F|/(m g) < %.3g (1e-9, or the round-off floor k eps H/(m g) = %.3g)", target,
+             floor_ratio);
   double settled = 0;
   int chunks = 0;
   for (;;) {
@@ -214,7 +238,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     if (++chunks % 10 == 0) {
       log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest speed %.3g m/s", settled, fr, st[0]);
     }
-    if (fr < 1e-9) break;
+    if (fr < target) break;
     if (settled > settle_limit) {
       log.printf("settle: stopped at the limit t = %.4g s ([bed] settle_time) with mean |F|/(m g) = %.3g", settled, fr);
       break;

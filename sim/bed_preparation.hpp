@@ -28,6 +28,12 @@ struct BedReport {
 // seeded random order.
 ParticleInit grains_of_scene(const Scene& scene, const DerivedParameters& p);
 
+// Settling target of the mean |F|/(m g): 1e-9, or for beds so stiff or tall that position
+// round-off forbids it, the floor k eps H/(m g) (k the stiffness scale, H the estimated bed
+// height). Beds that use the floor hash differently (bed_hash.cpp).
+double settle_force_floor(const Scene& scene, const DerivedParameters& p);
+double settle_force_target(const Scene& scene, const DerivedParameters& p);
+
 // Pours, settles and checks; returns the engine holding the settled bed (no intruder).
 std::unique_ptr<Engine> prepare_bed(const Scene& scene, const DerivedParameters& p, RunLog& log, BedReport& report);
 
