@@ -3,7 +3,8 @@
 # from its LAMMPS data file), impact at V0/V_a = 0.03 unless varied:
 #   a. impact speed V0/V_a = 0.03 .. 1.0 at the default guard (max_overlap 0.5);
 #   b. time step from 0.05 to 1.5 times Verlet's single-pair limit dt_s = 2/omega;
-#   c. energy drift with no dissipation (e = 1, mu = 0, k_t = 0) over 1e6 steps.
+#   c. energy drift with no dissipation (e = 1, mu = 0, k_t = 0) over 1e6 steps, after an
+#      impact at V0/V_a = 0.003.
 # For each run: how it ended (ran, or the guard's one-line message), and whether any
 # series holds a NaN or Inf. The overlap statistics against V0/V_a at the raised guard are
 # the campaign's (bench/study, docs/REPRODUCTION.md).
@@ -61,6 +62,8 @@ dts=$($crater info "$work/speeds.toml" | sed -n 's/.*stable limit \([0-9.e+-]*\)
 import csv, sys
 try:
     r = list(csv.DictReader(open(sys.argv[1])))
+    if len(r) < 2:
+        raise ValueError('only the launch row')
     t0 = float(r[0]['total'])
     print('%.2e' % max(abs(float(x['total']) - t0) / abs(t0) for x in r))
 except Exception:
@@ -74,7 +77,10 @@ PY
 # c. energy drift without dissipation
 dt=$($crater info "$work/speeds.toml" | sed -n 's/^dt  *\([0-9.e+-]*\) s.*/\1/p' | head -1)
 tmax=$(python3 -c "print($drift_steps * $dt)")
+# a gentle impact (V0/V_a = 0.003, 3.7 m/s): with e = 1 nothing damps the grains it throws
+# up, and at 0.03 one left the 100 m box after 39446 steps
 base "$tmax" | sed -e 's/^restitution = .*/restitution = 1.0/' -e 's/^mu = .*/mu = 0.0/' -e 's/^k_t_over_k_n = .*/k_t_over_k_n = 0.0/' \
+  -e 's/^v0_over_va = .*/v0_over_va = 0.003/' \
   -e 's/^interval = 50$/interval = 10000/' -e 's/^rest_speed = .*//' > "$work/drift.toml"
 grep -q '^rest_speed' "$work/drift.toml" || sed -i 's/^v0_over_va = \(.*\)/v0_over_va = \1\nrest_speed = 1e-12/' "$work/drift.toml"
 rm -rf "$work/drift"

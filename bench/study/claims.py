@@ -153,7 +153,8 @@ def wall_mirror(run, t, f, dim):
         if not r <= best[0]:
             best = (r, shift * dt)
     # a best shift shorter than the travel time is no echo of the intruder force
-    if best[1] == best[1] and travel == travel and best[1] < travel:
+    # and without a measured arrival the wall has not felt the impact within the record
+    if travel != travel or (best[1] == best[1] and best[1] < travel):
         best = (float("nan"), best[1])
     return best[0], best[1], travel, max(extra) / max(f)
 
@@ -173,10 +174,14 @@ def block(title):
 def main(sweeps, together):
     for sw in ([] if together else sweeps):
         block("sweep " + sw)
-        fit = rows(os.path.join(sw, "plots", "peak_force_fit.csv"))[0]
-        print("peak force: F_max/(k_n D) = %.4g (V0/V_a)^%.3f +- %.3f (95%% CI %.3f .. %.3f, %s runs, V0/V_a %s .. %s)" % (
-            float(fit["prefactor"]), float(fit["exponent"]), float(fit["exponent_se"]), float(fit["exponent_ci_low"]),
-            float(fit["exponent_ci_high"]), fit["points"], fit["fit_v0_over_va_min"], fit["fit_v0_over_va_max"]))
+        fit_file = os.path.join(sw, "plots", "peak_force_fit.csv")
+        fit = rows(fit_file)[0] if os.path.isfile(fit_file) else None
+        if fit is None:
+            print("peak force: not fitted (fewer than 3 speeds)")
+        else:
+            print("peak force: F_max/(k_n D) = %.4g (V0/V_a)^%.3f +- %.3f (95%% CI %.3f .. %.3f, %s runs, V0/V_a %.4g .. %.4g)" % (
+                float(fit["prefactor"]), float(fit["exponent"]), float(fit["exponent_se"]), float(fit["exponent_ci_low"]),
+                float(fit["exponent_ci_high"]), fit["points"], float(fit["fit_v0_over_va_min"]), float(fit["fit_v0_over_va_max"])))
         print("columns: F/(knD) = F_max/(k_n D); t_peak_s = time to peak after impact; v_pk/V0 = speed at the peak;")
         print("  z_pk_m = depth at the peak; depth_m = penetration; chord = area under v(z) over its chord (< 1: concave up);")
         print("  free = share of the time after the peak with contact force < 0.1 m g; episodes = such spells > 2 t_col;")
