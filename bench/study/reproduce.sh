@@ -19,6 +19,9 @@
 #                  OUT/3d_hertz_20000/
 #   videos         crater render --supplemental of the 2D runs at V0/V_a = 0.03 and 0.12
 #                  (the study's supplemental videos); OUT/2d_10000/v0va_*/videos/
+#   videos-3d      the 3D reference impact at V0/V_a = 0.03 with frames, its supplemental
+#                  videos (whole bed) and a force-chain still of a 4 D slab through the
+#                  intruder's axis; OUT/3d_50000_frames/
 #   claims         every claim's numbers from the sweeps above (bench/study/claims.py),
 #                  into OUT/claims.txt
 #   all            all of the above, in this order
@@ -35,11 +38,11 @@ out=${2:-study-runs}
 crater=${CRATER:-$root/build/app/crater}   # CRATER: another build of crater
 unset DISPLAY
 
-usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,32p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ -n "$figure" ]] || usage
 case "$figure" in
-  peak-force-2d|anisotropy-2d|size-2d|stiff-2d|peak-force-3d|trajectories-3d|hertz-3d|videos|claims|all) ;;
-  *) echo "reproduce.sh: unknown figure '$figure' (peak-force-2d, anisotropy-2d, size-2d, stiff-2d, peak-force-3d, trajectories-3d, hertz-3d, videos, claims, all)" >&2; exit 2 ;;
+  peak-force-2d|anisotropy-2d|size-2d|stiff-2d|peak-force-3d|trajectories-3d|hertz-3d|videos|videos-3d|claims|all) ;;
+  *) echo "reproduce.sh: unknown figure '$figure' (peak-force-2d, anisotropy-2d, size-2d, stiff-2d, peak-force-3d, trajectories-3d, hertz-3d, videos, videos-3d, claims, all)" >&2; exit 2 ;;
 esac
 
 if [[ -z "${CRATER:-}" ]]; then bash "$root/scripts/build.sh"; fi
@@ -66,6 +69,11 @@ case "$figure" in
       [[ -f "$r/run.h5" ]] || { echo "videos: $r/run.h5 missing; run peak-force-2d first" >&2; exit 1; }
       "$crater" render "$r" --supplemental "$r"
     done ;;
+  videos-3d)
+    sweep 3d_50000_frames.toml 3d_50000_frames 0.03
+    "$crater" render "$out/3d_50000_frames/v0va_0.0300" --supplemental "$out/3d_50000_frames/v0va_0.0300"
+    "$crater" render "$out/3d_50000_frames/v0va_0.0300" --view force-chains --slab 4 --still 4 --size 1280x720 \
+      -o "$out/3d_50000_frames/force-chains_slab_14ms.png" ;;
   claims)
     sweeps=()
     for s in 2d_10000 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000 3d_50000_rest 3d_hertz_20000; do [[ -f "$out/$s/sweep.csv" ]] && sweeps+=("$out/$s"); done
@@ -78,5 +86,5 @@ case "$figure" in
         if [[ ${#g[@]} -gt 1 ]]; then python3 "$here/claims.py" --together "${g[@]}"; fi
       done
     } | tee "$out/claims.txt" ;;
-  all) for f in peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d trajectories-3d hertz-3d videos claims; do bash "$0" "$f" "$out"; done ;;
+  all) for f in peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d trajectories-3d hertz-3d videos videos-3d claims; do bash "$0" "$f" "$out"; done ;;
 esac
