@@ -3,7 +3,6 @@
 // and the dissipation map.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "analysis/analyze_directory.hpp"
 #include "analysis/energy_budget.hpp"
@@ -144,11 +143,7 @@ AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& optio
   out.directory = (std::filesystem::path(run.path) / "plots").string();
   std::filesystem::create_directories(out.directory);
   // a run a guard stopped is analysed as far as it got, and says so first
-  {
-    std::ifstream failed(std::filesystem::path(run.path) / "FAILED");
-    std::string why;
-    if (failed && std::getline(failed, why)) out.note("run stopped early by a guard (FAILED): " + why);
-  }
+  if (!run.failed.empty()) out.note("run stopped early by a guard (FAILED): " + run.failed);
   const double impact = impact_time(run.intruder, run.parameters, run.path + "/intruder.csv");
   intruder_outputs(run, impact, out);
   wall_outputs(run, impact, options.arrival, out);

@@ -229,7 +229,7 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
     outputs.push_back(analyze_run(run, options, open_frames));
     // A run a guard stopped has no summary row in sweep.csv and its scene.toml does not
     // carry the sweep's speed: it is analysed alone but kept out of the sweep's curves.
-    if (fs::exists(fs::path(path) / "FAILED")) stopped.push_back(fs::path(path).filename().string());
+    if (!run.failed.empty()) stopped.push_back(fs::path(path).filename().string());
     else runs.push_back(std::move(run));
   }
   std::sort(runs.begin(), runs.end(), [](const RunDirectory& a, const RunDirectory& b) {

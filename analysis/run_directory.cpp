@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "sim/derived_parameters.hpp"
 #include "sim/scene.hpp"
@@ -47,6 +48,10 @@ RunDirectory load_run_directory(const std::string& dir) {
   run.wall = read_if_present(fs::path(dir) / "wall.csv");
   run.energy = read_if_present(fs::path(dir) / "energy.csv");
   run.summary = read_if_present(fs::path(dir) / "summary.csv");
+  if (std::ifstream failed(fs::path(dir) / "FAILED"); failed) {
+    std::getline(failed, run.failed);
+    if (run.failed.empty()) run.failed = "(no reason given)";
+  }
   if (run.summary && run.summary->rows() == 1 && run.summary->has("v0_over_va"))
     p.v0_over_va = run.summary->column("v0_over_va")[0];  // as the run measured it
   return run;

@@ -22,7 +22,8 @@ std::string bed_hash(const Scene& s, const DerivedParameters& p) {
   // added after v2 beds were cached: only scenes that set it hash differently
   if (s.bed.pour_mu) o << "|pour_mu=" << *s.bed.pour_mu;
   // and the round-off floor of the settling target, only where it replaces 1e-9
-  if (settle_force_target(s, p) > 1e-9) o << "|settle_target=" << settle_force_target(s, p);
+  const double target = settle_force_target(settle_force_floor(s, p, estimated_bed_height(s, grains_of_scene(s, p))));
+  if (target > 1e-9) o << "|settle_target=" << target;
   // FNV-1a, 64 bit
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : o.str()) { h ^= c; h *= 1099511628211ull; }

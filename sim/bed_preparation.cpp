@@ -114,22 +114,25 @@ double highest_top(const Snapshot& b, int v) {
 
 }  // namespace
 
-double settle_force_floor(const Scene& s, const DerivedParameters& p) {
-  // A position near the top of the bed is known to eps H, so each contact force carries a
-  // round-off of about k eps H: the mean |F|/(m g) cannot settle much below that.
+double estimated_bed_height(const Scene& s, const ParticleInit& grains) {
+  // packing fractions of a poured bed, about: 0.82 (2D disks), 0.6 (3D spheres)
   const int dim = s.dimension;
   double solid = 0;
-  for (double r : grains_of_scene(s, p).radius) solid += dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-  const double h_est = solid / ((dim == 2 ? 0.82 : 0.6) * (dim == 2 ? s.box.width : s.box.width * s.box.depth));
+  for (double r : grains.radius) solid += dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
+  return solid / ((dim == 2 ? 0.82 : 0.6) * (dim == 2 ? s.box.width : s.box.width * s.box.depth));
+}
+
+double settle_force_floor(const Scene& s, const DerivedParameters& p, double h_est) {
+  // A position near the top of the bed is known to eps H, so each contact force carries a
+  // round-off of about k eps H: the mean |F|/(m g) cannot settle much below that.
   return p.stiffness_scale * std::numeric_limits<double>::epsilon() * h_est / (p.m_g * std::max(s.gravity, 1e-9));
 }
 
-double settle_force_target(const Scene& s, const DerivedParameters& p) {
+double settle_force_target(double floor) {
   // 1e-9 is reached while the floor is within a factor 2 of it (measured: the 40000-disk
   // bed, floor 1.9e-9); stiffer or taller beds settle to the floor itself (the 2D bed with
   // k_n = 2e6 N/m, floor 9.7e-9, hovered between 1.4e-9 and 2.9e-9 for 32 s of settling).
-  const double f = settle_force_floor(s, p);
-  return f > 2e-9 ? f : 1e-9;
+  return floor > 2e-9 ? floor : 1e-9;
 }
 
 std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, RunLog& log, BedReport& rep) {
@@ -141,10 +144,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   std::mt19937_64 rng(s.grains.seed * 7919 + 17);
   const double g = std::max(s.gravity, 1e-9);
   // Slowest mode of the bed: period about 4 H / c, c = D_p sqrt(k/m_g) for the linear law.
-  double phi = dim == 2 ? 0.82 : 0.6;
-  double solid = 0;
-  for (double r : all.radius) solid += dim == 2 ? M_PI * r * r : 4.0 / 3.0 * M_PI * r * r * r;
-  const double h_est = solid / (phi * (dim == 2 ? s.box.width : s.box.width * s.box.depth));
+  const double h_est = estimated_bed_height(s, all);
   const double c = p.d_p * std::sqrt(p.stiffness_scale / p.m_g);
   // Pouring and settling only need a stable integration, not the run's accuracy: the static
   // packing they end in does not depend on dt. So they run at about t_col/10 (a quarter of
@@ -214,7 +214,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     log.printf("layer %d/%d poured: %zu grains, bed top %.4g m, simulated %.4g s, %.0f s elapsed, ETA of the pouring %.0f s",
                L + 1, layers, placed, floor - 0.2 * p.d_max, e->time(), wall, wall * (layers - L - 1) / (L + 1));
   }
-  // settle: damped relaxation until the net forces are tiny
+  // settle: FIRE (or, for comparison, damped dynamics) until the net forces are tiny
   const double weight = p.m_g * g;
   const bool fire = std::getenv("CRATER_SETTLE_CUNDALL") == nullptr;
   e->set_local_damping(fire ? 0.0 : kAlpha);
@@ -224,8 +224,8 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   // (the 3D reference bed was still at 2e-3 after 200 periods).
   double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / c);
   // The settled target: mean |F| below 1e-9 of the weight, unless round-off forbids it.
-  const double floor_ratio = settle_force_floor(s, p);
-  const double target = settle_force_target(s, p);
+  const double floor_ratio = settle_force_floor(s, p, h_est);
+  const double target = settle_force_target(floor_ratio);
   log.printf("settle: FIRE until the mean |F|/(m g) < %.3g (1e-9, or the round-off floor k eps H/(m g) = %.3g)", target,
              floor_ratio);
   double settled = 0;

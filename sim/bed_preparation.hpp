@@ -28,11 +28,14 @@ struct BedReport {
 // seeded random order.
 ParticleInit grains_of_scene(const Scene& scene, const DerivedParameters& p);
 
-// Settling target of the mean |F|/(m g): 1e-9, or for beds so stiff or tall that position
-// round-off forbids it, the floor k eps H/(m g) (k the stiffness scale, H the estimated bed
-// height). Beds that use the floor hash differently (bed_hash.cpp).
-double settle_force_floor(const Scene& scene, const DerivedParameters& p);
-double settle_force_target(const Scene& scene, const DerivedParameters& p);
+// Height (m) the grains fill at a typical poured packing fraction, before pouring.
+double estimated_bed_height(const Scene& scene, const ParticleInit& grains);
+// The mean |F|/(m g) that position round-off leaves in a bed of height h_est (m):
+// k eps H/(m g), k the stiffness scale.
+double settle_force_floor(const Scene& scene, const DerivedParameters& p, double h_est);
+// Settling target of the mean |F|/(m g): 1e-9, or the floor where round-off forbids 1e-9.
+// Beds that use the floor hash differently (bed_hash.cpp).
+double settle_force_target(double floor);
 
 // Pours, settles and checks; returns the engine holding the settled bed (no intruder).
 std::unique_ptr<Engine> prepare_bed(const Scene& scene, const DerivedParameters& p, RunLog& log, BedReport& report);

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "tests/read_text.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -60,11 +62,8 @@ TEST(Sweep, FiveSpeedsFromOneBed) {
   for (const auto& [sub, speed] : {std::pair<const char*, const char*>{"v0va_0.0040", "0.004"}, {"v0va_0.0600", "0.06"}}) {
     const fs::path out = dir / (std::string(sub) + "_info.txt");
     ASSERT_EQ(run(std::string(CRATER_BINARY) + " info '" + (dir / "sweep" / sub / "scene.toml").string() + "' > '" + out.string() + "' 2>&1"), 0);
-    std::ifstream in(out);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    EXPECT_NE(ss.str().find(std::string("V0/V_a = ") + speed + "\n"), std::string::npos)
-        << sub << ":\n" << ss.str();
+    const std::string info = crater::test::read_text(out);
+    EXPECT_NE(info.find(std::string("V0/V_a = ") + speed + "\n"), std::string::npos) << sub << ":\n" << info;
   }
   // the energy ledger of every impact closes to 1e-6 of its initial total (energy.csv's
   // total column, and crater analyze's recomputed sum of the channels)
