@@ -48,21 +48,40 @@ esac
 if [[ -z "${CRATER:-}" ]]; then bash "$root/scripts/build.sh"; fi
 mkdir -p "$out"
 
-sweep() {  # scene name speeds
+sweep() {  # scene (in bench/study, or a path) name speeds
   local scene=$1 name=$2 speeds=$3
   local t0=$SECONDS
-  "$crater" sweep "$here/$scene" --v0-over-va "$speeds" -o "$out/$name" || echo "crater sweep $name: some speeds failed (see $out/$name/log.txt)"
+  [[ -f "$scene" ]] || scene="$here/$scene"
+  "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$out/$name" || echo "crater sweep $name: some speeds failed (see $out/$name/log.txt)"
   "$crater" analyze "$out/$name" --depth-count 7   # the study plots a + g at seven depths
   echo "$name: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt"
 }
 
+variant() {  # parent name "what it changes" sed-expressions...: OUT/scenes/NAME.toml
+  local parent=$1 name=$2 what=$3; shift 3
+  mkdir -p "$out/scenes"
+  { echo "# Study campaign, derived from bench/study/$parent by reproduce.sh: $what"
+    sed -e '/^#/d' "$@" "$here/$parent"; } > "$out/scenes/$name.toml"
+  echo "$out/scenes/$name.toml"
+}
+
 case "$figure" in
   peak-force-2d) sweep 2d_10000.toml 2d_10000 0.008,0.015,0.03,0.05,0.08,0.12,0.18,0.25 ;;
-  anisotropy-2d) sweep 2d_10000_anisotropy.toml 2d_10000_anisotropy 0.051,0.127 ;;
+  anisotropy-2d)
+    # frames every 10 steps (0.36 ms) for the first 60 ms, to resolve the a_n peak against the force peak
+    sweep "$(variant 2d_10000.toml 2d_10000_anisotropy "run.h5 every 10 steps, 60 ms" -e 's/^hdf5_interval = 100/hdf5_interval = 10/' \
+      -e 's/^v0_over_va = 0.03$/v0_over_va = 0.03\nmax_time = 0.06/' -e 's/^name = .*/name = "2D reference, 10000 disks, anisotropy frames"/')" \
+      2d_10000_anisotropy 0.051,0.127 ;;
   size-2d) sweep 2d_40000.toml 2d_40000 0.015,0.03,0.08 ;;
-  stiff-2d) sweep 2d_10000_stiff.toml 2d_10000_stiff 0.015,0.03,0.08 ;;
+  stiff-2d)
+    # k_n ten times larger: V_a = 3878 m/s, dt sqrt(10) times shorter, its own bed, no frames
+    sweep "$(variant 2d_10000.toml 2d_10000_stiff "k_n = 2e6 N/m, no frames" -e 's/^k_n = 2.0e5/k_n = 2.0e6/' -e '/^hdf5_interval/d' \
+      -e 's/^name = .*/name = "2D stiff, 10000 disks, k_n = 2e6 N\/m"/')" 2d_10000_stiff 0.015,0.03,0.08 ;;
   peak-force-3d) sweep 3d_50000.toml 3d_50000 0.008,0.015,0.03,0.05,0.08,0.13 ;;
-  trajectories-3d) sweep 3d_50000_rest.toml 3d_50000_rest 0.008,0.03 ;;
+  trajectories-3d)
+    # until the intruder rests (or 0.8 s): the slow impacts still move at 3d_50000's 0.2 s
+    sweep "$(variant 3d_50000.toml 3d_50000_rest "run to rest or 0.8 s" -e 's/^max_time = 0.2$/max_time = 0.8/' \
+      -e 's/^name = .*/name = "3D reference, 50000 spheres, to rest"/')" 3d_50000_rest 0.008,0.03 ;;
   hertz-3d) sweep 3d_hertz_20000.toml 3d_hertz_20000 0.008,0.015,0.03,0.06,0.13 ;;
   videos)
     for r in "$out"/2d_10000/v0va_0.0300 "$out"/2d_10000/v0va_0.1200; do
@@ -70,7 +89,8 @@ case "$figure" in
       "$crater" render "$r" --supplemental "$r"
     done ;;
   videos-3d)
-    sweep 3d_50000_frames.toml 3d_50000_frames 0.03
+    sweep "$(variant 3d_50000.toml 3d_50000_frames "run.h5 every 100 steps" -e 's/^interval = 10$/interval = 10\nhdf5_interval = 100/' \
+      -e 's/^name = .*/name = "3D reference, 50000 spheres, frames"/')" 3d_50000_frames 0.03
     "$crater" render "$out/3d_50000_frames/v0va_0.0300" --supplemental "$out/3d_50000_frames/v0va_0.0300"
     "$crater" render "$out/3d_50000_frames/v0va_0.0300" --view force-chains --slab 4 --still 4 --size 1280x720 \
       -o "$out/3d_50000_frames/force-chains_slab_14ms.png" ;;
