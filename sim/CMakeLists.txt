@@ -4,6 +4,8 @@ add_library(crater_sim
   derived_parameters.cpp
   two_grain_collision.cpp
   engine.cpp
+  engine_2d.cpp
+  engine_3d.cpp
   lammps_data.cpp
   run_setup.cpp
   run_log.cpp

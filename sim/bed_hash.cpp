@@ -21,6 +21,7 @@ std::string bed_hash(const Scene& s, const DerivedParameters& p) {
     << s.gravity << '|' << p.dt << '|' << s.bed.layers << '|' << s.bed.settle_time;
   // added after v2 beds were cached: only scenes that set it hash differently
   if (s.bed.pour_mu) o << "|pour_mu=" << *s.bed.pour_mu;
+  if (s.contact.full_step_dashpot) o << "|dashpot=full_step";  // only when set: other cached beds stay valid
   // and the round-off floor of the settling target, only where it replaces 1e-9
   const double target = settle_force_target(settle_force_floor(s, p, estimated_bed_height(s, grains_of_scene(s, p))));
   if (target > 1e-9) o << "|settle_target=" << target;

@@ -215,6 +215,9 @@ std::string describe(const Scene& s, const DerivedParameters& p) {
   put("gamma_n          %.6g %s%s", p.gamma_n, hooke ? "1/s" : "1/(s m)", p.gamma_n_derived ? " (derived from e)" : " (given)");
   put("gamma_t          %.6g %s", p.gamma_t, hooke ? "1/s" : "1/(s m)");
   put("mu               %.6g", p.mu);
+  put("dashpots         %s%s", s.contact.full_step_dashpot ? "full step: see the predicted v(t + dt), second order (not LAMMPS)"
+                                                                 : "half step: see v(t + dt/2), as LAMMPS",
+      s.contact.clip_normal_force ? "; normal force clipped at zero (not LAMMPS)" : "");
   put("e                %.6g%s%s", p.restitution, p.gamma_n_derived ? " (given)" : " (derived from gamma_n)",
       hooke ? "" : " at the reference speed");
   if (!hooke) put("reference speed  %.6g m/s (Hertz t_col and e are taken at it)", p.reference_speed);

@@ -25,6 +25,7 @@ struct EngineConfig {
   double max_overlap_fraction = 0.5;  // of the smaller diameter
   bool ledger = true;                 // keep the energy ledger
   bool clip_normal_force = false;
+  bool full_step_dashpot = false;     // dashpots see the predicted v(t + dt), not v(t + dt/2)
 };
 
 }  // namespace crater

@@ -35,6 +35,7 @@ class EngineImpl final : public Engine {
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
     law_.k_n = c.k_n; law_.k_t = c.k_t; law_.gamma_n = c.gamma_n; law_.gamma_t = c.gamma_t; law_.mu = c.mu;
+    law_.clip_normal = c.clip_normal_force;
     for (int d = 0; d < Dim; ++d) {
       lo_[d] = c.box_lo[d];
       hi_[d] = c.box_hi[d];
@@ -187,6 +188,7 @@ class EngineImpl final : public Engine {
     bool present = false;
     std::int64_t id = -1;
     double x[Dim]{}, v[Dim]{}, f[Dim]{}, fc[Dim]{}, w[R]{}, t[R]{}, xbuild[Dim]{}, xref[Dim]{};
+    double vd[Dim]{}, wd[R]{};  // the dashpots' predicted velocities (Law::full_step_dashpot)
     double radius = 0, mass = 0, dissipated = 0;
     double peak_force = 0, peak_time = 0, lowest = 0;
   };
@@ -627,8 +629,47 @@ class EngineImpl final : public Engine {
     else compute_forces_impl<false>(update);
   }
 
+  // The end-of-step velocities the dashpots see when Law::full_step_dashpot
+  // (full_step_dashpot.hpp): v(t + dt/2) + dt F(t)/(2m), F(t) the force of the last step
+  // (still in f_ and t_ here), and the spins likewise; at set-up (no half kick yet) v itself.
+  void predict_dashpot_velocities(bool update) {
+    const double dtf = update ? 0.5 * cfg_.dt : 0.0;
+    const double dtfrotate = dtf / cfg_.inertia_factor;
+    for (int d = 0; d < Dim; ++d) vd_[d].resize(n_);
+    for (int d = 0; d < R; ++d) wd_[d].resize(n_);
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double dtfm = dtf / mass_[i];
+      for (int d = 0; d < Dim; ++d) vd_[d][i] = v_[d][i] + dtfm * f_[d][i];
+      const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
+      for (int d = 0; d < R; ++d) wd_[d][i] = w_[d][i] + dtirotate * t_[d][i];
+    }
+    if (body_.present) {
+      const double dtfm = dtf / body_.mass;
+      for (int d = 0; d < Dim; ++d) body_.vd[d] = body_.v[d] + dtfm * body_.f[d];
+      const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
+      for (int d = 0; d < R; ++d) body_.wd[d] = body_.w[d] + dtirotate * body_.t[d];
+    }
+  }
+
+  // Fills the dashpots' velocities of a contact input (Law::full_step_dashpot only): vi, wi
+  // of the first body, vj, wj of the second (nullptr: a wall, at rest).
+  static void set_dashpot_velocities(ContactInput<Dim>& in, const double* vi, const double* wi, const double* vj,
+                                     const double* wj) {
+    for (int d = 0; d < Dim; ++d) in.vd[d] = vj ? vi[d] - vj[d] : vi[d];
+    for (int d = 0; d < R; ++d) { in.wdi[d] = wi[d]; in.wdj[d] = wj ? wj[d] : 0.0; }
+  }
+  // The same for grain i (and grain j), from the predicted arrays.
+  void set_grain_dashpot_velocities(ContactInput<Dim>& in, std::size_t i, const double* vj, const double* wj) const {
+    double vi[Dim], wi[R];
+    for (int d = 0; d < Dim; ++d) vi[d] = vd_[d][i];
+    for (int d = 0; d < R; ++d) wi[d] = wd_[d][i];
+    set_dashpot_velocities(in, vi, wi, vj, wj);
+  }
+
   template <bool Ledger>
   void compute_forces_impl(bool update) {
+    if constexpr (Law::full_step_dashpot) predict_dashpot_velocities(update);
     const double dt = cfg_.dt;
     const std::size_t m = nbr_j_.size();
     (void)m;
@@ -683,6 +724,12 @@ class EngineImpl final : public Engine {
           in.radj = radj;
           for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - v_[d][j];
           for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = w_[d][j]; }
+          if constexpr (Law::full_step_dashpot) {
+            double vj[Dim], wj[R];
+            for (int d = 0; d < Dim; ++d) vj[d] = vd_[d][j];
+            for (int d = 0; d < R; ++d) wj[d] = wd_[d][j];
+            set_grain_dashpot_velocities(in, i, vj, wj);
+          }
           const double mi = mass_[i], mj = mass_[j];
           in.meff = mi * mj / (mi + mj);
           ContactOutput<Dim> co;
@@ -1089,6 +1136,7 @@ class EngineImpl final : public Engine {
       in.radj = body_.radius;
       for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - body_.v[d];
       for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = body_.w[d]; }
+      if constexpr (Law::full_step_dashpot) set_grain_dashpot_velocities(in, i, body_.vd, body_.wd);
       in.meff = mass_[i] * body_.mass / (mass_[i] + body_.mass);
       double* sh = Friction ? &body_shear_[e * H] : nullptr;
       ContactOutput<Dim> co;
@@ -1145,6 +1193,7 @@ class EngineImpl final : public Engine {
     in.radj = 0;
     for (int d = 0; d < Dim; ++d) in.vr[d] = body_.v[d];
     for (int d = 0; d < R; ++d) { in.wi[d] = body_.w[d]; in.wj[d] = 0; }
+    if constexpr (Law::full_step_dashpot) set_dashpot_velocities(in, body_.vd, body_.wd, nullptr, nullptr);
     in.meff = body_.mass;
     ContactOutput<Dim> co;
     evaluate_contact<Dim, Law, Friction, true, Ledger>(law_, in, Friction ? body_wall_shear_ : nullptr, cfg_.dt, update, co);
@@ -1200,6 +1249,7 @@ class EngineImpl final : public Engine {
       in.radj = 0;
       for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i];
       for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = 0; }
+      if constexpr (Law::full_step_dashpot) set_grain_dashpot_velocities(in, i, nullptr, nullptr);
       in.meff = mass_[i];
       double* sh = Friction ? &wall_shear_[e * H] : nullptr;
       ContactOutput<Dim> co;
@@ -1229,6 +1279,8 @@ class EngineImpl final : public Engine {
   std::array<std::vector<double>, Dim> x_, v_, f_, xbuild_, xref_;
   std::array<std::vector<std::int32_t>, Dim> image_;
   std::array<std::vector<double>, R> w_, t_;
+  std::array<std::vector<double>, Dim> vd_;  // Law::full_step_dashpot: predict_dashpot_velocities
+  std::array<std::vector<double>, R> wd_;
   std::vector<double> radius_, mass_, dissipated_;
   std::vector<std::int64_t> id_;
   double max_radius_ = 0, min_radius_ = 0;

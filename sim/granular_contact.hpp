@@ -21,7 +21,33 @@ struct ContactInput {
   double vr[Dim];             // v_i - v_j
   double wi[kSpinComponents<Dim>], wj[kSpinComponents<Dim>];  // spins (wj = 0 for a wall)
   double meff;
+  // The velocities the dashpots see when Law::full_step_dashpot (full_step_dashpot.hpp):
+  // predicted end-of-step v_i - v_j and spins. Not read (nor set) otherwise.
+  double vd[Dim];
+  double wdi[kSpinComponents<Dim>], wdj[kSpinComponents<Dim>];
 };
+
+// Tangential velocity at the contact, v_t - (radi w_i + radj w_j) x n (m/s), from the
+// relative velocity vr and its normal rate vnnr = vr.del; LAMMPS's arithmetic.
+template <int Dim, bool IsWall>
+[[gnu::always_inline]] inline void contact_tangential_velocity(const ContactInput<Dim>& in, const double* vr,
+                                                               const double* wi, const double* wj, double vnnr,
+                                                               double rinv, double rsqinv, double* vtr) {
+  double vt[Dim];
+  for (int d = 0; d < Dim; ++d) vt[d] = vr[d] - in.del[d] * vnnr * rsqinv;
+  if constexpr (Dim == 2) {
+    // only wr3 is non-zero: vtr1 = vt1 - (delz*wr2 - dely*wr3) = vt1 - (0 - dely*wr3)
+    const double wr3 = IsWall ? in.radi * wi[0] * rinv : (in.radi * wi[0] + in.radj * wj[0]) * rinv;
+    vtr[0] = vt[0] - (0.0 - in.del[1] * wr3);
+    vtr[1] = vt[1] - (in.del[0] * wr3 - 0.0);
+  } else {
+    double wr[3];
+    for (int d = 0; d < 3; ++d) wr[d] = IsWall ? in.radi * wi[d] * rinv : (in.radi * wi[d] + in.radj * wj[d]) * rinv;
+    vtr[0] = vt[0] - (in.del[2] * wr[1] - in.del[1] * wr[2]);
+    vtr[1] = vt[1] - (in.del[0] * wr[2] - in.del[2] * wr[0]);
+    vtr[2] = vt[2] - (in.del[1] * wr[0] - in.del[0] * wr[1]);
+  }
+}
 
 // Output: force on i (on j it is the opposite), the torque factor tor (torque_i -= radi*tor,
 // torque_j -= radj*tor), and what the energy ledger needs.
@@ -74,12 +100,24 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
   for (int d = 0; d < Dim; ++d) vnnr += in.vr[d] * in.del[d];
   // LAMMPS sums vr1*delx + vr2*dely + vr3*delz left to right; the loop above does the same.
 
+  // the dashpots' normal rate: LAMMPS's (half-step) one, or the predicted full-step one
+  double vnnr_d = vnnr;
+  if constexpr (Law::full_step_dashpot) {
+    vnnr_d = 0;
+    for (int d = 0; d < Dim; ++d) vnnr_d += in.vd[d] * in.del[d];
+  }
+
   // normal force = contact + damping (times the Hertz factor)
-  const double damp = in.meff * law.gamma_n * vnnr * rsqinv;
+  double damp = in.meff * law.gamma_n * vnnr_d * rsqinv;
   double ccel = law.k_n * (radsum - r) * rinv - damp;
   const double poly = IsWall ? Law::wall_scale(radsum - r, in.radi)
                              : Law::pair_scale(radsum - r, in.radi, in.radj, radsum);
   if constexpr (Law::is_hertz) ccel *= poly;
+  // clipped: no attraction; the dashpot's part is then minus the spring's (for the ledger)
+  if (law.clip_normal && ccel < 0) {
+    ccel = 0;
+    damp = law.k_n * (radsum - r) * rinv;
+  }
 
   out.overlap = radsum - r;
   out.sliding = false;
@@ -98,26 +136,15 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
     for (int d = 0; d < kSpinComponents<Dim>; ++d) out.tor[d] = 0;
     return;
   } else {
-    double vn[Dim], vt[Dim];
-    for (int d = 0; d < Dim; ++d) {
-      vn[d] = in.del[d] * vnnr * rsqinv;
-      vt[d] = in.vr[d] - vn[d];
-    }
-    // relative rotational velocity and tangential velocity at the contact
+    // tangential velocity at the contact: vtr moves the shear spring (the half-step velocity
+    // is the step's exact displacement), vtd drives the tangential dashpot
     double vtr[Dim];
-    if constexpr (Dim == 2) {
-      // only wr3 is non-zero: vtr1 = vt1 - (delz*wr2 - dely*wr3) = vt1 - (0 - dely*wr3)
-      const double wr3 = IsWall ? in.radi * in.wi[0] * rinv : (in.radi * in.wi[0] + in.radj * in.wj[0]) * rinv;
-      vtr[0] = vt[0] - (0.0 - in.del[1] * wr3);
-      vtr[1] = vt[1] - (in.del[0] * wr3 - 0.0);
-    } else {
-      double wr[3];
-      for (int d = 0; d < 3; ++d)
-        wr[d] = IsWall ? in.radi * in.wi[d] * rinv : (in.radi * in.wi[d] + in.radj * in.wj[d]) * rinv;
-      vtr[0] = vt[0] - (in.del[2] * wr[1] - in.del[1] * wr[2]);
-      vtr[1] = vt[1] - (in.del[0] * wr[2] - in.del[2] * wr[0]);
-      vtr[2] = vt[2] - (in.del[1] * wr[0] - in.del[0] * wr[1]);
-    }
+    contact_tangential_velocity<Dim, IsWall>(in, in.vr, in.wi, in.wj, vnnr, rinv, rsqinv, vtr);
+    double vtd[Dim];  // (a copy the compiler folds away when it is vtr)
+    if constexpr (Law::full_step_dashpot)
+      contact_tangential_velocity<Dim, IsWall>(in, in.vd, in.wdi, in.wdj, vnnr_d, rinv, rsqinv, vtd);
+    else
+      for (int d = 0; d < Dim; ++d) vtd[d] = vtr[d];
 
     double s_old[Dim], s_inc[Dim];
     for (int d = 0; d < Dim; ++d) s_old[d] = shear[d];
@@ -138,8 +165,8 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
     // tangential force = shear spring + damping (times the Hertz factor)
     double fs[Dim];
     for (int d = 0; d < Dim; ++d) {
-      if constexpr (Law::is_hertz) fs[d] = -poly * (law.k_t * shear[d] + in.meff * law.gamma_t * vtr[d]);
-      else fs[d] = -(law.k_t * shear[d] + in.meff * law.gamma_t * vtr[d]);
+      if constexpr (Law::is_hertz) fs[d] = -poly * (law.k_t * shear[d] + in.meff * law.gamma_t * vtd[d]);
+      else fs[d] = -(law.k_t * shear[d] + in.meff * law.gamma_t * vtd[d]);
     }
     double fs2 = 0;
     for (int d = 0; d < Dim; ++d) fs2 += fs[d] * fs[d];
@@ -149,8 +176,8 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
     // the dashpot part of fs (computed as fs is, so the split is exact)
     if constexpr (Ledger) {
       for (int d = 0; d < Dim; ++d) {
-        if constexpr (Law::is_hertz) out.fdt[d] = -poly * (in.meff * law.gamma_t * vtr[d]);
-        else out.fdt[d] = -(in.meff * law.gamma_t * vtr[d]);
+        if constexpr (Law::is_hertz) out.fdt[d] = -poly * (in.meff * law.gamma_t * vtd[d]);
+        else out.fdt[d] = -(in.meff * law.gamma_t * vtd[d]);
       }
     }
     if (fsm > fn) {
@@ -158,8 +185,8 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
       if (shrmag != 0.0) {
         const double ratio = fn / fsm;
         for (int d = 0; d < Dim; ++d) {
-          shear[d] = (fn / fsm) * (shear[d] + in.meff * law.gamma_t * vtr[d] / law.k_t) -
-                     in.meff * law.gamma_t * vtr[d] / law.k_t;
+          shear[d] = (fn / fsm) * (shear[d] + in.meff * law.gamma_t * vtd[d] / law.k_t) -
+                     in.meff * law.gamma_t * vtd[d] / law.k_t;
           fs[d] *= fn / fsm;
         }
         if constexpr (Ledger) out.ft_scale = ratio;

@@ -8,7 +8,9 @@ namespace crater {
 
 struct HertzContact {
   static constexpr bool is_hertz = true;
+  static constexpr bool full_step_dashpot = false;  // LAMMPS: the dashpots see v(t - dt/2)
   double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0, mu = 0;
+  bool clip_normal = false;  // clip the damped normal force at zero ([contact] clip_normal_force)
 
   // Same operation order as LAMMPS: sqrt((radsum - r) * radi * radj / radsum).
   static double pair_scale(double overlap, double ri, double rj, double radsum) {

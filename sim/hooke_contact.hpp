@@ -7,7 +7,9 @@ namespace crater {
 
 struct HookeContact {
   static constexpr bool is_hertz = false;
+  static constexpr bool full_step_dashpot = false;  // LAMMPS: the dashpots see v(t - dt/2)
   double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0, mu = 0;
+  bool clip_normal = false;  // clip the damped normal force at zero ([contact] clip_normal_force)
 
   // Factor multiplying the whole normal and tangential force: 1 for Hooke. Exact in
   // floating point, so the generic kernel rounds exactly as LAMMPS's Hooke code does.

@@ -28,6 +28,7 @@ EngineConfig engine_config(const Scene& s, const DerivedParameters& p) {
   c.intruder_skin = c.skin + 1.0 * p.d_p;
   c.max_overlap_fraction = s.guards.max_overlap;
   c.clip_normal_force = s.contact.clip_normal_force;
+  c.full_step_dashpot = s.contact.full_step_dashpot;
   c.ledger = scene_needs_ledger(s);
   return c;
 }

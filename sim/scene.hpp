@@ -49,6 +49,7 @@ struct ContactSpec {
   std::optional<double> restitution;  // e for the smallest pair; sets gamma_n
   bool gamma_n_given = false;
   bool clip_normal_force = false;     // LAMMPS default: no clipping
+  bool full_step_dashpot = false;     // dashpot = "full_step"; LAMMPS: half step
 };
 
 struct TimeSpec {

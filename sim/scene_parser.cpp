@@ -271,6 +271,11 @@ void read_scene(Reader& r, Scene& s) {
   s.contact.mu = r.number(ct, "mu", "contact", "mu").value_or(0.5);
   c.non_negative("contact", "mu", s.contact.mu);
   s.contact.clip_normal_force = r.boolean(ct, "clip_normal_force").value_or(false);
+  if (auto dp = r.string(ct, "dashpot")) {
+    if (*dp == "half_step") s.contact.full_step_dashpot = false;
+    else if (*dp == "full_step") s.contact.full_step_dashpot = true;
+    else c.fail("contact", "dashpot", "\"" + *dp + "\"", "must be \"half_step\" (LAMMPS) or \"full_step\"");
+  }
 
   // gravity
   s.gravity = r.number(r.section("gravity"), "g", "gravity", "g").value_or(9.8);

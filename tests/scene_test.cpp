@@ -113,6 +113,7 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"no mass", edit("mass_smallest = 0.133", ""), R"(needs density \(kg/m\^3\) or mass_smallest)"},
       {"box narrower than grain", edit("width = 4.0", "width = 0.1"), R"(\[box\] width = 0\.1: must exceed the largest grain diameter)"},
       {"bad law", edit("k_n = 2e5", "k_n = 2e5\nlaw = \"linear\""), R"(\[contact\] law = "linear": must be "hooke" or "hertz")"},
+      {"bad dashpot", edit("k_n = 2e5", "k_n = 2e5\ndashpot = \"midpoint\""), R"(\[contact\] dashpot = "midpoint": must be "half_step" \(LAMMPS\) or "full_step")"},
       {"odd video size", edit("", "[[video]]\nview = \"force-chains\"\nwidth = 1921"), R"(\[\[video\]\] width = 1921: must be even)"},
       {"bad view", edit("", "[[video]]\nview = \"force-chain\""), R"(unknown view.*did you mean "force-chains")"},
       {"syntax", edit("count = 100", "count = = 100"), R"(bad\.toml:4:\d+: TOML syntax error)"},

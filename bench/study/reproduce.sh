@@ -13,6 +13,8 @@
 #                  Fig. 2(c); OUT/2d_10000_stiff/
 #   peak-force-3d  6 speeds V0/V_a 0.008 .. 0.13 on the 3D reference bed (50000 spheres),
 #                  each stopped at 0.2 s: Fig. 2(b),(d), 3(c),(d), 5(b); OUT/3d_50000/
+#   size-3d        4 speeds on a 3D bed of 100000 spheres (42 D x 42 D): the size check of
+#                  Fig. 2(d); OUT/3d_100000/
 #   trajectories-3d  V0/V_a = 0.008 and 0.03 on the 3D reference bed until the intruder
 #                  rests (or 0.8 s): Fig. 2(b) inset; OUT/3d_50000_rest/
 #   hertz-3d       5 speeds on a 3D Hertzian bed of 20000 spheres: the law check of Fig. 2(d);
@@ -38,11 +40,11 @@ out=${2:-study-runs}
 crater=${CRATER:-$root/build/app/crater}   # CRATER: another build of crater
 unset DISPLAY
 
-usage() { sed -n '2,32p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ -n "$figure" ]] || usage
 case "$figure" in
-  peak-force-2d|anisotropy-2d|size-2d|stiff-2d|peak-force-3d|trajectories-3d|hertz-3d|videos|videos-3d|claims|all) ;;
-  *) echo "reproduce.sh: unknown figure '$figure' (peak-force-2d, anisotropy-2d, size-2d, stiff-2d, peak-force-3d, trajectories-3d, hertz-3d, videos, videos-3d, claims, all)" >&2; exit 2 ;;
+  peak-force-2d|anisotropy-2d|size-2d|stiff-2d|peak-force-3d|size-3d|trajectories-3d|hertz-3d|videos|videos-3d|claims|all) ;;
+  *) echo "reproduce.sh: unknown figure '$figure' (peak-force-2d, anisotropy-2d, size-2d, stiff-2d, peak-force-3d, size-3d, trajectories-3d, hertz-3d, videos, videos-3d, claims, all)" >&2; exit 2 ;;
 esac
 
 if [[ -z "${CRATER:-}" ]]; then bash "$root/scripts/build.sh"; fi
@@ -78,6 +80,7 @@ case "$figure" in
     sweep "$(variant 2d_10000.toml 2d_10000_stiff "k_n = 2e6 N/m, no frames" -e 's/^k_n = 2.0e5/k_n = 2.0e6/' -e '/^hdf5_interval/d' \
       -e 's/^name = .*/name = "2D stiff, 10000 disks, k_n = 2e6 N\/m"/')" 2d_10000_stiff 0.015,0.03,0.08 ;;
   peak-force-3d) sweep 3d_50000.toml 3d_50000 0.008,0.015,0.03,0.05,0.08,0.13 ;;
+  size-3d) sweep 3d_100000.toml 3d_100000 0.008,0.03,0.08,0.13 ;;
   trajectories-3d)
     # until the intruder rests (or 0.8 s): the slow impacts still move at 3d_50000's 0.2 s
     sweep "$(variant 3d_50000.toml 3d_50000_rest "run to rest or 0.8 s" -e 's/^max_time = 0.2$/max_time = 0.8/' \
@@ -96,15 +99,15 @@ case "$figure" in
       -o "$out/3d_50000_frames/force-chains_slab_14ms.png" ;;
   claims)
     sweeps=()
-    for s in 2d_10000 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000 3d_50000_rest 3d_hertz_20000; do [[ -f "$out/$s/sweep.csv" ]] && sweeps+=("$out/$s"); done
+    for s in 2d_10000 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000 3d_100000 3d_50000_rest 3d_hertz_20000; do [[ -f "$out/$s/sweep.csv" ]] && sweeps+=("$out/$s"); done
     [[ ${#sweeps[@]} -gt 0 ]] || { echo "claims: no sweep in $out yet" >&2; exit 1; }
     {
       python3 "$here/claims.py" "${sweeps[@]}"
-      for group in "2d_10000 2d_40000 2d_10000_stiff" "3d_50000 3d_hertz_20000"; do
+      for group in "2d_10000 2d_40000 2d_10000_stiff" "3d_50000 3d_100000" "3d_50000 3d_hertz_20000"; do
         g=()
         for s in $group; do [[ -f "$out/$s/sweep.csv" ]] && g+=("$out/$s"); done
         if [[ ${#g[@]} -gt 1 ]]; then python3 "$here/claims.py" --together "${g[@]}"; fi
       done
     } | tee "$out/claims.txt" ;;
-  all) for f in peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d trajectories-3d hertz-3d videos videos-3d claims; do bash "$0" "$f" "$out"; done ;;
+  all) for f in peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d size-3d trajectories-3d hertz-3d videos videos-3d claims; do bash "$0" "$f" "$out"; done ;;
 esac

@@ -198,18 +198,38 @@ TEST(PhysicsChungOoi, Test2ElasticNormalImpactOfSphereWithPlane) { elastic_norma
 // biases e at first order in dt (hooke_collision_test.cpp); the measured leading term is
 // e_meas/e - 1 = -1.6 ln^2(e) dt/t_col, so at dt = t_col/400 the bound 2 ln^2(e)/400 + 1e-5
 // holds with margin for every e (0.3% at e = 0.3, 3e-5 at e = 0.9).
-TEST(PhysicsChungOoi, Test3NormalImpactWithDifferentRestitution) {
+// Measured restitution of a sphere (r = 0.1 m) dropped on the wall at 1 m/s with gamma_n
+// set for e, at dt = t_col/steps_per_tcol.
+double measured_restitution(double e, double steps_per_tcol, bool full_step_dashpot) {
   const double r = 0.1, m = sphere_mass(r);
+  ImpactSpec s;
+  s.cfg.k_n = kKn;
+  s.cfg.gamma_n = hooke_gamma_from_restitution(kKn, m, e);
+  s.cfg.dt = hooke_collision_time(kKn, m, s.cfg.gamma_n) / steps_per_tcol;
+  s.cfg.full_step_dashpot = full_step_dashpot;
+  s.radius1 = r; s.mass1 = m; s.radius2 = 0;
+  return run_impact(s).restitution;
+}
+
+TEST(PhysicsChungOoi, Test3NormalImpactWithDifferentRestitution) {
   for (double e : {0.1, 0.3, 0.5, 0.7, 0.9, 0.99}) {
-    ImpactSpec s;
-    s.cfg.k_n = kKn;
-    s.cfg.gamma_n = hooke_gamma_from_restitution(kKn, m, e);
-    s.cfg.dt = hooke_collision_time(kKn, m, s.cfg.gamma_n) / 400;
-    s.radius1 = r; s.mass1 = m; s.radius2 = 0;
-    ImpactResult res = run_impact(s);
-    const double rel = res.restitution / e - 1, bound = 2 * std::log(e) * std::log(e) / 400 + 1e-5;
-    std::printf("  e set %.2f measured %.6f (rel %+.2e, bound %.1e)\n", e, res.restitution, rel, bound);
+    const double measured = measured_restitution(e, 400, false);
+    const double rel = measured / e - 1, bound = 2 * std::log(e) * std::log(e) / 400 + 1e-5;
+    std::printf("  e set %.2f measured %.6f (rel %+.2e, bound %.1e)\n", e, measured, rel, bound);
     EXPECT_LT(std::fabs(rel), bound) << "e = " << e;
+  }
+}
+
+// The same sweep with [contact] dashpot = "full_step" at the default dt = t_col/50: the
+// second-order scheme (hooke_collision_test.cpp) meets e within 3e-3 at every e (measured
+// 1.4e-3, 2.2e-3, 1.6e-3, 8.2e-4, 2.3e-4, 2.1e-5 at e = 0.1 .. 0.99), where the
+// half-step dashpot is off by -1.6 ln^2(e)/50 (17% at e = 0.1).
+TEST(PhysicsChungOoi, Test3RestitutionSweepFullStepDashpot) {
+  for (double e : {0.1, 0.3, 0.5, 0.7, 0.9, 0.99}) {
+    const double measured = measured_restitution(e, 50, true);
+    const double rel = measured / e - 1;
+    std::printf("  full step, dt = t_col/50: e set %.2f measured %.6f (rel %+.2e)\n", e, measured, rel);
+    EXPECT_LT(std::fabs(rel), 3e-3) << "e = " << e;
   }
 }
 

@@ -113,9 +113,10 @@ struct ColumnRun {
   double settle_error = 0, impact_error = 0;
   EnergyLedger end;
 };
-ColumnRun column_run(bool friction, double gamma_scale, double dt_scale) {
+ColumnRun column_run(bool friction, double gamma_scale, double dt_scale, bool full_step_dashpot = false) {
   const int cols = 10, layers = 30;
   EngineConfig cfg = column_config(2, cols, layers);
+  cfg.full_step_dashpot = full_step_dashpot;
   cfg.gamma_n *= gamma_scale;
   cfg.gamma_t *= gamma_scale;
   cfg.dt *= dt_scale;
@@ -140,6 +141,10 @@ TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
   const ColumnRun elastic = column_run(false, 0.0, 1.0);
   const ColumnRun damped = column_run(false, 1.0, 1.0);
   const ColumnRun frictional = column_run(true, 0.0, 1.0);
+  // [contact] dashpot = "full_step": the dashpots see other velocities, the accounting is the same
+  const ColumnRun full_step = column_run(true, 1.0, 1.0, true);
+  std::printf("  full-step dashpot, friction+damping: settle %.2e, impact %.2e\n", full_step.settle_error,
+              full_step.impact_error);
   std::printf("  damping only: settle %.2e, impact %.2e; friction only: settle %.2e, impact %.2e\n",
               damped.settle_error, damped.impact_error, frictional.settle_error, frictional.impact_error);
   std::printf("  friction+damping dt=t_col/50: settle %.2e, impact %.2e; dt/2: settle %.2e, impact %.2e\n",
@@ -149,7 +154,7 @@ TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
   std::printf("  dissipated by the end: normal %.1f J, tangential %.1f J, sliding %.1f J\n",
               full.end.dissipated_normal_damping, full.end.dissipated_tangential_damping, full.end.dissipated_sliding);
   EXPECT_GT(full.end.dissipated_sliding, 100.0);  // every channel is exercised
-  for (const ColumnRun* r : {&full, &half, &elastic, &damped, &frictional}) {
+  for (const ColumnRun* r : {&full, &half, &elastic, &damped, &frictional, &full_step}) {
     EXPECT_LT(r->settle_error, 1e-11);
     EXPECT_LT(r->impact_error, 1e-11);
   }

@@ -14,6 +14,10 @@
 // tests below check both orders and the first-order coefficient; the damped error at
 // dt = t_col/50 is about 1.2e-3 for e = 0.9, not below 1e-3.
 //
+// [contact] dashpot = "full_step" (full_step_dashpot.hpp) gives the dashpots the predicted
+// end-of-step velocity v(t + dt/2) + dt F(t)/(2m); its error is O(dt^2) per step and the
+// damped collision is second order again, within 1e-3 at dt = t_col/50.
+//
 // The contact onset is put half-way between two steps (initial gap = v dt (k + 1/2)): the
 // damping force jumps from 0 to m gamma v at first touch, and an onset at a random phase
 // adds a phase-dependent O(gamma dt) impulse error that would scatter the convergence fit.
@@ -23,6 +27,7 @@
 #include <cstdio>
 
 #include "sim/derived_parameters.hpp"
+#include "sim/two_grain_collision.hpp"
 #include "tests/physics/physics_helpers.hpp"
 
 using namespace crater;
@@ -42,7 +47,8 @@ struct HeadOn {
 
 // Head-on Hooke impact, grain-grain (along x) or grain-wall (along the vertical), with the
 // restitution e_set and dt = t_col / steps_per_tcol.
-HeadOn hooke_head_on(int dim, bool wall, double e_set, double steps_per_tcol) {
+HeadOn hooke_head_on(int dim, bool wall, double e_set, double steps_per_tcol, bool full_step = false,
+                     bool clip = false) {
   const double m = sphere_mass(kR);
   const double meff = wall ? m : 0.5 * m;
   HeadOn h;
@@ -56,6 +62,8 @@ HeadOn hooke_head_on(int dim, bool wall, double e_set, double steps_per_tcol) {
   s.cfg.k_n = kKn;
   s.cfg.gamma_n = h.gamma_n;
   s.cfg.dt = h.dt;
+  s.cfg.full_step_dashpot = full_step;
+  s.cfg.clip_normal_force = clip;
   s.radius1 = kR; s.mass1 = m;
   s.radius2 = wall ? 0.0 : kR; s.mass2 = m;
   s.speed = kSpeed;
@@ -71,10 +79,10 @@ const std::vector<double> kResolutions = {25, 50, 100, 200};
 struct Sweep {
   std::vector<double> dt, t_err, e_err;
 };
-Sweep sweep(int dim, bool wall, double e_set) {
+Sweep sweep(int dim, bool wall, double e_set, bool full_step = false) {
   Sweep s;
   for (double n : kResolutions) {
-    HeadOn h = hooke_head_on(dim, wall, e_set, n);
+    HeadOn h = hooke_head_on(dim, wall, e_set, n, full_step);
     s.dt.push_back(h.dt);
     s.t_err.push_back(std::fabs(h.t_err()));
     s.e_err.push_back(std::fabs(h.e_err()));
@@ -122,6 +130,44 @@ TEST(PhysicsHookeCollision, DampedPairAndWallFirstOrderFromHalfStepDamping) {
     std::printf("  %s e=0.9: slopes t_col %.3f, e %.3f\n", wall ? "wall" : "pair", st, se);
     EXPECT_NEAR(st, 1.0, 0.3);
     EXPECT_NEAR(se, 1.0, 0.3);
+  }
+}
+
+// e = 0.9 with the full-step dashpot: both errors below 1e-3 at dt = t_col/50 (measured
+// t_col -1.6e-4, e -2.3e-4 in the pair), falling at second order (fitted 2 +- 0.3).
+TEST(PhysicsHookeCollision, DampedFullStepDashpotSecondOrder) {
+  for (bool wall : {false, true}) {
+    HeadOn h = hooke_head_on(3, wall, 0.9, 50, true);
+    std::printf("  %s e=0.9 full-step dashpot dt=t_col/50: t_col err %+.4e, e err %+.4e\n", wall ? "wall" : "pair",
+                h.t_err(), h.e_err());
+    EXPECT_LT(std::fabs(h.t_err()), 1e-3);
+    EXPECT_LT(std::fabs(h.e_err()), 1e-3);
+    Sweep s = sweep(3, wall, 0.9, true);
+    const double st = log_log_slope(s.dt, s.t_err), se = log_log_slope(s.dt, s.e_err);
+    std::printf("  %s e=0.9 full-step: slopes t_col %.3f, e %.3f\n", wall ? "wall" : "pair", st, se);
+    EXPECT_NEAR(st, 2.0, 0.3);
+    EXPECT_NEAR(se, 2.0, 0.3);
+  }
+}
+
+// [contact] clip_normal_force: with e = 0.3 the damped force turns attractive before the
+// overlap closes; clipped, the grains leave at the speed they have when the force reaches
+// zero. Reference: the finely integrated clipped law (two_grain_collision.hpp). The
+// clipped restitution is larger than the unclipped one (no attraction pulls them back).
+TEST(PhysicsHookeCollision, ClippedNormalForceMatchesTheClippedLaw) {
+  for (bool wall : {false, true}) {
+    const double m = sphere_mass(kR), meff = wall ? m : 0.5 * m;
+    NormalLaw law;
+    law.k_n = kKn;
+    law.gamma_n = hooke_gamma_from_restitution(kKn, meff, 0.3);
+    law.clip = true;
+    const CollisionResult ref = simulate_head_on(law, meff, wall ? kR : 0.5 * kR, kSpeed);
+    HeadOn clipped = hooke_head_on(3, wall, 0.3, 400, true, true), free = hooke_head_on(3, wall, 0.3, 400, true);
+    std::printf("  %s e=0.3 clipped: e %.5f (clipped law %.5f), unclipped %.5f\n", wall ? "wall" : "pair", clipped.e,
+                ref.restitution, free.e);
+    EXPECT_NEAR(clipped.e, ref.restitution, 1e-3 * ref.restitution);
+    EXPECT_GT(clipped.e, free.e * 1.05);
+    EXPECT_NEAR(free.e, 0.3, 1e-3);
   }
 }
 
