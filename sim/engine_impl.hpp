@@ -29,6 +29,9 @@ class EngineImpl final : public Engine {
   static constexpr int V = Dim - 1;  // vertical axis
   static constexpr int H = Friction ? Dim : 0;  // history components per entry
   static constexpr std::int64_t kSortInterval = 1000;
+  // Per grain-grain entry, for the ledger: the dashpot and shear-spring forces (normal,
+  // tangential dashpot, tangential rest).
+  static constexpr int kPairFd = 3 * Dim;
   // Below this many grains a step is too short for threads to pay for their start-up.
   static constexpr std::size_t kParallelMin = 4000;
 
@@ -411,8 +414,16 @@ class EngineImpl final : public Engine {
     return c;
   }
 
-  // History of every touching contact, by id pair, before the lists change.
+  // History of every touching contact, by id pair, before the lists change; and the
+  // ledger's spring cache (cached_spring_loss), so that it survives the rebuild.
   void save_history() {
+    spring_saved_ = ledger_on() && spring_cache_valid_ && nbr_start_.size() == n_ + 1;
+    if (spring_saved_) {
+      spring_history_.clear_and_reserve(nbr_j_.size());
+      for (std::size_t i = 0; i < n_; ++i)
+        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+          if (touching_[e]) spring_history_.put(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)]);
+    }
     if constexpr (Friction) {
       history_.clear_and_reserve(nbr_j_.size() + wall_grain_.size() + body_grain_.size());
       if (nbr_start_.size() == n_ + 1)
@@ -458,7 +469,10 @@ class EngineImpl final : public Engine {
     touching_.assign(m, 0);
     sliding_.assign(m, 0);
     if constexpr (Friction) shear_.assign(m * H, 0.0);
-    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * 3 * Dim, 0.0); }
+    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * kPairFd, 0.0); pair_spring_.assign(m * (Dim + 1), 0.0); }
+    // valid again if save_history kept it (a rebuild in a run); not after a restore or set-up
+    spring_cache_valid_ = spring_saved_;
+    spring_saved_ = false;
 #pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       std::size_t b = nbr_start_[i];
@@ -480,6 +494,10 @@ class EngineImpl final : public Engine {
       if constexpr (Friction) {
         for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
           if (history_.get(id_[i], id_[nbr_j_[e]], &shear_[e * H])) touching_[e] = 1;
+      }
+      if (spring_cache_valid_) {
+        for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
+          if (spring_history_.get(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
       }
     }
     // transpose: for each particle, the entries where it is the partner, in entry order
@@ -678,6 +696,8 @@ class EngineImpl final : public Engine {
     worst_step_fraction_ = 0;
     bad_frac_ = 0;
     double il = 0;
+    const bool cache_valid = spring_cache_valid_;
+    (void)cache_valid;
 #pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
@@ -705,7 +725,11 @@ class EngineImpl final : public Engine {
               if (update) {
                 double vr[Dim];
                 for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
-                my_il += spring_loss<false>(in.del, vr, radi, radj, false);
+                if (cache_valid) {
+                  if (touching_[e]) my_il += cached_spring_loss(&pair_spring_[e * (Dim + 1)], vr, 0.0, 0.0);
+                } else {
+                  my_il += spring_loss<false>(in.del, vr, radi, radj, false);
+                }
                 if (touching_[e]) {
                   double wi[R], wj[R];
                   for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
@@ -719,6 +743,7 @@ class EngineImpl final : public Engine {
             for (int d = 0; d < R; ++d) out.tor[d] = 0;
             continue;
           }
+          const bool was_touching = touching_[e];
           touching_[e] = 1;
           in.radi = radi;
           in.radj = radj;
@@ -741,9 +766,21 @@ class EngineImpl final : public Engine {
           const double frac = co.overlap / (2.0 * std::min(radi, radj));
           if (frac > my_worst) { my_worst = frac; my_e = e; }
           if constexpr (Ledger) {
-            if (update) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
+            // the spring's power and energy now (from the kernel's numbers), kept for the next step
+            double* cache = &pair_spring_[e * (Dim + 1)];
+            const double fs = spring_force(co.overlap, co.scale);
+            const double u1 = law_.normal_energy(co.overlap, radi * radj / radsum);
+            if (update) {
+              if (!cache_valid) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
+              else {
+                const double p1 = fs * co.vn_rate;
+                my_il += was_touching ? cached_spring_loss(cache, in.vr, p1, u1) : -(0.5 * p1 * dt + u1);
+              }
+            }
+            for (int d = 0; d < Dim; ++d) cache[d] = fs * co.rinv * in.del[d];
+            cache[Dim] = u1;
             pair_diss_[e] = slide_loss(co, update);
-            store_dashpots(co, &pair_fd_[e * 3 * Dim]);
+            store_dashpots(co, &pair_fd_[e * kPairFd]);
           }
         }
       }
@@ -784,6 +821,7 @@ class EngineImpl final : public Engine {
       note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
     }
     if constexpr (Ledger) if (update) ledger_acc_.integration_loss += il;
+    spring_cache_valid_ = Ledger;
 
     intruder_forces<Ledger>(update);
     wall_forces<Ledger>(update);
@@ -873,6 +911,50 @@ class EngineImpl final : public Engine {
     if (touching_before) end(prev, r0sq, p0, u0);
     if (touching_now) end(del, r1sq, p1, u1);
     return -(0.5 * (p0 + p1) * dt + (u1 - u0));
+  }
+
+  // The spring's normal force (N) at an overlap with the law's factor (1 for Hooke).
+  double spring_force(double overlap, double scale) const { return law_.k_n * scale * overlap; }
+
+  // After a restore the positions are those of the saved step's force evaluation: the
+  // spring cache is that evaluation's, computed with the kernel's arithmetic (r, 1/r, the
+  // overlap and the factor as evaluate_contact has them), so a restarted run continues
+  // the ledger bitwise. Also marks the touching entries (frictionless runs have no history).
+  void refresh_spring_cache() {
+    if (!ledger_on()) return;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double radi = radius_[i];
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+        const std::uint32_t j = nbr_j_[e];
+        double del[Dim];
+        for (int d = 0; d < Dim; ++d)
+          del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                                : x_[d][i] - x_[d][j];
+        const double rsq = rsq_of(del), radj = radius_[j], radsum = radi + radj;
+        if (rsq >= radsum * radsum) { touching_[e] = 0; continue; }
+        touching_[e] = 1;
+        const double r = std::sqrt(rsq);
+        const double rinv = 1.0 / r;
+        const double overlap = radsum - r;
+        const double scale = Law::pair_scale(radsum - r, radi, radj, radsum);
+        const double fs = spring_force(overlap, scale);
+        double* cache = &pair_spring_[e * (Dim + 1)];
+        for (int d = 0; d < Dim; ++d) cache[d] = fs * rinv * del[d];
+        cache[Dim] = law_.normal_energy(overlap, radi * radj / radsum);
+      }
+    }
+    spring_cache_valid_ = true;
+  }
+
+  // spring_loss from the spring's force (N, vector on i) and energy (J) kept at the last
+  // evaluation (cache: Dim + 1 values) and its power p1 (W) and energy u1 now (0, 0 when
+  // it has opened); vr the step's half-step velocity. The same trapezoid balance without
+  // rebuilding the step's start from del - vr dt (a square root per contact); after a list
+  // rebuild the cache is empty and spring_loss is used.
+  double cached_spring_loss(const double* cache, const double* vr, double p1, double u1) const {
+    double p0 = 0;
+    for (int d = 0; d < Dim; ++d) p0 += cache[d] * vr[d];
+    return -(0.5 * (p0 + p1) * cfg_.dt + (u1 - cache[Dim]));
   }
 
   // Shear-spring energy lost when a contact opens (LAMMPS zeroes the shear at once), J: the
@@ -1047,7 +1129,7 @@ class EngineImpl final : public Engine {
       vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
     }
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wj[d] = grain_w(d, j, ahead); }
-    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * 3 * Dim], p);
+    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * kPairFd], p);
   }
   void wall_dashpot_power(std::size_t e, bool ahead, double* p) const {
     const std::uint32_t i = wall_grain_[e];
@@ -1298,6 +1380,10 @@ class EngineImpl final : public Engine {
   std::vector<PairResult> pair_out_;
   std::vector<std::uint8_t> touching_, sliding_;
   std::vector<double> shear_, pair_diss_, pair_damp_, pair_fd_;
+  std::vector<double> pair_spring_;  // ledger: cached_spring_loss's cache per entry
+  bool spring_cache_valid_ = false;  // pair_spring_ holds the last evaluation of these lists
+  bool spring_saved_ = false;        // save_history kept the cache in spring_history_
+  PairHistoryTable<Dim + 1, Dim> spring_history_;  // force components flip with the pair, energy not
 
   std::vector<std::uint32_t> wall_grain_;
   std::vector<int> wall_id_;
@@ -1656,6 +1742,7 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   // lists without re-sorting: the order stays as saved, so the continuation is bitwise
   body_grain_.clear(); body_touching_.clear(); body_id_of_.clear();
   build_lists();
+  refresh_spring_cache();
   if constexpr (Friction) {
     if (body_.present) {
       body_shear_.assign(body_grain_.size() * H, 0.0);

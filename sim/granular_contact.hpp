@@ -79,6 +79,7 @@ struct ContactOutput {
   double fdt[Dim];            // N: tangential dashpot force on i (part of f)
   double fst[Dim];            // N: the rest of the tangential force on i (the shear spring,
                               // Coulomb-capped when sliding; part of f), for the ledger
+  double rinv;                // 1/m: 1/|del|
   bool sliding;
 };
 
@@ -122,6 +123,7 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
   out.overlap = radsum - r;
   out.sliding = false;
   if constexpr (Ledger) {
+    out.rinv = rinv;
     out.scale = poly;
     out.vn_rate = vnnr * rinv;
     out.ft_scale = 1.0;

@@ -1,12 +1,14 @@
 #pragma once
 // Contact history carried across neighbour-list rebuilds, keyed by the particle-id pair.
 // An open-addressing table rebuilt from scratch at every rebuild (no per-pair allocation).
+// Dim values per pair; the first Odd of them are vectors seen from the first id and change
+// sign with the pair's order (the shear displacement, a force on i), the rest do not.
 #include <cstdint>
 #include <vector>
 
 namespace crater {
 
-template <int Dim>
+template <int Dim, int Odd = Dim>
 class PairHistoryTable {
  public:
   void clear_and_reserve(std::size_t n) {
@@ -22,7 +24,7 @@ class PairHistoryTable {
     std::uint64_t k = key(flip ? b : a, flip ? a : b);
     std::size_t h = slot(k);
     keys_[h] = k;
-    for (int d = 0; d < Dim; ++d) values_[h * Dim + d] = flip ? -shear[d] : shear[d];
+    for (int d = 0; d < Dim; ++d) values_[h * Dim + d] = (flip && d < Odd) ? -shear[d] : shear[d];
   }
   // Writes the shear as seen from `a` and returns true if the pair had history.
   bool get(std::int64_t a, std::int64_t b, double* shear) const {
@@ -31,7 +33,7 @@ class PairHistoryTable {
     std::uint64_t k = key(flip ? b : a, flip ? a : b);
     std::size_t h = slot(k);
     if (keys_[h] != k) return false;
-    for (int d = 0; d < Dim; ++d) shear[d] = flip ? -values_[h * Dim + d] : values_[h * Dim + d];
+    for (int d = 0; d < Dim; ++d) shear[d] = (flip && d < Odd) ? -values_[h * Dim + d] : values_[h * Dim + d];
     return true;
   }
 

@@ -128,6 +128,67 @@ def stop_and_go(t, f, vel, mass, g, tcol):
     return (free_time / total if total > 0 else float("nan")), episodes, total
 
 
+def fluctuation_decay(t, f, window=0.02, smooth=0.01, span=0.16):
+    """How fast the intruder force's fluctuations die out after the peak. The force minus
+    its running mean over `smooth` s is the fluctuation; its rms over consecutive windows
+    of `window` s from the peak, over F_max, gives an amplitude per window; a straight
+    line through log(amplitude) against time gives the e-folding time (s). Returns the
+    first and the last window's amplitude, the e-folding time and the number of windows
+    (the record after the peak may be shorter than `span`)."""
+    peak = max(range(len(f)), key=lambda i: f[i])
+    fmax = f[peak]
+    # running mean by a two-pointer window over the (uniform) samples
+    resid, lo, hi, acc = [], peak, peak, 0.0
+    for i in range(peak, len(f)):
+        while hi < len(f) and t[hi] <= t[i] + 0.5 * smooth:
+            acc += f[hi]; hi += 1
+        while t[lo] < t[i] - 0.5 * smooth:
+            acc -= f[lo]; lo += 1
+        resid.append((t[i], f[i] - acc / (hi - lo)))
+    amps, centres = [], []
+    k = 0
+    while (k + 1) * window <= min(span, resid[-1][0] - t[peak]):
+        a, b = t[peak] + k * window, t[peak] + (k + 1) * window
+        w = [r for (tt, r) in resid if a <= tt < b]
+        amps.append(math.sqrt(sum(r * r for r in w) / len(w)) / fmax)
+        centres.append(0.5 * (a + b) - t[peak])
+        k += 1
+    good = [(c, math.log(a)) for c, a in zip(centres, amps) if a > 0]
+    tau = float("nan")
+    if len(good) >= 3:
+        _, slope, _ = linear_fit([c for c, _ in good], [y for _, y in good])
+        tau = -1.0 / slope if slope < 0 else float("inf")
+    return (amps[0] if amps else float("nan")), (amps[-1] if amps else float("nan")), tau, len(amps)
+
+
+def r_squared(xs, ys):
+    a, b, _ = linear_fit(xs, ys)
+    my = sum(ys) / len(ys)
+    tot = sum((y - my) ** 2 for y in ys)
+    res = sum((y - a - b * x) ** 2 for x, y in zip(xs, ys))
+    return b, (1 - res / tot if tot > 0 else float("nan"))
+
+
+def linear_in_v(points):
+    """The study's "net acceleration varies linearly with the velocity with a depth-dependent
+    slope": at each depth of the drag-law test, straight lines of a + g against V and
+    against V^2 through the runs' points, their R^2 and the slope against V (1/s)."""
+    by_depth = {}
+    for r in points:
+        by_depth.setdefault(float(r["depth_m"]), []).append((math.sqrt(float(r["speed_squared_m2_per_s2"])),
+                                                            float(r["a_plus_g_m_per_s2"])))
+    print("a + g against V at fixed depths (R^2 of a line in V, and in V^2; slope in V):")
+    for depth in sorted(by_depth):
+        pts = by_depth[depth]
+        if len(pts) < 3:
+            continue
+        v = [p[0] for p in pts]
+        a = [p[1] for p in pts]
+        slope, r2v = r_squared(v, a)
+        _, r2v2 = r_squared([x * x for x in v], a)
+        print("  depth %.3f m: %d runs, R^2 %.3f (V) %.3f (V^2), slope %.4g 1/s" % (depth, len(pts), r2v, r2v2, slope))
+
+
 def wall_mirror(run, t, f, dim):
     """How closely the wall's extra load (above its pre-impact value) follows the intruder
     force: the largest Pearson correlation over shifts of the wall series from 0 to half
@@ -200,6 +261,12 @@ def main(sweeps, together):
             print("%-8.4g %-9.4g %-9.4g %-8.3f %-8.3f %-10.4g %-8.3f %-8.3f %-9d %-9.3f %-9.4g %-8.3g %-8.3f %-8.3f" % (
                 ratio, float(s["f_max_over_knd"]), float(s["time_to_peak"]), vp, zp, float(s["penetration_depth"]), ch, fr, ep, wr,
                 wl, wo, wp, float(s["max_overlap_over_d"])))
+        print("force fluctuations after the peak (force minus its 10 ms running mean, rms per 20 ms window over F_max):")
+        for run in runs_of(sw):
+            ratio, mass, g, dim, tcol, s = run_facts(run)
+            t, h, vel, f = series(run, dim)
+            a0, a1, tau, nw = fluctuation_decay(t, f)
+            print("  V0/V_a %-7.4g first window %.4f, window %d %.4f, e-folding time %.4g s" % (ratio, a0, nw, a1, tau))
         for name, why in failed_runs(sw):
             print("stopped by a guard, left out: %s: %s" % (name, why))
         ps = os.path.join(sw, "plots", "propagation_speed.csv")
@@ -224,6 +291,9 @@ def main(sweeps, together):
         dl = os.path.join(sw, "plots", "drag_law_test.csv")
         if os.path.isfile(dl):
             print("drag law: " + rows(dl)[0]["verdict"])
+        dp = os.path.join(sw, "plots", "drag_law_points.csv")
+        if os.path.isfile(dp):
+            linear_in_v(rows(dp))
     # exponents of sweeps fitted together (size, stiffness, law: one line or not)
     if together:
         block("sweeps fitted together")
