@@ -153,9 +153,9 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
     if (update)
       for (int d = 0; d < Dim; ++d) shear[d] += vtr[d] * dt;
     for (int d = 0; d < Dim; ++d) s_inc[d] = shear[d];
+    // LAMMPS's shrmag = |shear| is only tested against 0: its square answers the same
     double shrmag2 = 0;
     for (int d = 0; d < Dim; ++d) shrmag2 += shear[d] * shear[d];
-    const double shrmag = std::sqrt(shrmag2);
 
     // rotate the shear displacement into the tangent plane
     double rsht = 0;
@@ -172,8 +172,12 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
     }
     double fs2 = 0;
     for (int d = 0; d < Dim; ++d) fs2 += fs[d] * fs[d];
-    const double fsm = std::sqrt(fs2);
     const double fn = law.mu * std::fabs(ccel * r);
+    // LAMMPS compares fs = |F_t| with fn; |F_t| is taken only where the squares say the two
+    // may be within rounding of each other or beyond (then the test is LAMMPS's, exactly):
+    // a sticking contact, the common case, needs no square root
+    const bool near_or_over = fs2 > fn * fn * (1.0 - 1e-12);
+    const double fsm = near_or_over ? std::sqrt(fs2) : 0.0;
 
     // the dashpot part of fs (computed as fs is, so the split is exact)
     if constexpr (Ledger) {
@@ -182,9 +186,9 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
         else out.fdt[d] = -(in.meff * law.gamma_t * vtd[d]);
       }
     }
-    if (fsm > fn) {
+    if (near_or_over && fsm > fn) {
       out.sliding = true;
-      if (shrmag != 0.0) {
+      if (shrmag2 != 0.0) {
         const double ratio = fn / fsm;
         for (int d = 0; d < Dim; ++d) {
           shear[d] = (fn / fsm) * (shear[d] + in.meff * law.gamma_t * vtd[d] / law.k_t) -
