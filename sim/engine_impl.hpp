@@ -139,6 +139,7 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d)
       for (std::size_t i = 0; i < n_; ++i) xref_[d][i] = unwrapped(d, i);
     std::fill(dissipated_.begin(), dissipated_.end(), 0.0);
+    std::fill(pair_damp_.begin(), pair_damp_.end(), 0.0);
     ledger_acc_ = {};
   }
 
@@ -417,6 +418,7 @@ class EngineImpl final : public Engine {
   // History of every touching contact, by id pair, before the lists change; and the
   // ledger's spring cache (cached_spring_loss), so that it survives the rebuild.
   void save_history() {
+    flush_pair_damping();  // the entries are about to change
     spring_saved_ = ledger_on() && spring_cache_valid_ && nbr_start_.size() == n_ + 1;
     if (spring_saved_) {
       spring_history_.clear_and_reserve(nbr_j_.size());
@@ -643,6 +645,7 @@ class EngineImpl final : public Engine {
   bool ledger_on() const { return cfg_.ledger; }
 
   void compute_forces(bool update) {
+    if (!update) flush_pair_damping();  // this gather does not add the pending dashpot work
     if (ledger_on()) compute_forces_impl<true>(update);
     else compute_forces_impl<false>(update);
   }
@@ -801,14 +804,14 @@ class EngineImpl final : public Engine {
           const PairResult& o = pair_out_[e];
           for (int d = 0; d < Dim; ++d) fi[d] += o.f[d];
           for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
-          if constexpr (Ledger) di += 0.5 * pair_diss_[e];
+          if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
         }
         for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) {
           const std::size_t e = rev_entry_[k];
           const PairResult& o = pair_out_[e];
           for (int d = 0; d < Dim; ++d) fi[d] -= o.f[d];
           for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
-          if constexpr (Ledger) di += 0.5 * pair_diss_[e];
+          if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
         }
         for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
@@ -1039,13 +1042,8 @@ class EngineImpl final : public Engine {
         pair_damp_[e] = -dt * (p[0] + p[1]);
       }
     }
-#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) {
-      double di = 0;
-      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) di += 0.5 * pair_damp_[e];
-      for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
-      dissipated_[i] += di;
-    }
+    // pair_damp_ reaches the grains' dissipated_ in the next force evaluation's gather
+    // (pending_pair_damping), which walks the same entries anyway
     // the serial rest: charges one contact's powers p, returns the energy (J)
     auto charge = [&](const double* p, bool slid) {
       dn -= dt * p[0];
@@ -1077,6 +1075,22 @@ class EngineImpl final : public Engine {
     ledger_acc_.dissipated_sliding += ds;
     spring_absorbed_ += sa;
     dashpots_charged_ = true;
+  }
+
+  // The grain-grain dashpot work of the last charge not yet in dissipated_ (J, grain i's
+  // half of each of its contacts'): the next force evaluation's gather adds it; a list
+  // rebuild, a set-up evaluation and snapshot() take it from here.
+  double pending_pair_damping(std::size_t i) const {
+    double di = 0;
+    for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) di += 0.5 * pair_damp_[e];
+    for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
+    return di;
+  }
+  void flush_pair_damping() {
+    if (!ledger_on() || nbr_start_.size() != n_ + 1 || pair_damp_.empty()) return;
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i) dissipated_[i] += pending_pair_damping(i);
+    std::fill(pair_damp_.begin(), pair_damp_.end(), 0.0);
   }
 
   // The half of the last charge that the next half kick has not yet done: 1/2 dt F_n .
@@ -1579,7 +1593,8 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   else out.displacement.clear();
   if (fields.dissipation) {
     out.dissipated.assign(np, 0.0);
-    for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = dissipated_[i];
+    const bool pending = ledger_on() && nbr_start_.size() == n_ + 1 && !pair_damp_.empty();
+    for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = dissipated_[i] + (pending ? pending_pair_damping(i) : 0.0);
     if (body_.present) out.dissipated[n_] = body_.dissipated;
   } else out.dissipated.clear();
 

@@ -112,6 +112,7 @@ TEST(PhysicsEnergyLedger, ObliqueImpactsCloseToRoundOff) {
 struct ColumnRun {
   double settle_error = 0, impact_error = 0;
   EnergyLedger end;
+  double map_sum = 0;  // J: the per-grain dissipation map summed over grains and intruder
 };
 ColumnRun column_run(bool friction, double gamma_scale, double dt_scale, bool full_step_dashpot = false) {
   const int cols = 10, layers = 30;
@@ -132,6 +133,11 @@ ColumnRun column_run(bool friction, double gamma_scale, double dt_scale, bool fu
   const double e1 = e->energy().total();
   out.impact_error = max_ledger_error(*e, e1, static_cast<std::int64_t>(0.3 / cfg.dt), 50);
   out.end = e->energy();
+  SnapshotFields map;
+  map.dissipation = true;
+  Snapshot m;
+  e->snapshot(map, m);
+  for (double d : m.dissipated) out.map_sum += d;
   return out;
 }
 
@@ -154,6 +160,15 @@ TEST(PhysicsEnergyLedger, ColumnWithIntruderCloses) {
   std::printf("  dissipated by the end: normal %.1f J, tangential %.1f J, sliding %.1f J\n",
               full.end.dissipated_normal_damping, full.end.dissipated_tangential_damping, full.end.dissipated_sliding);
   EXPECT_GT(full.end.dissipated_sliding, 100.0);  // every channel is exercised
+  // The per-grain map holds the same energy as the channels (its sliding share is the
+  // per-step formula, O(dt) from the channel; the dashpots' is charged identically; the
+  // pending halves of the last step are in the channels, not the map): within 1e-3
+  // (measured 8e-6 to 8e-5; a rebuild that dropped the pending dashpot work: -8e-3 to -3e-2).
+  for (const ColumnRun* r : {&full, &half, &damped, &frictional, &full_step}) {
+    const double channels = r->end.dissipated_normal_damping + r->end.dissipated_tangential_damping + r->end.dissipated_sliding;
+    std::printf("  per-grain map %.6g J, channels %.6g J (%+.2e)\n", r->map_sum, channels, r->map_sum / channels - 1);
+    EXPECT_NEAR(r->map_sum, channels, 1e-3 * channels);
+  }
   for (const ColumnRun* r : {&full, &half, &elastic, &damped, &frictional, &full_step}) {
     EXPECT_LT(r->settle_error, 1e-11);
     EXPECT_LT(r->impact_error, 1e-11);
