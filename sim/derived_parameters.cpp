@@ -37,8 +37,10 @@ NormalLaw normal_law(const Scene& s, double gamma_n) {
   return {s.contact.law, s.contact.k_n, gamma_n, s.contact.clip_normal_force};
 }
 
-// gamma_n giving restitution e at `speed` for Hertz, by bisection on the two-grain collision.
-double hertz_gamma_from_restitution(const Scene& s, double m_eff, double r_eff, double e, double speed) {
+// gamma_n giving restitution e at `speed`, by bisection on the two-grain collision: Hertz,
+// and Hooke with the normal force clipped (no closed form; a linear law's e does not depend
+// on the speed).
+double gamma_from_restitution_by_collision(const Scene& s, double m_eff, double r_eff, double e, double speed) {
   if (e >= 1.0) return 0.0;
   double lo = 0, hi = 1.0;
   while (simulate_head_on(normal_law(s, hi), m_eff, r_eff, speed).restitution > e && hi < 1e12) hi *= 4;
@@ -100,8 +102,9 @@ DerivedParameters derive_parameters(const Scene& s) {
     p.gamma_n = c.gamma_n;
   } else {
     p.gamma_n_derived = true;
-    if (c.law == ContactLaw::hooke) p.gamma_n = hooke_gamma_from_restitution(c.k_n, p.m_eff, *c.restitution);
-    else p.gamma_n = hertz_gamma_from_restitution(s, p.m_eff, p.r_eff, *c.restitution, p.reference_speed);
+    if (c.law == ContactLaw::hooke && !c.clip_normal_force)
+      p.gamma_n = hooke_gamma_from_restitution(c.k_n, p.m_eff, *c.restitution);
+    else p.gamma_n = gamma_from_restitution_by_collision(s, p.m_eff, p.r_eff, *c.restitution, p.reference_speed);
   }
   p.gamma_t = c.gamma_t >= 0 ? c.gamma_t : -c.gamma_t * p.gamma_n;
 
@@ -112,6 +115,11 @@ DerivedParameters derive_parameters(const Scene& s) {
       throw InputError(s.where("contact", c.gamma_n_given ? "gamma_n" : "restitution") +
                        ": the smallest pair is overdamped (gamma_n^2/4 >= k_n/m_eff); lower gamma_n");
     p.restitution = std::exp(-p.gamma_n * p.t_col / 2.0);
+    if (c.clip_normal_force) {  // the clipped contact ends early: its own collision
+      const CollisionResult r = simulate_head_on(normal_law(s, p.gamma_n), p.m_eff, p.r_eff, p.reference_speed);
+      p.t_col = r.contact_time;
+      p.restitution = r.restitution;
+    }
     p.dt_stable = 2.0 / std::sqrt(c.k_n / p.m_eff);
   } else {
     auto r = simulate_head_on(normal_law(s, p.gamma_n), p.m_eff, p.r_eff, p.reference_speed);
@@ -221,7 +229,8 @@ std::string describe(const Scene& s, const DerivedParameters& p) {
   put("e                %.6g%s%s", p.restitution, p.gamma_n_derived ? " (given)" : " (derived from gamma_n)",
       hooke ? "" : " at the reference speed");
   if (!hooke) put("reference speed  %.6g m/s (Hertz t_col and e are taken at it)", p.reference_speed);
-  put("t_col            %.6g s%s", p.t_col, hooke ? " = pi/sqrt(k_n/m_eff - gamma_n^2/4)" : " (two-grain collision)");
+  put("t_col            %.6g s%s", p.t_col,
+      hooke && !s.contact.clip_normal_force ? " = pi/sqrt(k_n/m_eff - gamma_n^2/4)" : " (two-grain collision)");
   put("dt               %.6g s = t_col/%.4g (stable limit %.6g s)", p.dt, p.t_col / p.dt, p.dt_stable);
   put("gravity          %.6g m/s^2", s.gravity);
   put("V_a              %.6g m/s = sqrt(%s/m_g) (the study's normalisation; the grain-scale wave speed D_p sqrt(%s/m_g) is %.6g m/s)",

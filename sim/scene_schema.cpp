@@ -35,7 +35,7 @@ constexpr SceneKey kKeys[] = {
   {"contact", "gamma_t", K::number, "as gamma_n", "gamma_n", ">= 0", "Tangential damping."},
   {"contact", "gamma_t_over_gamma_n", K::number, "", "1", ">= 0", "Tangential damping as a fraction of gamma_n (instead of gamma_t)."},
   {"contact", "mu", K::number, "", "0.5", ">= 0", "Coulomb friction coefficient. mu = 0 with k_t = 0 runs without contact history."},
-  {"contact", "clip_normal_force", K::boolean, "", "false", "true or false", "Clip the damped normal force at zero (LAMMPS does not; clipping changes e)."},
+  {"contact", "clip_normal_force", K::boolean, "", "false", "true or false", "Clip the damped normal force at zero, so contacts never attract (LAMMPS gran/hooke/history does not). A given restitution is then met by gamma_n from the clipped two-grain collision (crater info shows it)."},
   {"contact", "dashpot", K::string, "", "\"half_step\"", "\"half_step\" or \"full_step\"", "Velocity the normal and tangential dashpots see: \"half_step\" is LAMMPS's v(t + dt/2) (first order in dt when damped: t_col 1.2e-3 short at dt = t_col/50, e = 0.9); \"full_step\" the predicted v(t + dt) = v(t + dt/2) + dt F(t)/(2m), second order (1.6e-4), not LAMMPS (docs/engine.md)."},
 
   {"gravity", "g", K::number, "m/s^2", "9.8", ">= 0", "Gravity, along -y (2D) or -z (3D)."},

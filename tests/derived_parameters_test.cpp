@@ -100,3 +100,22 @@ TEST(Derived, HertzCollisionTimeAtSpeed) {
   EXPECT_NEAR(p.t_col, p.t_col_at_v0, 1e-12);
   EXPECT_NEAR(p.dt, p.t_col / 50, 1e-15);
 }
+
+// clip_normal_force with a given e: the formula's gamma_n would give a larger e (0.397 for
+// e = 0.3, hooke_collision_test.cpp), so gamma_n comes from the clipped two-grain
+// collision, which then restores e, and t_col is that collision's (the contact ends when
+// the force reaches zero, before the overlap closes).
+TEST(Derived, ClippedHookeRestitutionFromTheClippedCollision) {
+  Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/2d_reference_10000.toml");
+  s.contact.restitution = 0.3;
+  const DerivedParameters free = derive_parameters(s);
+  s.contact.clip_normal_force = true;
+  const DerivedParameters clipped = derive_parameters(s);
+  EXPECT_GT(clipped.gamma_n, free.gamma_n * 1.1);
+  const CollisionResult r = simulate_head_on({ContactLaw::hooke, s.contact.k_n, clipped.gamma_n, true}, clipped.m_eff,
+                                             clipped.r_eff, 1.0);
+  EXPECT_NEAR(r.restitution, 0.3, 1e-6);
+  EXPECT_NEAR(clipped.restitution, 0.3, 1e-6);
+  EXPECT_LT(clipped.t_col, hooke_collision_time(s.contact.k_n, clipped.m_eff, clipped.gamma_n));
+  EXPECT_NEAR(clipped.t_col, r.contact_time, 1e-9 * r.contact_time);
+}
