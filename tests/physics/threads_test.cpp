@@ -2,7 +2,8 @@
 // forces to per-entry slots and gathers them per particle in a fixed order, so positions,
 // velocities and spins must be bitwise identical for 1 and 2 OpenMP threads (no tolerance:
 // any reduction whose order depended on the thread count would show in the last bits
-// within a few hundred steps of a chaotic granular run). The run: a column collapsing
+// within a few hundred steps of a chaotic granular run). The run: a column of 4160 (2D) or
+// 4212 (3D) grains, above the size where the loops go parallel, collapsing
 // under gravity with friction, then an intruder falling into it, 3000 + 1500 steps, which
 // includes Verlet-list rebuilds, the spatial re-sort every 1000 steps and the intruder's
 // own list.
@@ -30,7 +31,8 @@ struct Result {
 Result run(int threads, int dim, ContactLaw law) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
-  const int cols = dim == 2 ? 12 : 5, layers = dim == 2 ? 25 : 8;
+  // above the engine's kParallelMin (4000 grains), below which every loop runs on one thread
+  const int cols = dim == 2 ? 80 : 18, layers = dim == 2 ? 52 : 13;
   EngineConfig cfg = column_config(dim, cols, layers);
   if (law == ContactLaw::hertz) {  // Pa and 1/(s m): about the Hooke contact at 1 mm overlap
     cfg.k_n = 2e5 / std::sqrt(0.05 * 1e-3);
@@ -66,6 +68,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 void check(int dim, ContactLaw law) {
   const Result one = run(1, dim, law), two = run(2, dim, law);
   ASSERT_EQ(one.snap.id, two.snap.id);
+  ASSERT_GT(one.snap.particle_count(), 4001u) << "too few grains for the threaded loops";
   EXPECT_TRUE(same_bits(one.snap.position, two.snap.position));
   EXPECT_TRUE(same_bits(one.snap.velocity, two.snap.velocity));
   EXPECT_TRUE(same_bits(one.snap.omega, two.snap.omega));
