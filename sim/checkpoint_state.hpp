@@ -24,7 +24,10 @@ struct CheckpointState {
   std::vector<std::int64_t> history_id_i, history_id_j;
   std::vector<double> history_shear;
 
-  // Running energy ledger channels (J), so an exact restart continues them.
+  // Running energy ledger channels (J), so an exact restart continues them: normal and
+  // tangential damping, sliding, integration loss; with friction also the sliding
+  // channel's running parts (its accumulator, the shear springs' absorbed work, the
+  // offset), which a restart takes instead of the folded sum.
   std::vector<double> ledger;
 
   std::string scene_text;          // the scene TOML that made it

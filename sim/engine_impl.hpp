@@ -688,12 +688,93 @@ class EngineImpl final : public Engine {
     set_dashpot_velocities(in, vi, wi, vj, wj);
   }
 
+  // One grain-grain entry e of row i: the contact (or its opening), its result in
+  // pair_out_[e], and what the ledger needs; the largest overlap fraction and Verlet's
+  // spring error of the step accumulate into worst / worst_e and il.
+  template <bool Ledger>
+  [[gnu::always_inline]] inline void pair_entry(std::size_t i, double radi, std::size_t e, bool update, bool cache_valid,
+                                                double& my_worst, std::size_t& my_e, double& my_il) {
+    const double dt = cfg_.dt;
+    const std::uint32_t j = nbr_j_[e];
+    ContactInput<Dim> in;
+    in.rsq = 0;
+    for (int d = 0; d < Dim; ++d) {
+      // LAMMPS: delx = xtmp - x[j] with ghost x[j] = x + pbc*prd
+      in.del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                               : x_[d][i] - x_[d][j];
+    }
+    in.rsq = rsq_of(in.del);
+    const double radj = radius_[j];
+    const double radsum = radi + radj;
+    PairResult& out = pair_out_[e];
+    if (in.rsq >= radsum * radsum) {
+      if constexpr (Ledger) {
+        pair_diss_[e] = 0;
+        if (update) {
+          double vr[Dim];
+          for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
+          if (cache_valid) {
+            if (touching_[e]) my_il += cached_spring_loss(&pair_spring_[e * (Dim + 1)], vr, 0.0, 0.0);
+          } else {
+            my_il += spring_loss<false>(in.del, vr, radi, radj, false);
+          }
+          if (touching_[e]) {
+            double wi[R], wj[R];
+            for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+            pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
+          }
+        }
+      }
+      touching_[e] = 0;
+      if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
+      for (int d = 0; d < Dim; ++d) out.f[d] = 0;
+      for (int d = 0; d < R; ++d) out.tor[d] = 0;
+      return;
+    }
+    const bool was_touching = touching_[e];
+    touching_[e] = 1;
+    in.radi = radi;
+    in.radj = radj;
+    for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - v_[d][j];
+    for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = w_[d][j]; }
+    if constexpr (Law::full_step_dashpot) {
+      double vj[Dim], wj[R];
+      for (int d = 0; d < Dim; ++d) vj[d] = vd_[d][j];
+      for (int d = 0; d < R; ++d) wj[d] = wd_[d][j];
+      set_grain_dashpot_velocities(in, i, vj, wj);
+    }
+    const double mi = mass_[i], mj = mass_[j];
+    in.meff = mi * mj / (mi + mj);
+    ContactOutput<Dim> co;
+    double* sh = Friction ? &shear_[e * H] : nullptr;
+    evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
+    sliding_[e] = co.sliding;
+    for (int d = 0; d < Dim; ++d) out.f[d] = co.f[d];
+    for (int d = 0; d < R; ++d) out.tor[d] = co.tor[d];
+    const double frac = co.overlap / (2.0 * std::min(radi, radj));
+    if (frac > my_worst) { my_worst = frac; my_e = e; }
+    if constexpr (Ledger) {
+      // the spring's power and energy now (from the kernel's numbers), kept for the next step
+      double* cache = &pair_spring_[e * (Dim + 1)];
+      const double fs = spring_force(co.overlap, co.scale);
+      const double u1 = law_.normal_energy(co.overlap, radi * radj / radsum);
+      if (update) {
+        if (!cache_valid) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
+        else {
+          const double p1 = fs * co.vn_rate;
+          my_il += was_touching ? cached_spring_loss(cache, in.vr, p1, u1) : -(0.5 * p1 * dt + u1);
+        }
+      }
+      for (int d = 0; d < Dim; ++d) cache[d] = fs * co.rinv * in.del[d];
+      cache[Dim] = u1;
+      pair_diss_[e] = slide_loss(co, update);
+      store_dashpots(co, &pair_fd_[e * kPairFd]);
+    }
+  }
+
   template <bool Ledger>
   void compute_forces_impl(bool update) {
     if constexpr (Law::full_step_dashpot) predict_dashpot_velocities(update);
-    const double dt = cfg_.dt;
-    const std::size_t m = nbr_j_.size();
-    (void)m;
     double worst = 0;
     std::size_t worst_e = 0;
     worst_step_fraction_ = 0;
@@ -701,6 +782,26 @@ class EngineImpl final : public Engine {
     double il = 0;
     const bool cache_valid = spring_cache_valid_;
     (void)cache_valid;
+    // One thread and no ledger (LAMMPS's kind of run): the forces are added to both grains
+    // as each contact is computed, in the order the gather below sums them (the
+    // transposed entries, then the row's), so the result is bitwise the same for any
+    // thread count (tests/physics/threads_test.cpp).
+    const bool direct = !Ledger && (n_ <= kParallelMin || omp_get_max_threads() == 1);
+    if (direct) {
+      for (int d = 0; d < Dim; ++d) std::fill(f_[d].begin(), f_[d].end(), 0.0);
+      for (int d = 0; d < R; ++d) std::fill(t_[d].begin(), t_[d].end(), 0.0);
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double radi = radius_[i];
+        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+          pair_entry<Ledger>(i, radi, e, update, cache_valid, worst, worst_e, il);
+          const PairResult& o = pair_out_[e];
+          const std::uint32_t j = nbr_j_[e];
+          const double radj = radius_[j];
+          for (int d = 0; d < Dim; ++d) { f_[d][j] -= o.f[d]; f_[d][i] += o.f[d]; }
+          for (int d = 0; d < R; ++d) { t_[d][j] -= radj * o.tor[d]; t_[d][i] -= radi * o.tor[d]; }
+        }
+      }
+    } else {
 #pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
@@ -709,83 +810,8 @@ class EngineImpl final : public Engine {
 #pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < n_; ++i) {
         const double radi = radius_[i];
-        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
-          const std::uint32_t j = nbr_j_[e];
-          ContactInput<Dim> in;
-          in.rsq = 0;
-          for (int d = 0; d < Dim; ++d) {
-            // LAMMPS: delx = xtmp - x[j] with ghost x[j] = x + pbc*prd
-            in.del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
-                                     : x_[d][i] - x_[d][j];
-          }
-          in.rsq = rsq_of(in.del);
-          const double radj = radius_[j];
-          const double radsum = radi + radj;
-          PairResult& out = pair_out_[e];
-          if (in.rsq >= radsum * radsum) {
-            if constexpr (Ledger) {
-              pair_diss_[e] = 0;
-              if (update) {
-                double vr[Dim];
-                for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
-                if (cache_valid) {
-                  if (touching_[e]) my_il += cached_spring_loss(&pair_spring_[e * (Dim + 1)], vr, 0.0, 0.0);
-                } else {
-                  my_il += spring_loss<false>(in.del, vr, radi, radj, false);
-                }
-                if (touching_[e]) {
-                  double wi[R], wj[R];
-                  for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
-                  pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
-                }
-              }
-            }
-            touching_[e] = 0;
-            if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
-            for (int d = 0; d < Dim; ++d) out.f[d] = 0;
-            for (int d = 0; d < R; ++d) out.tor[d] = 0;
-            continue;
-          }
-          const bool was_touching = touching_[e];
-          touching_[e] = 1;
-          in.radi = radi;
-          in.radj = radj;
-          for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - v_[d][j];
-          for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = w_[d][j]; }
-          if constexpr (Law::full_step_dashpot) {
-            double vj[Dim], wj[R];
-            for (int d = 0; d < Dim; ++d) vj[d] = vd_[d][j];
-            for (int d = 0; d < R; ++d) wj[d] = wd_[d][j];
-            set_grain_dashpot_velocities(in, i, vj, wj);
-          }
-          const double mi = mass_[i], mj = mass_[j];
-          in.meff = mi * mj / (mi + mj);
-          ContactOutput<Dim> co;
-          double* sh = Friction ? &shear_[e * H] : nullptr;
-          evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
-          sliding_[e] = co.sliding;
-          for (int d = 0; d < Dim; ++d) out.f[d] = co.f[d];
-          for (int d = 0; d < R; ++d) out.tor[d] = co.tor[d];
-          const double frac = co.overlap / (2.0 * std::min(radi, radj));
-          if (frac > my_worst) { my_worst = frac; my_e = e; }
-          if constexpr (Ledger) {
-            // the spring's power and energy now (from the kernel's numbers), kept for the next step
-            double* cache = &pair_spring_[e * (Dim + 1)];
-            const double fs = spring_force(co.overlap, co.scale);
-            const double u1 = law_.normal_energy(co.overlap, radi * radj / radsum);
-            if (update) {
-              if (!cache_valid) my_il += spring_loss<false>(in.del, in.vr, radi, radj, true);
-              else {
-                const double p1 = fs * co.vn_rate;
-                my_il += was_touching ? cached_spring_loss(cache, in.vr, p1, u1) : -(0.5 * p1 * dt + u1);
-              }
-            }
-            for (int d = 0; d < Dim; ++d) cache[d] = fs * co.rinv * in.del[d];
-            cache[Dim] = u1;
-            pair_diss_[e] = slide_loss(co, update);
-            store_dashpots(co, &pair_fd_[e * kPairFd]);
-          }
-        }
+        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+          pair_entry<Ledger>(i, radi, e, update, cache_valid, my_worst, my_e, my_il);
       }
 #pragma omp critical
       {
@@ -793,19 +819,14 @@ class EngineImpl final : public Engine {
         il += my_il;
       }
 #pragma omp barrier
-      // gather in a fixed order: row entries (i as first) then transposed entries
+      // gather in a fixed order: transposed entries (i as partner, in entry order) then the
+      // row's own (the order the direct loop above adds them in)
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n_; ++i) {
         double fi[Dim] = {};
         double ti[R] = {};
         double di = 0;
         const double radi = radius_[i];
-        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
-          const PairResult& o = pair_out_[e];
-          for (int d = 0; d < Dim; ++d) fi[d] += o.f[d];
-          for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
-          if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
-        }
         for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) {
           const std::size_t e = rev_entry_[k];
           const PairResult& o = pair_out_[e];
@@ -813,10 +834,17 @@ class EngineImpl final : public Engine {
           for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
           if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
         }
+        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+          const PairResult& o = pair_out_[e];
+          for (int d = 0; d < Dim; ++d) fi[d] += o.f[d];
+          for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
+          if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
+        }
         for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
         if constexpr (Ledger) if (update) dissipated_[i] += di;
       }
+    }
     }
     if (worst > 0) {
       // entry -> its row
@@ -1695,6 +1723,10 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   double sliding = l.dissipated_sliding;
   if constexpr (Friction) if (ledger_on()) sliding = sliding_before_pending(elastic_energies()[1]);
   s.ledger = {l.dissipated_normal_damping, l.dissipated_tangential_damping, sliding, l.integration_loss};
+  // and the sliding channel's three running parts as they are, so that a restart continues
+  // it bitwise (the folded sum above rounds differently from the parts it is made of)
+  if constexpr (Friction)
+    if (ledger_on()) s.ledger.insert(s.ledger.end(), {l.dissipated_sliding, spring_absorbed_, sliding_offset_});
   return s;
 }
 
@@ -1767,7 +1799,17 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   }
   spring_absorbed_ = 0;
   sliding_offset_ = 0;
-  if constexpr (Friction) if (ledger_on()) sliding_offset_ = elastic_energies()[1];
+  if constexpr (Friction) {
+    if (ledger_on()) {
+      if (s.ledger.size() >= 7) {  // the sliding channel's parts (checkpoint())
+        ledger_acc_.dissipated_sliding = s.ledger[4];
+        spring_absorbed_ = s.ledger[5];
+        sliding_offset_ = s.ledger[6];
+      } else {
+        sliding_offset_ = elastic_energies()[1];
+      }
+    }
+  }
 }
 
 }  // namespace crater

@@ -28,12 +28,13 @@ struct Result {
   std::int64_t rebuilds = 0;
 };
 
-Result run(int threads, int dim, ContactLaw law) {
+Result run(int threads, int dim, ContactLaw law, bool ledger) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   // above the engine's kParallelMin (4000 grains), below which every loop runs on one thread
   const int cols = dim == 2 ? 80 : 18, layers = dim == 2 ? 52 : 13;
   EngineConfig cfg = column_config(dim, cols, layers);
+  cfg.ledger = ledger;  // without it one thread adds each contact's force at once (engine_impl.hpp)
   if (law == ContactLaw::hertz) {  // Pa and 1/(s m): about the Hooke contact at 1 mm overlap
     cfg.k_n = 2e5 / std::sqrt(0.05 * 1e-3);
     cfg.k_t = cfg.k_n * 2.0 / 7.0;
@@ -65,8 +66,8 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-void check(int dim, ContactLaw law) {
-  const Result one = run(1, dim, law), two = run(2, dim, law);
+void check(int dim, ContactLaw law, bool ledger = true) {
+  const Result one = run(1, dim, law, ledger), two = run(2, dim, law, ledger);
   ASSERT_EQ(one.snap.id, two.snap.id);
   ASSERT_GT(one.snap.particle_count(), 4001u) << "too few grains for the threaded loops";
   EXPECT_TRUE(same_bits(one.snap.position, two.snap.position));
@@ -80,10 +81,14 @@ void check(int dim, ContactLaw law) {
   std::printf("  %dD %s: %zu particles, %lld list builds, positions bitwise equal: %s; ledger total %.17g vs %.17g\n",
               dim, law == ContactLaw::hooke ? "hooke" : "hertz", one.snap.particle_count(),
               static_cast<long long>(one.rebuilds), same_bits(one.snap.position, two.snap.position) ? "yes" : "no", t1, t2);
-  EXPECT_NEAR(t1, t2, 1e-12 * std::fabs(t1));
+  if (ledger) EXPECT_NEAR(t1, t2, 1e-12 * std::fabs(t1));
 }
 
 TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdentical2DHooke) { check(2, ContactLaw::hooke); }
 TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdentical3DHertz) { check(3, ContactLaw::hertz); }
+TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdenticalWithoutLedger) {
+  check(2, ContactLaw::hooke, false);
+  check(3, ContactLaw::hooke, false);
+}
 
 }  // namespace
