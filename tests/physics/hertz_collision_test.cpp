@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/two_grain_collision.hpp"
 #include "tests/physics/physics_helpers.hpp"
 
 using namespace crater;
@@ -76,6 +77,51 @@ TEST(PhysicsHertzCollision, SecondOrderConvergence) {
   const double slope = log_log_slope(dts, err);
   std::printf("  t_col error slope %.3f\n", slope);
   EXPECT_NEAR(slope, 2.0, 0.3);
+}
+
+// Damped Hertz (gamma_n = 1e4 1/(s m): e about 0.9 at 1 m/s) against the finely integrated
+// two-grain collision (two_grain_collision.hpp): LAMMPS's half-step dashpot is first order
+// in dt (t_col error 9.3e-4 at t_col/50, fitted order 1.17), dashpot = "full_step" second
+// order (1.7e-4, order 2.04) and within 1e-3 in t_col and e at dt = t_col/50.
+TEST(PhysicsHertzCollision, DampedFullStepDashpotSecondOrder) {
+  const double kn = 1e9, gn = 1e4, r = 0.1, m = sphere_mass(r), meff = 0.5 * m, reff = 0.5 * r;
+  const CollisionResult ref = simulate_head_on({ContactLaw::hertz, kn, gn, false}, meff, reff, 1.0);
+  double half_step_t_err = 0;
+  for (bool full : {false, true}) {
+    std::vector<double> dts, et, ee;
+    for (double n : {25.0, 50.0, 100.0, 200.0}) {
+      ImpactSpec s;
+      s.law = ContactLaw::hertz;
+      s.cfg.k_n = kn;
+      s.cfg.gamma_n = gn;
+      s.cfg.dt = ref.contact_time / n;
+      s.cfg.full_step_dashpot = full;
+      s.radius1 = r; s.mass1 = m; s.radius2 = r; s.mass2 = m;
+      s.speed = 1.0;
+      const ImpactResult res = run_impact(s);
+      dts.push_back(s.cfg.dt);
+      et.push_back(std::fabs(res.record.duration() / ref.contact_time - 1));
+      ee.push_back(std::fabs(res.restitution / ref.restitution - 1));
+      std::printf("  %s dashpot dt=t_col/%-3.0f: t_col err %.3e, e err %.3e (e = %.5f, reference %.5f)\n",
+                  full ? "full-step" : "half-step", n, et.back(), ee.back(), res.restitution, ref.restitution);
+    }
+    const double st = log_log_slope(dts, et);
+    std::printf("  %s: t_col error slope %.3f\n", full ? "full-step" : "half-step", st);
+    // (the e errors reach a floor of about 2e-5 at t_col/200, the measurement's: the e
+    // order is checked as the fall from t_col/25 to t_col/50)
+    if (full) {
+      EXPECT_LT(et[1], 1e-3);
+      EXPECT_LT(ee[1], 1e-3);
+      EXPECT_NEAR(st, 2.0, 0.3);
+      EXPECT_GT(ee[0] / ee[1], 3.0);
+      half_step_t_err /= et[1];
+    } else {
+      EXPECT_NEAR(st, 1.0, 0.3);
+      half_step_t_err = et[1];
+    }
+  }
+  // at t_col/50 the full-step t_col error is several times smaller (measured 9.3e-4 and 1.7e-4)
+  EXPECT_GT(half_step_t_err, 4.0);
 }
 
 }  // namespace
