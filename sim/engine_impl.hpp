@@ -419,7 +419,7 @@ class EngineImpl final : public Engine {
   // ledger's spring cache (cached_spring_loss), so that it survives the rebuild.
   void save_history() {
     flush_pair_damping();  // the entries are about to change
-    spring_saved_ = ledger_on() && spring_cache_valid_ && nbr_start_.size() == n_ + 1;
+    spring_saved_ = ledger_on() && spring_cache_valid_ && lists_built();
     if (spring_saved_) {
       spring_history_.clear_and_reserve(nbr_j_.size());
       for (std::size_t i = 0; i < n_; ++i)
@@ -428,7 +428,7 @@ class EngineImpl final : public Engine {
     }
     if constexpr (Friction) {
       history_.clear_and_reserve(nbr_j_.size() + wall_grain_.size() + body_grain_.size());
-      if (nbr_start_.size() == n_ + 1)
+      if (lists_built())
         for (std::size_t i = 0; i < n_; ++i)
           for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
             if (touching_[e]) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
@@ -643,6 +643,17 @@ class EngineImpl final : public Engine {
 
   // --- forces --------------------------------------------------------------------------
   bool ledger_on() const { return cfg_.ledger; }
+  // the grain lists exist (not before the first build)
+  bool lists_built() const { return nbr_start_.size() == n_ + 1; }
+
+  // del = r_i - r_j of grain-grain entry e of row i (LAMMPS: delx = xtmp - x[j] with the
+  // ghost x[j] = x + pbc*prd), m.
+  void pair_del(std::size_t i, std::size_t e, double* del) const {
+    const std::uint32_t j = nbr_j_[e];
+    for (int d = 0; d < Dim; ++d)
+      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
+                            : x_[d][i] - x_[d][j];
+  }
 
   void compute_forces(bool update) {
     if (!update) flush_pair_damping();  // this gather does not add the pending dashpot work
@@ -653,23 +664,18 @@ class EngineImpl final : public Engine {
   // The end-of-step velocities the dashpots see when Law::full_step_dashpot
   // (full_step_dashpot.hpp): v(t + dt/2) + dt F(t)/(2m), F(t) the force of the last step
   // (still in f_ and t_ here), and the spins likewise; at set-up (no half kick yet) v itself.
+  // (grain_v and the others with `ahead`: the next half kick's arithmetic)
   void predict_dashpot_velocities(bool update) {
-    const double dtf = update ? 0.5 * cfg_.dt : 0.0;
-    const double dtfrotate = dtf / cfg_.inertia_factor;
     for (int d = 0; d < Dim; ++d) vd_[d].resize(n_);
     for (int d = 0; d < R; ++d) wd_[d].resize(n_);
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
-      const double dtfm = dtf / mass_[i];
-      for (int d = 0; d < Dim; ++d) vd_[d][i] = v_[d][i] + dtfm * f_[d][i];
-      const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
-      for (int d = 0; d < R; ++d) wd_[d][i] = w_[d][i] + dtirotate * t_[d][i];
+      for (int d = 0; d < Dim; ++d) vd_[d][i] = grain_v(d, i, update);
+      for (int d = 0; d < R; ++d) wd_[d][i] = grain_w(d, i, update);
     }
     if (body_.present) {
-      const double dtfm = dtf / body_.mass;
-      for (int d = 0; d < Dim; ++d) body_.vd[d] = body_.v[d] + dtfm * body_.f[d];
-      const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
-      for (int d = 0; d < R; ++d) body_.wd[d] = body_.w[d] + dtirotate * body_.t[d];
+      for (int d = 0; d < Dim; ++d) body_.vd[d] = body_v(d, update);
+      for (int d = 0; d < R; ++d) body_.wd[d] = body_w(d, update);
     }
   }
 
@@ -697,12 +703,7 @@ class EngineImpl final : public Engine {
     const double dt = cfg_.dt;
     const std::uint32_t j = nbr_j_[e];
     ContactInput<Dim> in;
-    in.rsq = 0;
-    for (int d = 0; d < Dim; ++d) {
-      // LAMMPS: delx = xtmp - x[j] with ghost x[j] = x + pbc*prd
-      in.del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
-                               : x_[d][i] - x_[d][j];
-    }
+    pair_del(i, e, in.del);
     in.rsq = rsq_of(in.del);
     const double radj = radius_[j];
     const double radsum = radi + radj;
@@ -765,8 +766,7 @@ class EngineImpl final : public Engine {
           my_il += was_touching ? cached_spring_loss(cache, in.vr, p1, u1) : -(0.5 * p1 * dt + u1);
         }
       }
-      for (int d = 0; d < Dim; ++d) cache[d] = fs * co.rinv * in.del[d];
-      cache[Dim] = u1;
+      store_spring(cache, in.del, co.rinv, fs, u1);
       pair_diss_[e] = slide_loss(co, update);
       store_dashpots(co, &pair_fd_[e * kPairFd]);
     }
@@ -781,7 +781,6 @@ class EngineImpl final : public Engine {
     bad_frac_ = 0;
     double il = 0;
     const bool cache_valid = spring_cache_valid_;
-    (void)cache_valid;
     // One thread and no ledger (LAMMPS's kind of run): the forces are added to both grains
     // as each contact is computed, in the order the gather below sums them (the
     // transposed entries, then the row's), so the result is bitwise the same for any
@@ -946,6 +945,12 @@ class EngineImpl final : public Engine {
 
   // The spring's normal force (N) at an overlap with the law's factor (1 for Hooke).
   double spring_force(double overlap, double scale) const { return law_.k_n * scale * overlap; }
+  // The cache entry of cached_spring_loss: the spring force fs (N) along del (1/|del| =
+  // rinv) and its energy u (J).
+  static void store_spring(double* cache, const double* del, double rinv, double fs, double u) {
+    for (int d = 0; d < Dim; ++d) cache[d] = fs * rinv * del[d];
+    cache[Dim] = u;
+  }
 
   // After a restore the positions are those of the saved step's force evaluation: the
   // spring cache is that evaluation's, computed with the kernel's arithmetic (r, 1/r, the
@@ -956,22 +961,17 @@ class EngineImpl final : public Engine {
     for (std::size_t i = 0; i < n_; ++i) {
       const double radi = radius_[i];
       for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
-        const std::uint32_t j = nbr_j_[e];
         double del[Dim];
-        for (int d = 0; d < Dim; ++d)
-          del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
-                                : x_[d][i] - x_[d][j];
-        const double rsq = rsq_of(del), radj = radius_[j], radsum = radi + radj;
+        pair_del(i, e, del);
+        const double rsq = rsq_of(del), radj = radius_[nbr_j_[e]], radsum = radi + radj;
         if (rsq >= radsum * radsum) { touching_[e] = 0; continue; }
         touching_[e] = 1;
         const double r = std::sqrt(rsq);
         const double rinv = 1.0 / r;
         const double overlap = radsum - r;
         const double scale = Law::pair_scale(radsum - r, radi, radj, radsum);
-        const double fs = spring_force(overlap, scale);
-        double* cache = &pair_spring_[e * (Dim + 1)];
-        for (int d = 0; d < Dim; ++d) cache[d] = fs * rinv * del[d];
-        cache[Dim] = law_.normal_energy(overlap, radi * radj / radsum);
+        store_spring(&pair_spring_[e * (Dim + 1)], del, rinv, spring_force(overlap, scale),
+                     law_.normal_energy(overlap, radi * radj / radsum));
       }
     }
     spring_cache_valid_ = true;
@@ -980,8 +980,8 @@ class EngineImpl final : public Engine {
   // spring_loss from the spring's force (N, vector on i) and energy (J) kept at the last
   // evaluation (cache: Dim + 1 values) and its power p1 (W) and energy u1 now (0, 0 when
   // it has opened); vr the step's half-step velocity. The same trapezoid balance without
-  // rebuilding the step's start from del - vr dt (a square root per contact); after a list
-  // rebuild the cache is empty and spring_loss is used.
+  // rebuilding the step's start from del - vr dt (a square root per contact); spring_loss
+  // stands in only while the cache holds no evaluation of these lists.
   double cached_spring_loss(const double* cache, const double* vr, double p1, double u1) const {
     double p0 = 0;
     for (int d = 0; d < Dim; ++d) p0 += cache[d] * vr[d];
@@ -1114,8 +1114,9 @@ class EngineImpl final : public Engine {
     for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
     return di;
   }
+  bool pair_damping_pending() const { return ledger_on() && lists_built() && !pair_damp_.empty(); }
   void flush_pair_damping() {
-    if (!ledger_on() || nbr_start_.size() != n_ + 1 || pair_damp_.empty()) return;
+    if (!pair_damping_pending()) return;
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) dissipated_[i] += pending_pair_damping(i);
     std::fill(pair_damp_.begin(), pair_damp_.end(), 0.0);
@@ -1165,11 +1166,8 @@ class EngineImpl final : public Engine {
   void pair_dashpot_power(std::size_t i, std::size_t e, bool ahead, double* p) const {
     const std::uint32_t j = nbr_j_[e];
     double del[Dim], vr[Dim], wi[R], wj[R];
-    for (int d = 0; d < Dim; ++d) {
-      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
-                            : x_[d][i] - x_[d][j];
-      vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
-    }
+    pair_del(i, e, del);
+    for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wj[d] = grain_w(d, j, ahead); }
     dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * kPairFd], p);
   }
@@ -1621,7 +1619,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   else out.displacement.clear();
   if (fields.dissipation) {
     out.dissipated.assign(np, 0.0);
-    const bool pending = ledger_on() && nbr_start_.size() == n_ + 1 && !pair_damp_.empty();
+    const bool pending = pair_damping_pending();
     for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = dissipated_[i] + (pending ? pending_pair_damping(i) : 0.0);
     if (body_.present) out.dissipated[n_] = body_.dissipated;
   } else out.dissipated.clear();
@@ -1648,8 +1646,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
       if (!touching_[e]) continue;
       const std::uint32_t j = nbr_j_[e];
       double del[Dim];
-      for (int d = 0; d < Dim; ++d)
-        del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d]) : x_[d][i] - x_[d][j];
+      pair_del(i, e, del);
       double ov = radius_[i] + radius_[j] - std::sqrt(rsq_of(del));
       if (ov <= 0) continue;
       push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), del, pair_out_[e].f, ov, sliding_[e]);
