@@ -15,7 +15,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 
 # -ffp-contract=off: no fused multiply-add, so contact arithmetic rounds exactly
 # as LAMMPS's (Debian builds it without FMA); needed for round-off parity.
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -fno-math-errno: sqrt is the instruction alone (no errno branch), so the contact loop
+# vectorises; results are the same (sqrt is correctly rounded either way).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
 option(CRATER_NATIVE "Tune for this CPU (-march=native)" ON)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)

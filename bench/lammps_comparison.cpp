@@ -6,6 +6,9 @@
 // difference between the two codes at the end.
 //
 // usage: lammps_comparison SCENE.toml BED.data [--steps N] [--repeats R] [--work DIR]
+//                          [--crater-only CORES]
+// --crater-only times crater alone at CORES threads (for profiling) and prints a digest of
+// the final positions, so that two builds can be checked for bitwise-equal trajectories.
 #include <omp.h>
 
 #include <algorithm>
@@ -28,17 +31,19 @@ using namespace crater;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s SCENE.toml BED.data [--steps N] [--repeats R] [--work DIR]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SCENE.toml BED.data [--steps N] [--repeats R] [--work DIR] [--crater-only CORES]\n", argv[0]);
     return 2;
   }
   std::string scene_path = argv[1], bed_path = argv[2], work = "/tmp/crater_lammps_comparison";
   long steps = 10000;
   int repeats = 5;
+  int crater_only = 0;
   for (int k = 3; k + 1 < argc; k += 2) {
     std::string o = argv[k];
     if (o == "--steps") steps = std::atol(argv[k + 1]);
     else if (o == "--repeats") repeats = std::atoi(argv[k + 1]);
     else if (o == "--work") work = argv[k + 1];
+    else if (o == "--crater-only") crater_only = std::atoi(argv[k + 1]);
     else { std::fprintf(stderr, "unknown option %s\n", o.c_str()); return 2; }
   }
   try {
@@ -82,6 +87,26 @@ int main(int argc, char** argv) {
     lr.final_dump = true;
 
     const double atoms = static_cast<double>(start_read.particles.size());
+    if (crater_only > 0) {
+      omp_set_num_threads(crater_only);
+      std::vector<double> secs;
+      for (int rep = 0; rep < repeats; ++rep) {
+        auto e = make_scene_engine(scene, p, start_read.particles, false);
+        e->setup();
+        auto t0 = std::chrono::steady_clock::now();
+        e->advance(steps);
+        secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        Snapshot s;
+        e->snapshot(SnapshotFields{}, s);
+        double digest = 0;  // order-dependent, so any change of any bit shows
+        for (std::size_t k = 0; k < s.position.size(); ++k) digest = digest * 0.999 + s.position[k];
+        std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, position digest %.17g\n", crater_only, secs.back(),
+                    atoms * static_cast<double>(steps) / secs.back(), digest);
+      }
+      const bench::Spread c = bench::spread(secs);
+      std::printf("median %.4f s [%.4f, %.4f]\n", c.median, c.min, c.max);
+      return 0;
+    }
     std::vector<double> lmp_rate[3], crater_rate[3];
     double worst_diff = 0;
     for (int rep = 0; rep < repeats; ++rep) {

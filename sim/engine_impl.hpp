@@ -28,6 +28,9 @@ class EngineImpl final : public Engine {
   static constexpr int R = kSpinComponents<Dim>;
   static constexpr int V = Dim - 1;  // vertical axis
   static constexpr int H = Friction ? Dim : 0;  // history components per entry
+  // Grain indices and flags of the grain-grain entries: 8 bytes, the width of the lane
+  // loop's doubles (pair_lanes)
+  using Index = std::uint64_t;
   static constexpr std::int64_t kSortInterval = 1000;
   // Per grain-grain entry, for the ledger: the dashpot and shear-spring forces (normal,
   // tangential dashpot, tangential rest).
@@ -382,7 +385,7 @@ class EngineImpl final : public Engine {
 
   // Wraps periodic coordinates into the box and orders the grains by cell (spatial sort).
   void resort() {
-    save_history();
+    save_history(false);
     for (int d = 0; d < Dim; ++d) {
       if (!periodic_[d]) continue;
       for (std::size_t i = 0; i < n_; ++i) {
@@ -415,20 +418,30 @@ class EngineImpl final : public Engine {
     return c;
   }
 
-  // History of every touching contact, by id pair, before the lists change; and the
-  // ledger's spring cache (cached_spring_loss), so that it survives the rebuild.
-  void save_history() {
+  // History of every touching contact before the lists change, and the ledger's spring
+  // cache (cached_spring_loss), so that they survive the rebuild. When the grain order
+  // stays (`same_order`: a rebuild between sorts) the old lists themselves are kept and
+  // build_lists merges each new row with the old one (both sorted by partner); after a
+  // sort, by id pair through hash tables. Walls and the intruder always go by id pair.
+  void save_history(bool same_order) {
     flush_pair_damping();  // the entries are about to change
     spring_saved_ = ledger_on() && spring_cache_valid_ && lists_built();
-    if (spring_saved_) {
+    old_rows_ = same_order && lists_built();
+    if (old_rows_) {
+      old_start_.swap(nbr_start_);
+      old_j_.swap(nbr_j_);
+      old_touching_.swap(touching_);
+      if constexpr (Friction) old_shear_.swap(shear_);
+      if (spring_saved_) old_spring_.swap(pair_spring_);
+    } else if (spring_saved_) {
       spring_history_.clear_and_reserve(nbr_j_.size());
       for (std::size_t i = 0; i < n_; ++i)
         for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
           if (touching_[e]) spring_history_.put(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)]);
     }
     if constexpr (Friction) {
-      history_.clear_and_reserve(nbr_j_.size() + wall_grain_.size() + body_grain_.size());
-      if (lists_built())
+      history_.clear_and_reserve((old_rows_ ? 0 : nbr_j_.size()) + wall_grain_.size() + body_grain_.size());
+      if (!old_rows_ && lists_built())
         for (std::size_t i = 0; i < n_; ++i)
           for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
             if (touching_[e]) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
@@ -440,7 +453,7 @@ class EngineImpl final : public Engine {
   }
 
   void rebuild() {
-    save_history();
+    save_history(true);
     build_lists();
   }
 
@@ -458,40 +471,90 @@ class EngineImpl final : public Engine {
       std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
       for (std::size_t i = 0; i < n_; ++i) cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     }
-    // count, then fill rows; each row sorted by partner index
+    // Rows in one visit of the cells per grain: each thread collects the rows of its share
+    // of grains in its own buffers, which are then copied into place; each row is sorted by
+    // partner index.
     nbr_start_.assign(n_ + 1, 0);
     const double skin = cfg_.skin;
-#pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] = visit_neighbours(i, skin, nullptr, nullptr);
-    for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] += nbr_start_[i];
-    const std::size_t m = nbr_start_[n_];
-    nbr_j_.resize(m);
-    nbr_shift_.resize(m * Dim);
-    pair_out_.resize(m);
-    touching_.assign(m, 0);
-    sliding_.assign(m, 0);
-    if constexpr (Friction) shear_.assign(m * H, 0.0);
-    if (ledger_on()) { pair_diss_.assign(m, 0.0); pair_damp_.assign(m, 0.0); pair_fd_.assign(m * kPairFd, 0.0); pair_spring_.assign(m * (Dim + 1), 0.0); }
-    // valid again if save_history kept it (a rebuild in a run); not after a restore or set-up
-    spring_cache_valid_ = spring_saved_;
-    spring_saved_ = false;
-#pragma omp parallel for schedule(dynamic, 256) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) {
+    const int threads = n_ > kParallelMin ? omp_get_max_threads() : 1;
+    scratch_j_.resize(static_cast<std::size_t>(threads));
+    scratch_off_.resize(static_cast<std::size_t>(threads));
+#pragma omp parallel num_threads(threads)
+    {
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t r0 = n_ * t / nt, r1 = n_ * (t + 1) / nt;
+      std::vector<Index>& sj = scratch_j_[t];
+      std::vector<double>& soff = scratch_off_[t];
+      sj.clear();
+      soff.clear();
+      for (std::size_t i = r0; i < r1; ++i) {
+        const std::size_t before = sj.size();
+        visit_neighbours(i, skin, sj, soff);
+        nbr_start_[i + 1] = sj.size() - before;
+      }
+#pragma omp barrier
+#pragma omp single
+      {
+        for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] += nbr_start_[i];
+        const std::size_t m = nbr_start_[n_];
+        nbr_j_.resize(m);
+        nbr_off_.resize(m * Dim);
+        nbr_i_.resize(m);
+        for (int d = 0; d < Dim; ++d) pair_f_[d].resize(m);
+        for (int d = 0; d < R; ++d) pair_t_[d].resize(m);
+        pair_frac_.resize(m);
+        assign_with_room(touching_, m, Index{0});
+        assign_with_room(sliding_, m, Index{0});
+        if constexpr (Friction) assign_with_room(shear_, m * H, 0.0);
+        if (ledger_on()) {
+          assign_with_room(pair_diss_, m, 0.0);
+          assign_with_room(pair_damp_, m, 0.0);
+          assign_with_room(pair_fd_, m * kPairFd, 0.0);
+          assign_with_room(pair_spring_, m * (Dim + 1), 0.0);
+        }
+        // valid again if save_history kept it (a rebuild in a run); not after a restore or set-up
+        spring_cache_valid_ = spring_saved_;
+        spring_saved_ = false;
+      }
+      std::copy(sj.begin(), sj.end(), nbr_j_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0]));
+      std::copy(soff.begin(), soff.end(), nbr_off_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0] * Dim));
+    for (std::size_t i = r0; i < r1; ++i) {
       std::size_t b = nbr_start_[i];
-      visit_neighbours(i, skin, &nbr_j_[b], &nbr_shift_[b * Dim]);
+      std::fill(nbr_i_.begin() + b, nbr_i_.begin() + nbr_start_[i + 1], static_cast<Index>(i));
       // insertion sort by j (rows are short)
       for (std::size_t a = b + 1; a < nbr_start_[i + 1]; ++a) {
-        std::uint32_t j = nbr_j_[a];
-        std::int8_t sh[Dim];
-        for (int d = 0; d < Dim; ++d) sh[d] = nbr_shift_[a * Dim + d];
+        const Index j = nbr_j_[a];
+        double sh[Dim];
+        for (int d = 0; d < Dim; ++d) sh[d] = nbr_off_[a * Dim + d];
         std::size_t k = a;
         while (k > b && nbr_j_[k - 1] > j) {
           nbr_j_[k] = nbr_j_[k - 1];
-          for (int d = 0; d < Dim; ++d) nbr_shift_[k * Dim + d] = nbr_shift_[(k - 1) * Dim + d];
+          for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = nbr_off_[(k - 1) * Dim + d];
           --k;
         }
         nbr_j_[k] = j;
-        for (int d = 0; d < Dim; ++d) nbr_shift_[k * Dim + d] = sh[d];
+        for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = sh[d];
+      }
+      if (old_rows_) {
+        // merge with the old row: same grains, both sorted by partner
+        std::size_t a = old_start_[i];
+        const std::size_t a_end = old_start_[i + 1];
+        for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
+          const Index j = nbr_j_[e];
+          while (a < a_end && old_j_[a] < j) ++a;
+          if (a == a_end) break;
+          if (old_j_[a] != j || !old_touching_[a]) continue;
+          if constexpr (Friction) {
+            for (int d = 0; d < H; ++d) shear_[e * H + d] = old_shear_[a * H + d];
+            touching_[e] = 1;
+          }
+          if (spring_cache_valid_) {
+            for (int d = 0; d <= Dim; ++d) pair_spring_[e * (Dim + 1) + d] = old_spring_[a * (Dim + 1) + d];
+            touching_[e] = 1;
+          }
+        }
+        continue;
       }
       if constexpr (Friction) {
         for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
@@ -502,7 +565,21 @@ class EngineImpl final : public Engine {
           if (spring_history_.get(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
       }
     }
-    // transpose: for each particle, the entries where it is the partner, in entry order
+    }
+    old_rows_ = false;
+    rev_built_ = false;  // built when a gather needs it (build_transposed)
+    if (ledger_on()) build_transposed();  // pending_pair_damping reads them at any time
+    build_wall_list();
+    for (int d = 0; d < Dim; ++d) std::copy(x_[d].begin(), x_[d].end(), xbuild_[d].begin());
+    build_intruder_list();
+  }
+
+  // The transposed lists: for each grain, the entries where it is the partner, in entry
+  // order (the threaded and the ledger gathers; one thread without the ledger needs none).
+  void build_transposed() {
+    if (rev_built_) return;
+    rev_built_ = true;
+    const std::size_t m = nbr_j_.size();
     rev_start_.assign(n_ + 1, 0);
     for (std::size_t e = 0; e < m; ++e) ++rev_start_[nbr_j_[e] + 1];
     for (std::size_t i = 0; i < n_; ++i) rev_start_[i + 1] += rev_start_[i];
@@ -511,17 +588,12 @@ class EngineImpl final : public Engine {
       std::vector<std::size_t> fill(rev_start_.begin(), rev_start_.end() - 1);
       for (std::size_t e = 0; e < m; ++e) rev_entry_[fill[nbr_j_[e]]++] = static_cast<std::uint32_t>(e);
     }
-    build_wall_list();
-    for (int d = 0; d < Dim; ++d) std::copy(x_[d].begin(), x_[d].end(), xbuild_[d].begin());
-    build_intruder_list();
   }
 
-  // Neighbours j > i of grain i within radsum + skin. Writes them if out != nullptr;
-  // returns the count.
-  std::size_t visit_neighbours(std::size_t i, double skin, std::uint32_t* out_j, std::int8_t* out_shift) const {
+  // Appends the neighbours j > i of grain i within radsum + skin and their image offsets.
+  void visit_neighbours(std::size_t i, double skin, std::vector<Index>& out_j, std::vector<double>& out_off) const {
     int ci[Dim];
     for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, x_[d][i]);
-    std::size_t count = 0;
     int off[Dim];
     const int total = Dim == 2 ? 9 : 27;
     for (int k = 0; k < total; ++k) {
@@ -546,28 +618,35 @@ class EngineImpl final : public Engine {
         std::uint32_t j = cell_items_[s];
         if (j <= i) continue;
         double rsq = 0;
-        std::int8_t sh[Dim];
+        double sh[Dim];
         for (int d = 0; d < Dim; ++d) {
           double del = x_[d][i] - x_[d][j];
           sh[d] = 0;
           if (periodic_[d]) {
-            double k2 = std::nearbyint(del / len_[d]);
-            sh[d] = static_cast<std::int8_t>(k2);
-            del = x_[d][i] - (x_[d][j] + k2 * len_[d]);
+            // the nearest image (LAMMPS's minimum image; coordinates stray at most a little
+            // outside the box between sorts): shift 0 or one box length
+            if (del > 0.5 * len_[d]) sh[d] = len_[d];
+            else if (del < -0.5 * len_[d]) sh[d] = -len_[d];
+            if (sh[d] != 0.0) del = x_[d][i] - (x_[d][j] + sh[d]);
           }
           rsq += del * del;
         }
         const double cut = radius_[i] + radius_[j] + skin;
         if (rsq < cut * cut) {
-          if (out_j) {
-            out_j[count] = j;
-            for (int d = 0; d < Dim; ++d) out_shift[count * Dim + d] = sh[d];
-          }
-          ++count;
+          out_j.push_back(j);
+          for (int d = 0; d < Dim; ++d) out_off.push_back(sh[d]);
         }
       }
     }
-    return count;
+  }
+
+  // v = n copies of `value`, growing the capacity with room to spare: the lists' length
+  // changes a little at every rebuild, and a fresh allocation each time would fault in
+  // new pages (measured: a tenth of the 3D run's time in the kernel).
+  template <class T>
+  static void assign_with_room(std::vector<T>& v, std::size_t n, T value) {
+    if (v.capacity() < n) v.reserve(n + n / 4);
+    v.assign(n, value);
   }
 
   // Walls: 0 the bottom, then 1,2 x lo/hi and 3,4 y lo/hi for non-periodic sides.
@@ -649,10 +728,9 @@ class EngineImpl final : public Engine {
   // del = r_i - r_j of grain-grain entry e of row i (LAMMPS: delx = xtmp - x[j] with the
   // ghost x[j] = x + pbc*prd), m.
   void pair_del(std::size_t i, std::size_t e, double* del) const {
-    const std::uint32_t j = nbr_j_[e];
+    const Index j = nbr_j_[e];
     for (int d = 0; d < Dim; ++d)
-      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e * Dim + d]) * len_[d])
-                            : x_[d][i] - x_[d][j];
+      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + nbr_off_[e * Dim + d]) : x_[d][i] - x_[d][j];
   }
 
   void compute_forces(bool update) {
@@ -694,42 +772,39 @@ class EngineImpl final : public Engine {
     set_dashpot_velocities(in, vi, wi, vj, wj);
   }
 
-  // One grain-grain entry e of row i: the contact (or its opening), its result in
-  // pair_out_[e], and what the ledger needs; the largest overlap fraction and Verlet's
-  // spring error of the step accumulate into worst / worst_e and il.
-  template <bool Ledger>
-  [[gnu::always_inline]] inline void pair_entry(std::size_t i, double radi, std::size_t e, bool update, bool cache_valid,
-                                                double& my_worst, std::size_t& my_e, double& my_il) {
+  // One grain-grain entry e of row i with the energy ledger: the contact (or its opening),
+  // its result in pair_f_, pair_t_, pair_frac_, and what the ledger needs; Verlet's spring
+  // error of the step accumulates into il.
+  [[gnu::always_inline]] inline void pair_entry_ledger(std::size_t i, double radi, std::size_t e, bool update, bool cache_valid,
+                                                       double& my_il) {
     const double dt = cfg_.dt;
-    const std::uint32_t j = nbr_j_[e];
+    const Index j = nbr_j_[e];
     ContactInput<Dim> in;
     pair_del(i, e, in.del);
     in.rsq = rsq_of(in.del);
     const double radj = radius_[j];
     const double radsum = radi + radj;
-    PairResult& out = pair_out_[e];
     if (in.rsq >= radsum * radsum) {
-      if constexpr (Ledger) {
-        pair_diss_[e] = 0;
-        if (update) {
-          double vr[Dim];
-          for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
-          if (cache_valid) {
-            if (touching_[e]) my_il += cached_spring_loss(&pair_spring_[e * (Dim + 1)], vr, 0.0, 0.0);
-          } else {
-            my_il += spring_loss<false>(in.del, vr, radi, radj, false);
-          }
-          if (touching_[e]) {
-            double wi[R], wj[R];
-            for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
-            pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
-          }
+      pair_diss_[e] = 0;
+      if (update) {
+        double vr[Dim];
+        for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
+        if (cache_valid) {
+          if (touching_[e]) my_il += cached_spring_loss(&pair_spring_[e * (Dim + 1)], vr, 0.0, 0.0);
+        } else {
+          my_il += spring_loss<false>(in.del, vr, radi, radj, false);
+        }
+        if (touching_[e]) {
+          double wi[R], wj[R];
+          for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+          pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
         }
       }
       touching_[e] = 0;
       if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
-      for (int d = 0; d < Dim; ++d) out.f[d] = 0;
-      for (int d = 0; d < R; ++d) out.tor[d] = 0;
+      for (int d = 0; d < Dim; ++d) pair_f_[d][e] = 0;
+      for (int d = 0; d < R; ++d) pair_t_[d][e] = 0;
+      pair_frac_[e] = 0;
       return;
     }
     const bool was_touching = touching_[e];
@@ -748,13 +823,12 @@ class EngineImpl final : public Engine {
     in.meff = mi * mj / (mi + mj);
     ContactOutput<Dim> co;
     double* sh = Friction ? &shear_[e * H] : nullptr;
-    evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
+    evaluate_contact<Dim, Law, Friction, false, true>(law_, in, sh, dt, update, co);
     sliding_[e] = co.sliding;
-    for (int d = 0; d < Dim; ++d) out.f[d] = co.f[d];
-    for (int d = 0; d < R; ++d) out.tor[d] = co.tor[d];
-    const double frac = co.overlap / (2.0 * std::min(radi, radj));
-    if (frac > my_worst) { my_worst = frac; my_e = e; }
-    if constexpr (Ledger) {
+    for (int d = 0; d < Dim; ++d) pair_f_[d][e] = co.f[d];
+    for (int d = 0; d < R; ++d) pair_t_[d][e] = co.tor[d];
+    pair_frac_[e] = co.overlap / (2.0 * std::min(radi, radj));
+    {
       // the spring's power and energy now (from the kernel's numbers), kept for the next step
       double* cache = &pair_spring_[e * (Dim + 1)];
       const double fs = spring_force(co.overlap, co.scale);
@@ -772,6 +846,107 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // The grain-grain entries [e0, e1) without the ledger, in one loop the compiler
+  // vectorises across entries (8 lanes of AVX-512 here; `ivdep`, as `omp simd` would make the
+  // contact structs per-lane arrays in memory). Every entry is
+  // evaluated and the open ones' results are selected away, so there is no branch on
+  // "touching" to mispredict. The arithmetic is evaluate_contact's, lane by lane, so the
+  // results are bitwise those of a loop over single entries (no fused multiply-add:
+  // -ffp-contract=off; a non-periodic axis has offset 0, and x_j + 0 is x_j). Everything the
+  // loop reads or writes is 8 bytes wide (indices, flags, offsets), so that it runs 8 lanes of
+  // doubles: one 1-byte or 4-byte array sets 64 or 16 lanes, and the registers spill.
+  template <bool Update>
+  void pair_lanes(std::size_t e0, std::size_t e1) {
+    const double dt = cfg_.dt;
+    const Law law = law_;
+    // per-axis arrays as named pointers, indexed by axis in straight-line code: GCC 12 does
+    // not vectorise the loop when they sit in an array, are chosen by a loop index or are
+    // captured by a lambda (it then reloads the pointers in every lane)
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+    const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
+    const double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
+    const double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    const double *vd0 = nullptr, *vd1 = nullptr, *vd2 = nullptr, *wd0 = nullptr, *wd1 = nullptr, *wd2 = nullptr;
+    if constexpr (Law::full_step_dashpot) {
+      vd0 = vd_[0].data(); vd1 = vd_[D1].data(); vd2 = vd_[D2].data();
+      wd0 = wd_[0].data(); wd1 = wd_[R1].data(); wd2 = wd_[R2].data();
+    }
+    double *f0 = pair_f_[0].data(), *f1 = pair_f_[D1].data(), *f2 = pair_f_[D2].data();
+    double *t0 = pair_t_[0].data(), *t1 = pair_t_[R1].data(), *t2 = pair_t_[R2].data();
+    const double* rad = radius_.data();
+    const double* mass = mass_.data();
+    const Index* ni = nbr_i_.data();
+    const Index* nj = nbr_j_.data();
+    const double* off = nbr_off_.data();
+    double* shear = Friction ? shear_.data() : nullptr;
+    Index* touching = touching_.data();
+    Index* sliding = sliding_.data();
+    double* frac = pair_frac_.data();
+#pragma GCC ivdep
+    for (std::size_t e = e0; e < e1; ++e) {
+      const Index i = ni[e], j = nj[e];
+      ContactInput<Dim> in;
+      const double* off_e = off + e * Dim;
+      in.del[0] = x0[i] - (x0[j] + off_e[0]);
+      in.del[1] = x1[i] - (x1[j] + off_e[1]);
+      if constexpr (Dim == 3) in.del[2] = x2[i] - (x2[j] + off_e[D2]);
+      in.rsq = rsq_of(in.del);
+      in.radi = rad[i];
+      in.radj = rad[j];
+      const double radsum = in.radi + in.radj;
+      const bool touch = in.rsq < radsum * radsum;
+      in.vr[0] = v0[i] - v0[j];
+      in.vr[1] = v1[i] - v1[j];
+      if constexpr (Dim == 3) in.vr[2] = v2[i] - v2[j];
+      in.wi[0] = w0[i]; in.wj[0] = w0[j];
+      if constexpr (R == 3) { in.wi[1] = w1[i]; in.wj[1] = w1[j]; in.wi[2] = w2[i]; in.wj[2] = w2[j]; }
+      if constexpr (Law::full_step_dashpot) {
+        in.vd[0] = vd0[i] - vd0[j];
+        in.vd[1] = vd1[i] - vd1[j];
+        if constexpr (Dim == 3) in.vd[2] = vd2[i] - vd2[j];
+        in.wdi[0] = wd0[i]; in.wdj[0] = wd0[j];
+        if constexpr (R == 3) { in.wdi[1] = wd1[i]; in.wdj[1] = wd1[j]; in.wdi[2] = wd2[i]; in.wdj[2] = wd2[j]; }
+      }
+      const double mi = mass[i], mj = mass[j];
+      in.meff = mi * mj / (mi + mj);
+      double sh[Dim];
+      if constexpr (Friction) for (int d = 0; d < Dim; ++d) sh[d] = shear[e * H + d];
+      ContactOutput<Dim> co;
+      evaluate_contact<Dim, Law, Friction, false, false>(law, in, sh, dt, Update, co);
+      if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear[e * H + d] = touch ? sh[d] : 0.0;
+      touching[e] = touch;
+      sliding[e] = touch && co.sliding;
+      f0[e] = touch ? co.f[0] : 0.0;
+      f1[e] = touch ? co.f[1] : 0.0;
+      if constexpr (Dim == 3) f2[e] = touch ? co.f[D2] : 0.0;
+      t0[e] = touch ? co.tor[0] : 0.0;
+      if constexpr (R == 3) { t1[e] = touch ? co.tor[R1] : 0.0; t2[e] = touch ? co.tor[R2] : 0.0; }
+      frac[e] = touch ? co.overlap / (2.0 * std::min(in.radi, in.radj)) : 0.0;
+    }
+  }
+
+  // Entries [e0, e1) of either kind of loop.
+  template <bool Ledger>
+  void pair_range(std::size_t e0, std::size_t e1, bool update, bool cache_valid, double& my_il) {
+    if constexpr (Ledger) {
+      if (e0 >= e1) return;
+      std::size_t i = row_of(e0);
+      for (std::size_t e = e0; e < e1; ++e) {
+        while (e >= nbr_start_[i + 1]) ++i;
+        pair_entry_ledger(i, radius_[i], e, update, cache_valid, my_il);
+      }
+    } else {
+      (void)cache_valid; (void)my_il;
+      if (update) pair_lanes<true>(e0, e1);
+      else pair_lanes<false>(e0, e1);
+    }
+  }
+
+  // The row of entry e.
+  std::size_t row_of(std::size_t e) const {
+    return static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), e) - nbr_start_.begin()) - 1;
+  }
+
   template <bool Ledger>
   void compute_forces_impl(bool update) {
     if constexpr (Law::full_step_dashpot) predict_dashpot_velocities(update);
@@ -781,41 +956,56 @@ class EngineImpl final : public Engine {
     bad_frac_ = 0;
     double il = 0;
     const bool cache_valid = spring_cache_valid_;
+    const std::size_t m = nbr_j_.size();
     // One thread and no ledger (LAMMPS's kind of run): the forces are added to both grains
-    // as each contact is computed, in the order the gather below sums them (the
-    // transposed entries, then the row's), so the result is bitwise the same for any
-    // thread count (tests/physics/threads_test.cpp).
+    // entry by entry, in the order the gather below sums them (the transposed entries,
+    // then the row's), so the result is bitwise the same for any thread count
+    // (tests/physics/threads_test.cpp).
     const bool direct = !Ledger && (n_ <= kParallelMin || omp_get_max_threads() == 1);
     if (direct) {
-      for (int d = 0; d < Dim; ++d) std::fill(f_[d].begin(), f_[d].end(), 0.0);
-      for (int d = 0; d < R; ++d) std::fill(t_[d].begin(), t_[d].end(), 0.0);
+      pair_range<Ledger>(0, m, update, cache_valid, il);
+      // The sums go into one record per grain (force, torque: one cache line per partner
+      // instead of one per component array), copied into f_ and t_ afterwards. Row i's own
+      // sums stay in registers: every entry naming i as partner lies in an earlier row, so
+      // its record is complete up to them here and the additions keep their order.
+      constexpr int S = Dim + R;
+      acc_.assign(n_ * S, 0.0);
+      double* acc = acc_.data();
       for (std::size_t i = 0; i < n_; ++i) {
         const double radi = radius_[i];
+        double* ai = acc + i * S;
+        double fi[Dim], ti[R];
+        for (int d = 0; d < Dim; ++d) fi[d] = ai[d];
+        for (int d = 0; d < R; ++d) ti[d] = ai[Dim + d];
         for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
-          pair_entry<Ledger>(i, radi, e, update, cache_valid, worst, worst_e, il);
-          const PairResult& o = pair_out_[e];
-          const std::uint32_t j = nbr_j_[e];
+          const Index j = nbr_j_[e];
           const double radj = radius_[j];
-          for (int d = 0; d < Dim; ++d) { f_[d][j] -= o.f[d]; f_[d][i] += o.f[d]; }
-          for (int d = 0; d < R; ++d) { t_[d][j] -= radj * o.tor[d]; t_[d][i] -= radi * o.tor[d]; }
+          double* aj = acc + j * S;
+          for (int d = 0; d < Dim; ++d) { aj[d] -= pair_f_[d][e]; fi[d] += pair_f_[d][e]; }
+          for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * pair_t_[d][e]; ti[d] -= radi * pair_t_[d][e]; }
+          if (pair_frac_[e] > worst) { worst = pair_frac_[e]; worst_e = e; }
         }
+        for (int d = 0; d < Dim; ++d) ai[d] = fi[d];
+        for (int d = 0; d < R; ++d) ai[Dim + d] = ti[d];
+      }
+      for (std::size_t i = 0; i < n_; ++i) {
+        for (int d = 0; d < Dim; ++d) f_[d][i] = acc[i * S + d];
+        for (int d = 0; d < R; ++d) t_[d][i] = acc[i * S + Dim + d];
       }
     } else {
+    build_transposed();
 #pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
       std::size_t my_e = 0;
       double my_il = 0;
-#pragma omp for schedule(static) nowait
-      for (std::size_t i = 0; i < n_; ++i) {
-        const double radi = radius_[i];
-        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
-          pair_entry<Ledger>(i, radi, e, update, cache_valid, my_worst, my_e, my_il);
-      }
-#pragma omp critical
       {
-        if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
-        il += my_il;
+        // equal shares of entries, on 8-entry boundaries (whole vectors)
+        const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+        const std::size_t share = (m / nt + 7) / 8 * 8;
+        const std::size_t e0 = std::min(m, t * share), e1 = t + 1 == nt ? m : std::min(m, (t + 1) * share);
+        pair_range<Ledger>(e0, e1, update, cache_valid, my_il);
       }
 #pragma omp barrier
       // gather in a fixed order: transposed entries (i as partner, in entry order) then the
@@ -828,26 +1018,29 @@ class EngineImpl final : public Engine {
         const double radi = radius_[i];
         for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) {
           const std::size_t e = rev_entry_[k];
-          const PairResult& o = pair_out_[e];
-          for (int d = 0; d < Dim; ++d) fi[d] -= o.f[d];
-          for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
+          for (int d = 0; d < Dim; ++d) fi[d] -= pair_f_[d][e];
+          for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
           if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
         }
         for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
-          const PairResult& o = pair_out_[e];
-          for (int d = 0; d < Dim; ++d) fi[d] += o.f[d];
-          for (int d = 0; d < R; ++d) ti[d] -= radi * o.tor[d];
+          for (int d = 0; d < Dim; ++d) fi[d] += pair_f_[d][e];
+          for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
           if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
+          if (pair_frac_[e] > my_worst) { my_worst = pair_frac_[e]; my_e = e; }
         }
         for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
         if constexpr (Ledger) if (update) dissipated_[i] += di;
       }
+#pragma omp critical
+      {
+        if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
+        il += my_il;
+      }
     }
     }
     if (worst > 0) {
-      // entry -> its row
-      std::size_t i = static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), worst_e) - nbr_start_.begin()) - 1;
+      const std::size_t i = row_of(worst_e);
       note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
     }
     if constexpr (Ledger) if (update) ledger_acc_.integration_loss += il;
@@ -1164,7 +1357,7 @@ class EngineImpl final : public Engine {
 
   // Power of one contact's stored dashpot forces (dashpot_power) at those velocities.
   void pair_dashpot_power(std::size_t i, std::size_t e, bool ahead, double* p) const {
-    const std::uint32_t j = nbr_j_[e];
+    const Index j = nbr_j_[e];
     double del[Dim], vr[Dim], wi[R], wj[R];
     pair_del(i, e, del);
     for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
@@ -1415,10 +1608,26 @@ class EngineImpl final : public Engine {
   std::vector<std::uint32_t> cell_items_;
 
   std::vector<std::size_t> nbr_start_{0}, rev_start_;
-  std::vector<std::uint32_t> nbr_j_, rev_entry_;
-  std::vector<std::int8_t> nbr_shift_;
-  std::vector<PairResult> pair_out_;
-  std::vector<std::uint8_t> touching_, sliding_;
+  std::vector<Index> nbr_j_;
+  std::vector<std::uint32_t> rev_entry_;
+  bool rev_built_ = false;
+  std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
+  std::vector<std::vector<Index>> scratch_j_;    // build_lists: each thread's rows
+  std::vector<std::vector<double>> scratch_off_;  // rev_start_, rev_entry_ are those of the current lists
+  // the lists before a rebuild that keeps the grain order (save_history)
+  bool old_rows_ = false;
+  std::vector<std::size_t> old_start_;
+  std::vector<Index> old_j_, old_touching_;
+  std::vector<double> old_shear_, old_spring_;
+  std::vector<double> nbr_off_;  // m: periodic image offset of j per axis (shift times box length)
+  std::vector<Index> nbr_i_;     // the row of each entry (the lane loop's i)
+  // each entry's contact result, structure of arrays (the lane loop writes them in lanes):
+  // force on the row's grain (N), torque factor (N, times -radius on each grain), and the
+  // overlap as a fraction of the smaller diameter (0 when open)
+  std::array<std::vector<double>, Dim> pair_f_;
+  std::array<std::vector<double>, R> pair_t_;
+  std::vector<double> pair_frac_;
+  std::vector<Index> touching_, sliding_;
   std::vector<double> shear_, pair_diss_, pair_damp_, pair_fd_;
   std::vector<double> pair_spring_;  // ledger: cached_spring_loss's cache per entry
   bool spring_cache_valid_ = false;  // pair_spring_ holds the last evaluation of these lists
@@ -1525,10 +1734,10 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t e2 = nbr_start_[i]; e2 < nbr_start_[i + 1]; ++e2) {
       if (!touching_[e2]) continue;
-      const std::uint32_t j = nbr_j_[e2];
+      const Index j = nbr_j_[e2];
       double del[Dim];
       for (int d = 0; d < Dim; ++d)
-        del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + static_cast<double>(nbr_shift_[e2 * Dim + d]) * len_[d]) : x_[d][i] - x_[d][j];
+        del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + nbr_off_[e2 * Dim + d]) : x_[d][i] - x_[d][j];
       const double r = std::sqrt(rsq_of(del));
       const double rs = radius_[i] + radius_[j];
       if (r >= rs) continue;
@@ -1644,12 +1853,14 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   for (std::size_t i = 0; i < n_; ++i) {
     for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
       if (!touching_[e]) continue;
-      const std::uint32_t j = nbr_j_[e];
+      const Index j = nbr_j_[e];
       double del[Dim];
       pair_del(i, e, del);
       double ov = radius_[i] + radius_[j] - std::sqrt(rsq_of(del));
       if (ov <= 0) continue;
-      push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), del, pair_out_[e].f, ov, sliding_[e]);
+      double f[Dim];
+      for (int d = 0; d < Dim; ++d) f[d] = pair_f_[d][e];
+      push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), del, f, ov, sliding_[e]);
     }
   }
   for (std::size_t e = 0; e < body_grain_.size(); ++e) {

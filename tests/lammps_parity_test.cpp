@@ -119,34 +119,40 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
   lr.steps = 1000;
   LammpsResult ref = run_lammps(lr);
 
-  auto engine = make_engine(c.dim, c.law, true, cfg, read.particles);
-  engine->setup();
-  engine->advance(lr.steps);
-  Snapshot s;
-  SnapshotFields all;
-  all.velocities = true;
-  engine->snapshot(all, s);
+  // Both force loops: the ledger's per-entry one and the lane loop (no ledger, as in the
+  // speed comparison against LAMMPS, BENCHMARKS.md table 1).
+  for (bool ledger : {true, false}) {
+    SCOPED_TRACE(ledger ? "with the energy ledger" : "without the ledger (lane loop)");
+    cfg.ledger = ledger;
+    auto engine = make_engine(c.dim, c.law, true, cfg, read.particles);
+    engine->setup();
+    engine->advance(lr.steps);
+    Snapshot s;
+    SnapshotFields all;
+    all.velocities = true;
+    engine->snapshot(all, s);
 
-  ASSERT_EQ(s.particle_count(), ref.atoms.size());
-  double worst = 0;
-  long long worst_id = -1;
-  const double dmin = 0.2;
-  for (std::size_t k = 0; k < s.particle_count(); ++k) {
-    const auto& a = ref.atoms.at(s.id[k]);
-    for (int d = 0; d < c.dim; ++d) {
-      double diff = s.position[3 * k + d] - a.x[d];
-      double len = hi[d] - lo[d];
-      if (cfg.periodic[d]) diff -= len * std::nearbyint(diff / len);
-      if (std::fabs(diff) > worst) { worst = std::fabs(diff); worst_id = s.id[k]; }
+    ASSERT_EQ(s.particle_count(), ref.atoms.size());
+    double worst = 0;
+    long long worst_id = -1;
+    const double dmin = 0.2;
+    for (std::size_t k = 0; k < s.particle_count(); ++k) {
+      const auto& a = ref.atoms.at(s.id[k]);
+      for (int d = 0; d < c.dim; ++d) {
+        double diff = s.position[3 * k + d] - a.x[d];
+        double len = hi[d] - lo[d];
+        if (cfg.periodic[d]) diff -= len * std::nearbyint(diff / len);
+        if (std::fabs(diff) > worst) { worst = std::fabs(diff); worst_id = s.id[k]; }
+      }
     }
+    RecordProperty(ledger ? "max_position_error_over_d" : "max_position_error_over_d_lane_loop", std::to_string(worst / dmin));
+    std::printf("[%s%s] max |dx|/D = %.3g (id %lld); wall force crater %.10g lammps %.10g\n", c.name,
+                ledger ? "" : ", lane loop", worst / dmin, worst_id, engine->wall_force()[c.dim - 1], ref.wall_force[c.dim - 1]);
+    EXPECT_LT(worst / dmin, 1e-8) << "particle " << worst_id;
+    const double fw = engine->wall_force()[c.dim - 1], fl = ref.wall_force[c.dim - 1];
+    EXPECT_GT(std::fabs(fl), 0.0);
+    EXPECT_LT(std::fabs(fw - fl), 1e-6 * std::fabs(fl));
   }
-  RecordProperty("max_position_error_over_d", std::to_string(worst / dmin));
-  std::printf("[%s] max |dx|/D = %.3g (id %lld); wall force crater %.10g lammps %.10g\n", c.name, worst / dmin,
-              worst_id, engine->wall_force()[c.dim - 1], ref.wall_force[c.dim - 1]);
-  EXPECT_LT(worst / dmin, 1e-8) << "particle " << worst_id;
-  const double fw = engine->wall_force()[c.dim - 1], fl = ref.wall_force[c.dim - 1];
-  EXPECT_GT(std::fabs(fl), 0.0);
-  EXPECT_LT(std::fabs(fw - fl), 1e-6 * std::fabs(fl));
 }
 
 INSTANTIATE_TEST_SUITE_P(

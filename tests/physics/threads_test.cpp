@@ -6,7 +6,7 @@
 // 4212 (3D) grains, above the size where the loops go parallel, collapsing
 // under gravity with friction, then an intruder falling into it, 3000 + 1500 steps, which
 // includes Verlet-list rebuilds, the spatial re-sort every 1000 steps and the intruder's
-// own list.
+// own list. Also: the lane loop (no ledger) against the per-entry loop (ledger), bitwise.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -28,13 +28,15 @@ struct Result {
   std::int64_t rebuilds = 0;
 };
 
-Result run(int threads, int dim, ContactLaw law, bool ledger) {
+Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = false, bool clip = false) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   // above the engine's kParallelMin (4000 grains), below which every loop runs on one thread
   const int cols = dim == 2 ? 80 : 18, layers = dim == 2 ? 52 : 13;
   EngineConfig cfg = column_config(dim, cols, layers);
   cfg.ledger = ledger;  // without it one thread adds each contact's force at once (engine_impl.hpp)
+  cfg.full_step_dashpot = full_step;
+  cfg.clip_normal_force = clip;
   if (law == ContactLaw::hertz) {  // Pa and 1/(s m): about the Hooke contact at 1 mm overlap
     cfg.k_n = 2e5 / std::sqrt(0.05 * 1e-3);
     cfg.k_t = cfg.k_n * 2.0 / 7.0;
@@ -89,6 +91,24 @@ TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdentical3DHertz) { check(3, Contact
 TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdenticalWithoutLedger) {
   check(2, ContactLaw::hooke, false);
   check(3, ContactLaw::hooke, false);
+}
+
+// The run without the ledger goes through the vectorised lane loop (engine_impl.hpp
+// pair_lanes), the run with it through the per-entry loop: the same evaluate_contact lane
+// by lane, so the trajectories must be bitwise equal (the ledger only observes).
+void check_lanes(int dim, ContactLaw law, bool full_step = false, bool clip = false) {
+  const Result lanes = run(1, dim, law, false, full_step, clip), entries = run(1, dim, law, true, full_step, clip);
+  ASSERT_EQ(lanes.snap.id, entries.snap.id);
+  EXPECT_TRUE(same_bits(lanes.snap.position, entries.snap.position));
+  EXPECT_TRUE(same_bits(lanes.snap.velocity, entries.snap.velocity));
+  EXPECT_TRUE(same_bits(lanes.snap.omega, entries.snap.omega));
+  EXPECT_EQ(lanes.rebuilds, entries.rebuilds);
+}
+TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoop2DHooke) { check_lanes(2, ContactLaw::hooke); }
+TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoop3DHertz) { check_lanes(3, ContactLaw::hertz); }
+TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoopFullStepClipped) {
+  check_lanes(2, ContactLaw::hooke, true, true);
+  check_lanes(3, ContactLaw::hertz, true, false);
 }
 
 }  // namespace
