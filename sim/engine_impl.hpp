@@ -503,7 +503,8 @@ class EngineImpl final : public Engine {
         nbr_i_.resize(m);
         for (int d = 0; d < Dim; ++d) pair_f_[d].resize(m);
         for (int d = 0; d < R; ++d) pair_t_[d].resize(m);
-        pair_frac_.resize(m);
+        pair_ov_.resize(m);
+        pair_meff_.resize(m);
         assign_with_room(touching_, m, Index{0});
         assign_with_room(sliding_, m, Index{0});
         if constexpr (Friction) assign_with_room(shear_, m * H, 0.0);
@@ -535,6 +536,11 @@ class EngineImpl final : public Engine {
         }
         nbr_j_[k] = j;
         for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = sh[d];
+      }
+      for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
+        const Index j = nbr_j_[e];
+        const double mi = mass_[i], mj = mass_[j];
+        pair_meff_[e] = mi * mj / (mi + mj);
       }
       if (old_rows_) {
         // merge with the old row: same grains, both sorted by partner
@@ -773,7 +779,7 @@ class EngineImpl final : public Engine {
   }
 
   // One grain-grain entry e of row i with the energy ledger: the contact (or its opening),
-  // its result in pair_f_, pair_t_, pair_frac_, and what the ledger needs; Verlet's spring
+  // its result in pair_f_, pair_t_, pair_ov_, and what the ledger needs; Verlet's spring
   // error of the step accumulates into il.
   [[gnu::always_inline]] inline void pair_entry_ledger(std::size_t i, double radi, std::size_t e, bool update, bool cache_valid,
                                                        double& my_il) {
@@ -804,7 +810,7 @@ class EngineImpl final : public Engine {
       if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear_[e * H + d] = 0.0;
       for (int d = 0; d < Dim; ++d) pair_f_[d][e] = 0;
       for (int d = 0; d < R; ++d) pair_t_[d][e] = 0;
-      pair_frac_[e] = 0;
+      pair_ov_[e] = 0;
       return;
     }
     const bool was_touching = touching_[e];
@@ -827,7 +833,7 @@ class EngineImpl final : public Engine {
     sliding_[e] = co.sliding;
     for (int d = 0; d < Dim; ++d) pair_f_[d][e] = co.f[d];
     for (int d = 0; d < R; ++d) pair_t_[d][e] = co.tor[d];
-    pair_frac_[e] = co.overlap / (2.0 * std::min(radi, radj));
+    pair_ov_[e] = co.overlap;
     {
       // the spring's power and energy now (from the kernel's numbers), kept for the next step
       double* cache = &pair_spring_[e * (Dim + 1)];
@@ -873,15 +879,15 @@ class EngineImpl final : public Engine {
     }
     double *f0 = pair_f_[0].data(), *f1 = pair_f_[D1].data(), *f2 = pair_f_[D2].data();
     double *t0 = pair_t_[0].data(), *t1 = pair_t_[R1].data(), *t2 = pair_t_[R2].data();
-    const double* rad = radius_.data();
-    const double* mass = mass_.data();
     const Index* ni = nbr_i_.data();
     const Index* nj = nbr_j_.data();
     const double* off = nbr_off_.data();
     double* shear = Friction ? shear_.data() : nullptr;
     Index* touching = touching_.data();
     Index* sliding = sliding_.data();
-    double* frac = pair_frac_.data();
+    double* ovo = pair_ov_.data();
+    const double* rad = radius_.data();
+    const double* pmeff = pair_meff_.data();
 #pragma GCC ivdep
     for (std::size_t e = e0; e < e1; ++e) {
       const Index i = ni[e], j = nj[e];
@@ -907,8 +913,7 @@ class EngineImpl final : public Engine {
         in.wdi[0] = wd0[i]; in.wdj[0] = wd0[j];
         if constexpr (R == 3) { in.wdi[1] = wd1[i]; in.wdj[1] = wd1[j]; in.wdi[2] = wd2[i]; in.wdj[2] = wd2[j]; }
       }
-      const double mi = mass[i], mj = mass[j];
-      in.meff = mi * mj / (mi + mj);
+      in.meff = pmeff[e];
       double sh[Dim];
       if constexpr (Friction) for (int d = 0; d < Dim; ++d) sh[d] = shear[e * H + d];
       ContactOutput<Dim> co;
@@ -921,7 +926,7 @@ class EngineImpl final : public Engine {
       if constexpr (Dim == 3) f2[e] = touch ? co.f[D2] : 0.0;
       t0[e] = touch ? co.tor[0] : 0.0;
       if constexpr (R == 3) { t1[e] = touch ? co.tor[R1] : 0.0; t2[e] = touch ? co.tor[R2] : 0.0; }
-      frac[e] = touch ? co.overlap / (2.0 * std::min(in.radi, in.radj)) : 0.0;
+      ovo[e] = touch ? co.overlap : 0.0;
     }
   }
 
@@ -940,6 +945,12 @@ class EngineImpl final : public Engine {
       if (update) pair_lanes<true>(e0, e1);
       else pair_lanes<false>(e0, e1);
     }
+  }
+
+  // Entry e's overlap as a fraction of the smaller diameter, if larger than `worst`.
+  void note_fraction(std::size_t e, double radi, double radj, double& worst, std::size_t& worst_e) const {
+    const double frac = pair_ov_[e] / (2.0 * std::min(radi, radj));
+    if (frac > worst) { worst = frac; worst_e = e; }
   }
 
   // The row of entry e.
@@ -962,6 +973,9 @@ class EngineImpl final : public Engine {
     // then the row's), so the result is bitwise the same for any thread count
     // (tests/physics/threads_test.cpp).
     const bool direct = !Ledger && (n_ <= kParallelMin || omp_get_max_threads() == 1);
+    // the largest overlap fraction ov / (2 min(r_i, r_j)) is worked out only for entries
+    // that could beat the running largest: ov / (2 r_min) bounds it (margin for rounding)
+    const double bound_d = 2.0 * min_radius_ * (1.0 - 1e-12);
     if (direct) {
       pair_range<Ledger>(0, m, update, cache_valid, il);
       // The sums go into one record per grain (force, torque: one cache line per partner
@@ -983,7 +997,7 @@ class EngineImpl final : public Engine {
           double* aj = acc + j * S;
           for (int d = 0; d < Dim; ++d) { aj[d] -= pair_f_[d][e]; fi[d] += pair_f_[d][e]; }
           for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * pair_t_[d][e]; ti[d] -= radi * pair_t_[d][e]; }
-          if (pair_frac_[e] > worst) { worst = pair_frac_[e]; worst_e = e; }
+          if (pair_ov_[e] > worst * bound_d) note_fraction(e, radi, radj, worst, worst_e);
         }
         for (int d = 0; d < Dim; ++d) ai[d] = fi[d];
         for (int d = 0; d < R; ++d) ai[Dim + d] = ti[d];
@@ -1026,7 +1040,7 @@ class EngineImpl final : public Engine {
           for (int d = 0; d < Dim; ++d) fi[d] += pair_f_[d][e];
           for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
           if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
-          if (pair_frac_[e] > my_worst) { my_worst = pair_frac_[e]; my_e = e; }
+          if (pair_ov_[e] > my_worst * bound_d) note_fraction(e, radi, radius_[nbr_j_[e]], my_worst, my_e);
         }
         for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
@@ -1626,7 +1640,10 @@ class EngineImpl final : public Engine {
   // overlap as a fraction of the smaller diameter (0 when open)
   std::array<std::vector<double>, Dim> pair_f_;
   std::array<std::vector<double>, R> pair_t_;
-  std::vector<double> pair_frac_;
+  std::vector<double> pair_ov_;  // m: the overlap (0 when open)
+  // m: the entry's effective mass m_i m_j / (m_i + m_j), kg, fixed per list (a contiguous
+  // load in the lane loop instead of two gathers and a division)
+  std::vector<double> pair_meff_;
   std::vector<Index> touching_, sliding_;
   std::vector<double> shear_, pair_diss_, pair_damp_, pair_fd_;
   std::vector<double> pair_spring_;  // ledger: cached_spring_loss's cache per entry
