@@ -22,6 +22,8 @@ const char* const kRenderHelp =
     "                     (repeatable; default force-chains)\n"
     "  --size WxH         frame size in pixels, even, up to 7680x4320 (default 1920x1080)\n"
     "  --fps N            video frame rate, 1..240 (default 30)\n"
+    "  --preset P         x264 preset: ultrafast, superfast, veryfast (default), faster,\n"
+    "                     fast, medium; faster presets write larger files\n"
     "  --magnify X        displacement arrows: length = X |u| (default 40, as the study)\n"
     "  --threshold X      force chains: hide contacts with f/<f> < X (default 0)\n"
     "  --quantity Q       quantity view: speed | dissipated | pressure (default speed)\n"
@@ -127,6 +129,7 @@ RenderCommand parse_render_arguments(const std::vector<std::string>& args) {
     if (a == "--view") views.push_back(parse_view_kind(value(), "--view"));
     else if (a == "--size") parse_frame_size(value(), o.width, o.height);
     else if (a == "--fps") o.fps = integer(a, value());
+    else if (a == "--preset") o.preset = value();
     else if (a == "--magnify") o.magnify = number(a, value());
     else if (a == "--threshold") o.threshold = number(a, value());
     else if (a == "--quantity") o.quantity = value();

@@ -30,8 +30,9 @@ variant energy_csv sed -e 's/^energy_csv = false/energy_csv = true/'
 variant hdf5_100 sed -e 's/^energy_csv = false/energy_csv = false\nhdf5_interval = 100/'
 variant vtu_100 sed -e 's/^energy_csv = false/energy_csv = false\nvtu_interval = 100/'
 variant video_100 sh -c 'cat; printf "\n[[video]]\nview = \"force-chains\"\ninterval = 100\n"'
+variant video_100_ultrafast sh -c 'cat; printf "\n[[video]]\nview = \"force-chains\"\ninterval = 100\npreset = \"ultrafast\"\n"'
 variant video_100_540p sh -c 'cat; printf "\n[[video]]\nview = \"force-chains\"\ninterval = 100\nwidth = 960\nheight = 540\n"'
-names="lean frictionless energy_csv hdf5_100 vtu_100 video_100 video_100_540p"
+names="lean frictionless energy_csv hdf5_100 vtu_100 video_100 video_100_ultrafast video_100_540p"
 for n in $names; do $crater info "$work/$n.toml" > /dev/null; done   # every variant parses
 [ -n "${CHECK_ONLY:-}" ] && exit 0
 : > "$work/times.txt"
@@ -58,6 +59,7 @@ what = {
     'hdf5_100': '+ run.h5 frame every 100 steps (deflate 1; the frame needs the ledger)',
     'vtu_100': '+ VTU frame every 100 steps (LZ4; the frame needs the ledger)',
     'video_100': '+ in-situ force-chain video, 1920x1080 frame every 100 steps',
+    'video_100_ultrafast': '+ the same 1080p video encoded with preset = "ultrafast"',
     'video_100_540p': '+ in-situ force-chain video, 960x540 frame every 100 steps',
 }
 lean = statistics.median(by['lean'])

@@ -14,7 +14,7 @@
 
 namespace crater {
 
-FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int height, int fps)
+FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset)
     : path_(path), width_(width), height_(height) {
   if (width % 2 || height % 2 || width <= 0 || height <= 0)
     throw std::runtime_error("video " + path + ": frame size must be even, got " + std::to_string(width) + "x" +
@@ -45,7 +45,7 @@ FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int hei
     if (null_fd >= 0) dup2(null_fd, STDOUT_FILENO);
     // -nostdin is not used: stdin is the video. yuv420p and even sizes: what players accept.
     execlp("ffmpeg", "ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
-           "-s", size.c_str(), "-r", rate.c_str(), "-i", "-", "-an", "-c:v", "libx264", "-preset", "veryfast",
+           "-s", size.c_str(), "-r", rate.c_str(), "-i", "-", "-an", "-c:v", "libx264", "-preset", preset.c_str(),
            "-crf", "18", "-pix_fmt", "yuv420p", "-movflags", "+faststart", path.c_str(), static_cast<char*>(nullptr));
     const char* msg = "crater: cannot run ffmpeg (is it installed? scripts/install-deps.sh)\n";
     if (::write(STDERR_FILENO, msg, std::strlen(msg)) < 0) {}

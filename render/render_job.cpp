@@ -43,7 +43,7 @@ std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, c
     return 1;
   }
   if (total == 0) throw InputError(job.input + ": has no frames to render");
-  FfmpegVideoWriter writer(job.output, job.options.width, job.options.height, job.options.fps);
+  FfmpegVideoWriter writer(job.output, job.options.width, job.options.height, job.options.fps, job.options.preset);
   for (std::size_t k = 0; k < total; ++k) {
     renderer.render(source.read(k));
     writer.write(renderer.rgb());

@@ -73,6 +73,7 @@ void RenderOptions::validate() const {
     throw size_error("has an odd side; H.264 yuv420p needs even width and height");
   if (views.empty()) throw InputError(std::string("--view: at least one view is needed; allowed: ") + kViewNames);
   if (fps < 1 || fps > 240) throw InputError("--fps: " + std::to_string(fps) + " is out of range 1..240");
+  if (!is_x264_preset(preset)) throw InputError("--preset: '" + preset + "' is not an x264 preset; allowed: " + kX264Presets);
   if (!(magnify > 0)) throw InputError("--magnify: must be > 0 (the study uses 40)");
   if (!(threshold >= 0)) throw InputError("--threshold: must be >= 0 (a fraction of the mean force <f>)");
   if (quantity != "speed" && quantity != "dissipated" && quantity != "pressure")

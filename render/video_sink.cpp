@@ -13,6 +13,7 @@ RenderOptions render_options_from(const VideoSpec& spec) {
   o.width = spec.width;
   o.height = spec.height;
   o.fps = spec.fps;
+  o.preset = spec.preset;
   o.magnify = spec.magnify;
   o.quantity = spec.quantity;
   o.threshold = spec.threshold;
@@ -48,7 +49,7 @@ void VideoSink::begin(const RunInfo& info) {
   resolved_path_ = out.string();
   const std::string name = info.scene ? info.scene->name : std::string();
   renderer_ = std::make_unique<FrameRenderer>(options_, labels_from(name, info.derived));
-  writer_ = std::make_unique<FfmpegVideoWriter>(resolved_path_, options_.width, options_.height, options_.fps);
+  writer_ = std::make_unique<FfmpegVideoWriter>(resolved_path_, options_.width, options_.height, options_.fps, options_.preset);
 }
 
 void VideoSink::write(const Snapshot& frame) {

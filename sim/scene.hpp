@@ -100,7 +100,13 @@ struct VideoSpec {
   std::string quantity = "speed";
   double threshold = 0.0;             // f/<f> below which contacts are not drawn
   std::string camera = "bed";         // bed or follow
+  std::string preset = "veryfast";    // x264 preset (kX264Presets): speed of encoding against file size
 };
+
+// The x264 presets a video may be encoded with, fastest (largest file) first, as the
+// message of an error lists them; and whether `name` is one.
+inline constexpr const char* kX264Presets = "ultrafast, superfast, veryfast, faster, fast, medium";
+bool is_x264_preset(const std::string& name);
 
 struct GuardSpec {
   double max_overlap = 0.5;           // fraction of the smaller diameter

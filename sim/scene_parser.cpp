@@ -436,6 +436,10 @@ Scene parse_scene(const std::string& text, const std::string& path) {
         v.quantity = *q;
       }
       if (auto th = number("threshold")) { if (!(*th >= 0)) throw InputError(line("threshold") + " = " + fmt_num(*th) + ": must be >= 0"); v.threshold = *th; }
+      if (auto pr = str("preset")) {
+        if (!is_x264_preset(*pr)) throw InputError(line("preset") + " = \"" + *pr + "\": must be one of " + kX264Presets);
+        v.preset = *pr;
+      }
       if (auto cam = str("camera")) {
         if (*cam != "bed" && *cam != "follow") throw InputError(line("camera") + " = \"" + *cam + "\": must be \"bed\" or \"follow\"");
         v.camera = *cam;
@@ -444,6 +448,12 @@ Scene parse_scene(const std::string& text, const std::string& path) {
     }
   }
   return s;
+}
+
+bool is_x264_preset(const std::string& name) {
+  for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium"})
+    if (name == p) return true;
+  return false;
 }
 
 Scene load_scene(const std::string& path) {

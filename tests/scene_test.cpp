@@ -116,6 +116,7 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"bad dashpot", edit("k_n = 2e5", "k_n = 2e5\ndashpot = \"midpoint\""), R"(\[contact\] dashpot = "midpoint": must be "half_step" \(LAMMPS\) or "full_step")"},
       {"odd video size", edit("", "[[video]]\nview = \"force-chains\"\nwidth = 1921"), R"(\[\[video\]\] width = 1921: must be even)"},
       {"bad view", edit("", "[[video]]\nview = \"force-chain\""), R"(unknown view.*did you mean "force-chains")"},
+      {"bad preset", edit("", "[[video]]\nview = \"force-chains\"\npreset = \"quick\""), R"(\[\[video\]\] preset = "quick": must be one of ultrafast, superfast, veryfast)"},
       {"syntax", edit("count = 100", "count = = 100"), R"(bad\.toml:4:\d+: TOML syntax error)"},
       {"disc in 3D", edit("dimension = 2", "dimension = 3").replace(std::string(kGood).find("[box]"), 0, "mass_model = \"disc\"\n"), R"(disc is for 2D scenes only)"},
       {"missing bed file", edit("", "[bed]\nsource = \"lammps_data\"\nfile = \"nope.data\""), R"(\[bed\] file = ".*nope\.data": no such file)"},

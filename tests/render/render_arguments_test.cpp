@@ -55,6 +55,14 @@ TEST_F(RenderArguments, OddFrameSizeIsRefused) {
   EXPECT_NE(m.find("even"), std::string::npos) << m;
 }
 
+TEST_F(RenderArguments, UnknownPresetNamesOptionAndAllowedPresets) {
+  const auto m = error_of({run_, "--preset", "quick", "-o", (root_ / "a.mp4").string()});
+  EXPECT_NE(m.find("--preset"), std::string::npos) << m;
+  EXPECT_NE(m.find("ultrafast"), std::string::npos) << m;
+  EXPECT_EQ(parse_render_arguments({run_, "--preset", "ultrafast", "-o", (root_ / "a.mp4").string()}).jobs.at(0).options.preset,
+            "ultrafast");
+}
+
 TEST_F(RenderArguments, UnwritableOutputIsRefused) {
   fs::create_directories(root_ / "locked");
   fs::permissions(root_ / "locked", fs::perms::owner_read | fs::perms::owner_exec);

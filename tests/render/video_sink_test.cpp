@@ -25,6 +25,7 @@ TEST(VideoSink, WritesH264Yuv420pWithEveryFrame) {
   o.width = 320;
   o.height = 240;
   o.fps = 10;
+  o.preset = "ultrafast";  // the in-situ speed choice still writes H.264 yuv420p
   VideoSink sink(o, "test.mp4", 1);
   EXPECT_TRUE(sink.fields().contacts);
   EXPECT_TRUE(sink.fields().velocities);
