@@ -239,7 +239,8 @@ class EngineImpl final : public Engine {
     const double dtfrotate = dtf / cfg_.inertia_factor;
     double maxdisp2 = 0;
     std::int64_t bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : maxdisp2) if (n_ > kParallelMin)
+    int left_box = 0;  // some grain is outside the box (check_box then names it)
+#pragma omp parallel for schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       const double dtfm = dtf / mass_[i];
       double disp2 = 0;
@@ -248,6 +249,7 @@ class EngineImpl final : public Engine {
         x_[d][i] += dt * v_[d][i];
         const double u = x_[d][i] - xbuild_[d][i];
         disp2 += u * u;
+        if (outside_box(d, i)) left_box = 1;
       }
       const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
       for (int d = 0; d < R; ++d) w_[d][i] += dtirotate * t_[d][i];
@@ -263,7 +265,7 @@ class EngineImpl final : public Engine {
     ++step_;
     time_ = static_cast<double>(step_ - clock_origin_) * dt;
     if (bad >= 0) fail_state(bad);
-    check_box();
+    if (left_box) check_box();
 
     if (step_ % kSortInterval == 0) {
       resort();
@@ -340,14 +342,21 @@ class EngineImpl final : public Engine {
     throw RunError(buf);
   }
 
+  // Grain i is outside the box along d: above the top or through the floor, or beyond a
+  // side wall (periodic axes have none). Tested in the threaded position update; check_box
+  // then finds the first such grain and stops the run naming it.
+  bool outside_box(int d, std::size_t i) const {
+    const double x = x_[d][i];
+    return d == V ? (x > hi_[d] || x < lo_[d] - radius_[i])
+                  : (!periodic_[d] && (x < lo_[d] - radius_[i] || x > hi_[d] + radius_[i]));
+  }
+
   void check_box() const {
     for (std::size_t i = 0; i < n_; ++i) {
       for (int d = 0; d < Dim; ++d) {
         const double x = x_[d][i];
         if (!std::isfinite(x)) fail_state(static_cast<std::int64_t>(i));
-        bool out = d == V ? (x > hi_[d] || x < lo_[d] - radius_[i])
-                          : (!periodic_[d] && (x < lo_[d] - radius_[i] || x > hi_[d] + radius_[i]));
-        if (out) {
+        if (outside_box(d, i)) {
           static const char* axis = "xyz";
           char buf[512];
           std::snprintf(buf, sizeof buf,
@@ -1014,7 +1023,9 @@ class EngineImpl final : public Engine {
       std::size_t my_e = 0;
       double my_il = 0;
       {
-        // equal shares of entries, on 8-entry boundaries (whole vectors)
+        // equal shares of entries, on 8-entry boundaries (whole vectors); the rows of a
+        // thread's gather below are about those of its entries, so their data stays in its
+        // cache (handing out chunks dynamically measured 30% slower in 2D)
         const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
         const std::size_t share = (m / nt + 7) / 8 * 8;
