@@ -529,57 +529,7 @@ class EngineImpl final : public Engine {
       }
       std::copy(sj.begin(), sj.end(), nbr_j_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0]));
       std::copy(soff.begin(), soff.end(), nbr_off_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0] * Dim));
-    for (std::size_t i = r0; i < r1; ++i) {
-      std::size_t b = nbr_start_[i];
-      std::fill(nbr_i_.begin() + b, nbr_i_.begin() + nbr_start_[i + 1], static_cast<Index>(i));
-      // insertion sort by j (rows are short)
-      for (std::size_t a = b + 1; a < nbr_start_[i + 1]; ++a) {
-        const Index j = nbr_j_[a];
-        double sh[Dim];
-        for (int d = 0; d < Dim; ++d) sh[d] = nbr_off_[a * Dim + d];
-        std::size_t k = a;
-        while (k > b && nbr_j_[k - 1] > j) {
-          nbr_j_[k] = nbr_j_[k - 1];
-          for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = nbr_off_[(k - 1) * Dim + d];
-          --k;
-        }
-        nbr_j_[k] = j;
-        for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = sh[d];
-      }
-      for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
-        const Index j = nbr_j_[e];
-        const double mi = mass_[i], mj = mass_[j];
-        pair_meff_[e] = mi * mj / (mi + mj);
-      }
-      if (old_rows_) {
-        // merge with the old row: same grains, both sorted by partner
-        std::size_t a = old_start_[i];
-        const std::size_t a_end = old_start_[i + 1];
-        for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
-          const Index j = nbr_j_[e];
-          while (a < a_end && old_j_[a] < j) ++a;
-          if (a == a_end) break;
-          if (old_j_[a] != j || !old_touching_[a]) continue;
-          if constexpr (Friction) {
-            for (int d = 0; d < H; ++d) shear_[e * H + d] = old_shear_[a * H + d];
-            touching_[e] = 1;
-          }
-          if (spring_cache_valid_) {
-            for (int d = 0; d <= Dim; ++d) pair_spring_[e * (Dim + 1) + d] = old_spring_[a * (Dim + 1) + d];
-            touching_[e] = 1;
-          }
-        }
-        continue;
-      }
-      if constexpr (Friction) {
-        for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
-          if (history_.get(id_[i], id_[nbr_j_[e]], &shear_[e * H])) touching_[e] = 1;
-      }
-      if (spring_cache_valid_) {
-        for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
-          if (spring_history_.get(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
-      }
-    }
+      for (std::size_t i = r0; i < r1; ++i) finish_row(i);
     }
     old_rows_ = false;
     rev_built_ = false;  // built when a gather needs it (build_transposed)
@@ -602,6 +552,60 @@ class EngineImpl final : public Engine {
     {
       std::vector<std::size_t> fill(rev_start_.begin(), rev_start_.end() - 1);
       for (std::size_t e = 0; e < m; ++e) rev_entry_[fill[nbr_j_[e]]++] = static_cast<std::uint32_t>(e);
+    }
+  }
+
+  // Row i of the new lists, its entries in place: sorted by partner, each entry's row and
+  // effective mass, and the history carried over (merged with the old row, or by id pair).
+  void finish_row(std::size_t i) {
+    std::size_t b = nbr_start_[i];
+    std::fill(nbr_i_.begin() + b, nbr_i_.begin() + nbr_start_[i + 1], static_cast<Index>(i));
+    // insertion sort by j (rows are short)
+    for (std::size_t a = b + 1; a < nbr_start_[i + 1]; ++a) {
+      const Index j = nbr_j_[a];
+      double sh[Dim];
+      for (int d = 0; d < Dim; ++d) sh[d] = nbr_off_[a * Dim + d];
+      std::size_t k = a;
+      while (k > b && nbr_j_[k - 1] > j) {
+        nbr_j_[k] = nbr_j_[k - 1];
+        for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = nbr_off_[(k - 1) * Dim + d];
+        --k;
+      }
+      nbr_j_[k] = j;
+      for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = sh[d];
+    }
+    for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
+      const Index j = nbr_j_[e];
+      const double mi = mass_[i], mj = mass_[j];
+      pair_meff_[e] = mi * mj / (mi + mj);
+    }
+    if (old_rows_) {
+      // merge with the old row: same grains, both sorted by partner
+      std::size_t a = old_start_[i];
+      const std::size_t a_end = old_start_[i + 1];
+      for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
+        const Index j = nbr_j_[e];
+        while (a < a_end && old_j_[a] < j) ++a;
+        if (a == a_end) break;
+        if (old_j_[a] != j || !old_touching_[a]) continue;
+        if constexpr (Friction) {
+          for (int d = 0; d < H; ++d) shear_[e * H + d] = old_shear_[a * H + d];
+          touching_[e] = 1;
+        }
+        if (spring_cache_valid_) {
+          for (int d = 0; d <= Dim; ++d) pair_spring_[e * (Dim + 1) + d] = old_spring_[a * (Dim + 1) + d];
+          touching_[e] = 1;
+        }
+      }
+      return;
+    }
+    if constexpr (Friction) {
+      for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
+        if (history_.get(id_[i], id_[nbr_j_[e]], &shear_[e * H])) touching_[e] = 1;
+    }
+    if (spring_cache_valid_) {
+      for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
+        if (spring_history_.get(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
     }
   }
 
