@@ -43,7 +43,10 @@ int main(int argc, char** argv) {
     if (o == "--steps") steps = std::atol(argv[k + 1]);
     else if (o == "--repeats") repeats = std::atoi(argv[k + 1]);
     else if (o == "--work") work = argv[k + 1];
-    else if (o == "--crater-only") crater_only = std::atoi(argv[k + 1]);
+    else if (o == "--crater-only") {
+      crater_only = std::atoi(argv[k + 1]);
+      if (crater_only < 1) { std::fprintf(stderr, "--crater-only: a thread count >= 1, got '%s'\n", argv[k + 1]); return 2; }
+    }
     else { std::fprintf(stderr, "unknown option %s\n", o.c_str()); return 2; }
   }
   try {
@@ -87,17 +90,23 @@ int main(int argc, char** argv) {
     lr.final_dump = true;
 
     const double atoms = static_cast<double>(start_read.particles.size());
+    // crater's impact on `cores` threads from the common start: advance()'s wall time (s),
+    // and the final state in `s`
+    auto run_crater = [&](int cores, Snapshot& s) {
+      omp_set_num_threads(cores);
+      auto e = make_scene_engine(scene, p, start_read.particles, false);  // no ledger: LAMMPS keeps none
+      e->setup();
+      auto t0 = std::chrono::steady_clock::now();
+      e->advance(steps);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      e->snapshot(SnapshotFields{}, s);
+      return sec;
+    };
     if (crater_only > 0) {
-      omp_set_num_threads(crater_only);
       std::vector<double> secs;
       for (int rep = 0; rep < repeats; ++rep) {
-        auto e = make_scene_engine(scene, p, start_read.particles, false);
-        e->setup();
-        auto t0 = std::chrono::steady_clock::now();
-        e->advance(steps);
-        secs.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         Snapshot s;
-        e->snapshot(SnapshotFields{}, s);
+        secs.push_back(run_crater(crater_only, s));
         double digest = 0;  // order-dependent, so any change of any bit shows
         for (std::size_t k = 0; k < s.position.size(); ++k) digest = digest * 0.999 + s.position[k];
         std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, position digest %.17g\n", crater_only, secs.back(),
@@ -116,17 +125,11 @@ int main(int argc, char** argv) {
         testing::LammpsResult ref = testing::run_lammps(lr);
         lmp_rate[cores].push_back(atoms * static_cast<double>(steps) / ref.loop_seconds);
 
-        omp_set_num_threads(cores);
-        auto e = make_scene_engine(scene, p, start_read.particles, false);  // no ledger: LAMMPS keeps none
-        e->setup();
-        auto t0 = std::chrono::steady_clock::now();
-        e->advance(steps);
-        double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        Snapshot s;
+        const double sec = run_crater(cores, s);
         crater_rate[cores].push_back(atoms * static_cast<double>(steps) / sec);
         std::fprintf(stderr, "repeat %d, %d core(s): LAMMPS %.3g s, crater %.3g s\n", rep + 1, cores, ref.loop_seconds, sec);
 
-        Snapshot s;
-        e->snapshot(SnapshotFields{}, s);
         for (std::size_t k = 0; k < s.particle_count(); ++k) {
           auto it = ref.atoms.find(s.id[k]);
           if (it == ref.atoms.end()) continue;

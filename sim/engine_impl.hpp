@@ -838,8 +838,7 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < R; ++d) wj[d] = wd_[d][j];
       set_grain_dashpot_velocities(in, i, vj, wj);
     }
-    const double mi = mass_[i], mj = mass_[j];
-    in.meff = mi * mj / (mi + mj);
+    in.meff = pair_meff_[e];
     ContactOutput<Dim> co;
     double* sh = Friction ? &shear_[e * H] : nullptr;
     evaluate_contact<Dim, Law, Friction, false, true>(law_, in, sh, dt, update, co);
@@ -1639,10 +1638,10 @@ class EngineImpl final : public Engine {
   std::vector<std::size_t> nbr_start_{0}, rev_start_;
   std::vector<Index> nbr_j_;
   std::vector<std::uint32_t> rev_entry_;
-  bool rev_built_ = false;
+  bool rev_built_ = false;  // rev_start_, rev_entry_ are those of the current lists
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
   std::vector<std::vector<Index>> scratch_j_;    // build_lists: each thread's rows
-  std::vector<std::vector<double>> scratch_off_;  // rev_start_, rev_entry_ are those of the current lists
+  std::vector<std::vector<double>> scratch_off_;
   // the lists before a rebuild that keeps the grain order (save_history)
   bool old_rows_ = false;
   std::vector<std::size_t> old_start_;
@@ -1651,8 +1650,7 @@ class EngineImpl final : public Engine {
   std::vector<double> nbr_off_;  // m: periodic image offset of j per axis (shift times box length)
   std::vector<Index> nbr_i_;     // the row of each entry (the lane loop's i)
   // each entry's contact result, structure of arrays (the lane loop writes them in lanes):
-  // force on the row's grain (N), torque factor (N, times -radius on each grain), and the
-  // overlap as a fraction of the smaller diameter (0 when open)
+  // force on the row's grain (N), torque factor (N, times -radius on each grain), overlap
   std::array<std::vector<double>, Dim> pair_f_;
   std::array<std::vector<double>, R> pair_t_;
   std::vector<double> pair_ov_;  // m: the overlap (0 when open)
@@ -1768,8 +1766,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       if (!touching_[e2]) continue;
       const Index j = nbr_j_[e2];
       double del[Dim];
-      for (int d = 0; d < Dim; ++d)
-        del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + nbr_off_[e2 * Dim + d]) : x_[d][i] - x_[d][j];
+      pair_del(i, e2, del);
       const double r = std::sqrt(rsq_of(del));
       const double rs = radius_[i] + radius_[j];
       if (r >= rs) continue;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "sim/scene.hpp"
 #include "sim/scene_schema.hpp"
@@ -451,8 +452,13 @@ Scene parse_scene(const std::string& text, const std::string& path) {
 }
 
 bool is_x264_preset(const std::string& name) {
-  for (const char* p : {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium"})
-    if (name == p) return true;
+  const std::string_view list = kX264Presets;  // "a, b, c": the names between ", "
+  for (std::size_t start = 0; start <= list.size();) {
+    std::size_t end = list.find(", ", start);
+    if (end == std::string_view::npos) end = list.size();
+    if (list.substr(start, end - start) == name) return true;
+    start = end + 2;
+  }
   return false;
 }
 

@@ -4,6 +4,8 @@
 #include <array>
 #include <vector>
 
+#include "sim/scene.hpp"
+
 namespace crater {
 namespace {
 using K = KeyType;
@@ -81,7 +83,7 @@ constexpr SceneKey kKeys[] = {
   {"video", "quantity", K::string, "", "\"speed\"", "speed, dissipated, pressure", "Quantity view: per-grain quantity to colour by."},
   {"video", "threshold", K::number, "", "0", ">= 0", "Force-chain view: hide contacts with f/<f> below this."},
   {"video", "camera", K::string, "", "\"bed\"", "\"bed\" or \"follow\"", "Fixed on the bed, or following the intruder."},
-  {"video", "preset", K::string, "", "\"veryfast\"", "ultrafast, superfast, veryfast, faster, fast, medium", "x264 preset: ultrafast encodes a 1080p frame about 24 ms faster for a file about twice as large (BENCHMARKS.md table 4)."},
+  {"video", "preset", K::string, "", "\"veryfast\"", kX264Presets, "x264 preset: ultrafast encodes a 1080p frame about 24 ms faster for a file about twice as large (BENCHMARKS.md table 4)."},
 };
 }  // namespace
 
