@@ -215,6 +215,7 @@ class EngineImpl final : public Engine {
     }
     for (int d = 0; d < R; ++d) { w_[d].assign(n, 0); t_[d].assign(n, 0); }
     radius_.assign(n, 0); mass_.assign(n, 0); id_.assign(n, 0); dissipated_.assign(n, 0);
+    kicks_valid_ = false;
   }
 
   void add_intruder_with_id(double radius, double mass, const std::array<double, 3>& x,
@@ -240,19 +241,56 @@ class EngineImpl final : public Engine {
     double maxdisp2 = 0;
     std::int64_t bad = -1;
     int left_box = 0;  // some grain is outside the box (check_box then names it)
-#pragma omp parallel for schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double dtfm = dtf / mass_[i];
+    refresh_kick_factors();
+    const double* kick_v = kick_v_.data();
+    const double* kick_w = kick_w_.data();
+    // Named per-axis pointers and straight-line axes (as in pair_lanes) so that GCC
+    // vectorises the update; the box test (outside_box) as per-axis bounds: a periodic axis
+    // has infinite ones, and only the vertical's top ignores the radius.
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+    double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
+    double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
+    double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    const double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
+    const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
+    const double *b0 = xbuild_[0].data(), *b1 = xbuild_[D1].data(), *b2 = xbuild_[D2].data();
+    const double* rad = radius_.data();
+    double lo[3], hi[3], top_r[3];
+    for (int d = 0; d < Dim; ++d) {
+      const bool open = d == V || !periodic_[d];
+      lo[d] = open ? lo_[d] : -std::numeric_limits<double>::infinity();
+      hi[d] = open ? hi_[d] : std::numeric_limits<double>::infinity();
+      top_r[d] = d == V ? 0.0 : 1.0;
+    }
+    const std::size_t n = n_;
+    // (firstprivate: shared pointers would be reloaded from the thread's frame every grain)
+#pragma omp parallel for simd schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin) \
+    firstprivate(x0, x1, x2, v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, b0, b1, b2, rad, kick_v, kick_w, lo, hi, top_r, dt)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dtfm = kick_v[i];
+      const double r = rad[i];
+      v0[i] += dtfm * f0[i];
+      x0[i] += dt * v0[i];
+      const double u0 = x0[i] - b0[i];
       double disp2 = 0;
-      for (int d = 0; d < Dim; ++d) {
-        v_[d][i] += dtfm * f_[d][i];
-        x_[d][i] += dt * v_[d][i];
-        const double u = x_[d][i] - xbuild_[d][i];
-        disp2 += u * u;
-        if (outside_box(d, i)) left_box = 1;
+      disp2 += u0 * u0;
+      int out = (x0[i] < lo[0] - r) | (x0[i] > hi[0] + top_r[0] * r);
+      v1[i] += dtfm * f1[i];
+      x1[i] += dt * v1[i];
+      const double u1 = x1[i] - b1[i];
+      disp2 += u1 * u1;
+      out |= (x1[i] < lo[D1] - r) | (x1[i] > hi[D1] + top_r[D1] * r);
+      if constexpr (Dim == 3) {
+        v2[i] += dtfm * f2[i];
+        x2[i] += dt * v2[i];
+        const double u2 = x2[i] - b2[i];
+        disp2 += u2 * u2;
+        out |= (x2[i] < lo[D2] - r) | (x2[i] > hi[D2] + top_r[D2] * r);
       }
-      const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
-      for (int d = 0; d < R; ++d) w_[d][i] += dtirotate * t_[d][i];
+      left_box = std::max(left_box, out);
+      const double dtirotate = kick_w[i];
+      w0[i] += dtirotate * t0[i];
+      if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
       maxdisp2 = std::max(maxdisp2, disp2);
     }
     if (!(maxdisp2 <= std::numeric_limits<double>::max())) bad = find_bad_state();
@@ -279,12 +317,22 @@ class EngineImpl final : public Engine {
     }
     compute_forces(true);
 
-#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double dtfm = dtf / mass_[i];
-      for (int d = 0; d < Dim; ++d) v_[d][i] += dtfm * f_[d][i];
-      const double dtirotate = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
-      for (int d = 0; d < R; ++d) w_[d][i] += dtirotate * t_[d][i];
+    refresh_kick_factors();  // the grains may have been re-sorted above: the arrays too
+    kick_v = kick_v_.data(); kick_w = kick_w_.data();
+    v0 = v_[0].data(); v1 = v_[D1].data(); v2 = v_[D2].data();
+    w0 = w_[0].data(); w1 = w_[R1].data(); w2 = w_[R2].data();
+    f0 = f_[0].data(); f1 = f_[D1].data(); f2 = f_[D2].data();
+    t0 = t_[0].data(); t1 = t_[R1].data(); t2 = t_[R2].data();
+#pragma omp parallel for simd schedule(static) if (n_ > kParallelMin) \
+    firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dtfm = kick_v[i];
+      v0[i] += dtfm * f0[i];
+      v1[i] += dtfm * f1[i];
+      if constexpr (Dim == 3) v2[i] += dtfm * f2[i];
+      const double dtirotate = kick_w[i];
+      w0[i] += dtirotate * t0[i];
+      if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
     }
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
@@ -294,6 +342,23 @@ class EngineImpl final : public Engine {
     }
     if (ledger_on()) account_damping();
     if (fire_.on) fire_mix();
+  }
+
+  // Each grain's half-step kicks, dtf/m (s/kg) and dtf/(I_factor r^2 m) (s/(kg m^2)): the
+  // quotients LAMMPS's fix nve/sphere divides out every step, computed as it computes them
+  // (so bitwise the same) but once per grain order: two divisions per grain and half-step
+  // were a tenth of a 2D step. Stale after resize() and resort(), which clear kicks_valid_.
+  void refresh_kick_factors() {
+    if (kicks_valid_ && kick_v_.size() == n_) return;
+    const double dtf = 0.5 * cfg_.dt;
+    const double dtfrotate = dtf / cfg_.inertia_factor;
+    kick_v_.resize(n_);
+    kick_w_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      kick_v_[i] = dtf / mass_[i];
+      kick_w_[i] = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
+    }
+    kicks_valid_ = true;
   }
 
   // FIRE's velocity update (Bitzek et al. 2006, with their N_min, f_alpha and alpha_start;
@@ -418,6 +483,7 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d) { perm(x_[d]); perm(v_[d]); perm(f_[d]); perm(xref_[d]); perm(image_[d]); }
     for (int d = 0; d < R; ++d) { perm(w_[d]); perm(t_[d]); }
     perm(radius_); perm(mass_); perm(id_); perm(dissipated_);
+    kicks_valid_ = false;
     build_lists();
   }
 
@@ -1625,6 +1691,8 @@ class EngineImpl final : public Engine {
   std::array<std::vector<double>, Dim> vd_;  // Law::full_step_dashpot: predict_dashpot_velocities
   std::array<std::vector<double>, R> wd_;
   std::vector<double> radius_, mass_, dissipated_;
+  std::vector<double> kick_v_, kick_w_;  // refresh_kick_factors()
+  bool kicks_valid_ = false;
   std::vector<std::int64_t> id_;
   double max_radius_ = 0, min_radius_ = 0;
   Body body_;
