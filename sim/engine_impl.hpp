@@ -439,8 +439,16 @@ class EngineImpl final : public Engine {
   // Cell index along d of coordinate x (periodic axes wrap, others clamp).
   int cell_of(int d, double x) const {
     int c = static_cast<int>(std::floor((x - lo_[d]) / cell_size_[d]));
-    if (periodic_[d]) { c %= ncell_[d]; if (c < 0) c += ncell_[d]; }
-    else c = std::clamp(c, 0, ncell_[d] - 1);
+    if (periodic_[d]) {
+      // grains stray at most a little outside the box between sorts: one wrap, without the
+      // integer division of % (a third of the time of binning the 3D bed)
+      const int n = ncell_[d];
+      if (c < 0) c += n;
+      else if (c >= n) c -= n;
+      if (c < 0 || c >= n) { c %= n; if (c < 0) c += n; }
+    } else {
+      c = std::clamp(c, 0, ncell_[d] - 1);
+    }
     return c;
   }
 
@@ -535,17 +543,23 @@ class EngineImpl final : public Engine {
   // Builds the grain list, the wall list and the intruder list from the current positions.
   void build_lists() {
     ++rebuilds_;
-    const std::size_t nc = ncells_total_;
-    // bin grains (they are roughly sorted; the bins are exact)
-    cell_start_.assign(nc + 1, 0);
+    // bin grains (they are roughly sorted; the bins are exact). Only the layers of cells up
+    // to one above the highest grain are kept (the vertical is the slowest index of
+    // linear_cell, so they are a prefix): a tall box is mostly empty above the bed, and
+    // clearing and summing all its cells was a third of a 3D rebuild.
     cell_of_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) { cell_of_[i] = linear_cell(i); ++cell_start_[cell_of_[i] + 1]; }
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < n_; ++i) { cell_of_[i] = linear_cell(i); top = std::max(top, cell_of_[i]); }
+    const std::size_t layer = ncells_total_ / static_cast<std::size_t>(ncell_[V]);
+    const std::size_t layers = std::min(static_cast<std::size_t>(ncell_[V]), top / layer + 2);
+    const std::size_t nc = n_ == 0 ? 0 : layers * layer;
+    cell_start_.assign(nc + 1, 0);
+    for (std::size_t i = 0; i < n_; ++i) ++cell_start_[cell_of_[i] + 1];
     for (std::size_t c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
     cell_items_.resize(n_);
-    {
-      std::vector<std::size_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-      for (std::size_t i = 0; i < n_; ++i) cell_items_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-    }
+    cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n_; ++i) cell_items_[cell_fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    used_cell_layers_ = static_cast<int>(layers);
     // Rows in one visit of the cells per grain: each thread collects the rows of its share
     // of grains in its own buffers, which are then copied into place; each row is sorted by
     // partner index.
@@ -690,7 +704,7 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < Dim; ++d) {
         int c = ci[d] + off[d];
         if (periodic_[d]) { if (c < 0) c += ncell_[d]; else if (c >= ncell_[d]) c -= ncell_[d]; }
-        else if (c < 0 || c >= ncell_[d]) { skip = true; break; }
+        else if (c < 0 || c >= (d == V ? used_cell_layers_ : ncell_[d])) { skip = true; break; }
         cc[d] = c;
       }
       if (skip) continue;
@@ -1061,7 +1075,9 @@ class EngineImpl final : public Engine {
       // sums stay in registers: every entry naming i as partner lies in an earlier row, so
       // its record is complete up to them here and the additions keep their order.
       constexpr int S = Dim + R;
-      acc_.assign(n_ * S, 0.0);
+      // acc_ is all zeros between steps (the copy below clears what it reads): a fresh fill
+      // of the whole array every step was 4% of a 3D step
+      if (acc_.size() != n_ * S) acc_.assign(n_ * S, 0.0);
       double* acc = acc_.data();
       for (std::size_t i = 0; i < n_; ++i) {
         const double radi = radius_[i];
@@ -1083,6 +1099,7 @@ class EngineImpl final : public Engine {
       for (std::size_t i = 0; i < n_; ++i) {
         for (int d = 0; d < Dim; ++d) f_[d][i] = acc[i * S + d];
         for (int d = 0; d < R; ++d) t_[d][i] = acc[i * S + Dim + d];
+        for (int d = 0; d < S; ++d) acc[i * S + d] = 0.0;
       }
     } else {
     build_transposed();
@@ -1700,7 +1717,8 @@ class EngineImpl final : public Engine {
   int ncell_[Dim]{};
   double cell_size_[Dim]{};
   std::size_t ncells_total_ = 0;
-  std::vector<std::size_t> cell_start_, cell_of_;
+  std::vector<std::size_t> cell_start_, cell_of_, cell_fill_;
+  int used_cell_layers_ = 0;  // vertical layers of cells binned by build_lists
   std::vector<std::uint32_t> cell_items_;
 
   std::vector<std::size_t> nbr_start_{0}, rev_start_;
