@@ -35,12 +35,19 @@ double resident_bytes() {
 int main(int argc, char** argv) {
   long steps = 1000;
   int repeats = 5, only_dim = 0;
-  for (int k = 1; k + 1 < argc; k += 2) {
+  const char* usage = "usage: cost_growth [--steps N >= 1] [--repeats R >= 1] [--dim 2|3]\n";
+  for (int k = 1; k < argc; k += 2) {
     const std::string o = argv[k];
-    if (o == "--steps") steps = std::atol(argv[k + 1]);
-    else if (o == "--repeats") repeats = std::atoi(argv[k + 1]);
-    else if (o == "--dim") only_dim = std::atoi(argv[k + 1]);
-    else { std::fprintf(stderr, "unknown option %s\n", o.c_str()); return 2; }
+    if (o != "--steps" && o != "--repeats" && o != "--dim") {
+      std::fprintf(stderr, "cost_growth: unknown option '%s'\n%s", o.c_str(), usage);
+      return 2;
+    }
+    if (k + 1 >= argc) { std::fprintf(stderr, "cost_growth: %s needs a value\n%s", o.c_str(), usage); return 2; }
+    const long value = std::atol(argv[k + 1]);
+    if (o == "--steps" && value >= 1) steps = value;
+    else if (o == "--repeats" && value >= 1) repeats = static_cast<int>(value);
+    else if (o == "--dim" && (value == 2 || value == 3)) only_dim = static_cast<int>(value);
+    else { std::fprintf(stderr, "cost_growth: bad option or value '%s %s'\n%s", o.c_str(), argv[k + 1], usage); return 2; }
   }
   std::printf("threads %d, %ld steps x %d repeats\n\n", omp_get_max_threads(), steps, repeats);
   std::printf("| dim | grains | contacts | ms/step (median [min, max]) | ns per grain-step | memory (bytes/grain) |\n|---|---|---|---|---|---|\n");

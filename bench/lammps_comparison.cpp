@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
     const double atoms = static_cast<double>(start_read.particles.size());
     // crater's impact on `cores` threads from the common start: advance()'s wall time (s),
     // and the final state in `s`
+    std::int64_t crater_rebuilds = 0;  // of the last run_crater
     auto run_crater = [&](int cores, Snapshot& s) {
       omp_set_num_threads(cores);
       auto e = make_scene_engine(scene, p, start_read.particles, false);  // no ledger: LAMMPS keeps none
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
       e->advance(steps);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       e->snapshot(SnapshotFields{}, s);
+      crater_rebuilds = e->rebuild_count();
       return sec;
     };
     if (crater_only > 0) {
@@ -109,8 +111,9 @@ int main(int argc, char** argv) {
         secs.push_back(run_crater(crater_only, s));
         double digest = 0;  // order-dependent, so any change of any bit shows
         for (std::size_t k = 0; k < s.position.size(); ++k) digest = digest * 0.999 + s.position[k];
-        std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, position digest %.17g\n", crater_only, secs.back(),
-                    atoms * static_cast<double>(steps) / secs.back(), digest);
+        std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, %lld list builds, position digest %.17g\n",
+                    crater_only, secs.back(), atoms * static_cast<double>(steps) / secs.back(),
+                    static_cast<long long>(crater_rebuilds), digest);
       }
       const bench::Spread c = bench::spread(secs);
       std::printf("median %.4f s [%.4f, %.4f]\n", c.median, c.min, c.max);

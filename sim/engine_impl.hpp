@@ -575,12 +575,11 @@ class EngineImpl final : public Engine {
       const std::size_t r0 = n_ * t / nt, r1 = n_ * (t + 1) / nt;
       std::vector<Index>& sj = scratch_j_[t];
       std::vector<double>& soff = scratch_off_[t];
-      sj.clear();
-      soff.clear();
+      std::size_t count = 0;
       for (std::size_t i = r0; i < r1; ++i) {
-        const std::size_t before = sj.size();
-        visit_neighbours(i, skin, sj, soff);
-        nbr_start_[i + 1] = sj.size() - before;
+        const std::size_t before = count;
+        count = visit_neighbours(i, skin, sj, soff, count);
+        nbr_start_[i + 1] = count - before;
       }
 #pragma omp barrier
 #pragma omp single
@@ -607,8 +606,10 @@ class EngineImpl final : public Engine {
         spring_cache_valid_ = spring_saved_;
         spring_saved_ = false;
       }
-      std::copy(sj.begin(), sj.end(), nbr_j_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0]));
-      std::copy(soff.begin(), soff.end(), nbr_off_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0] * Dim));
+      std::copy(sj.begin(), sj.begin() + static_cast<std::ptrdiff_t>(count),
+                nbr_j_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0]));
+      std::copy(soff.begin(), soff.begin() + static_cast<std::ptrdiff_t>(count * Dim),
+                nbr_off_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0] * Dim));
       for (std::size_t i = r0; i < r1; ++i) finish_row(i);
     }
     old_rows_ = false;
@@ -689,54 +690,102 @@ class EngineImpl final : public Engine {
     }
   }
 
-  // Appends the neighbours j > i of grain i within radsum + skin and their image offsets.
-  void visit_neighbours(std::size_t i, double skin, std::vector<Index>& out_j, std::vector<double>& out_off) const {
+  // Writes the neighbours j > i of grain i within radsum + skin and their image offsets
+  // into buf_j / buf_off from position `count` on (growing them as needed); returns the new
+  // count. The three cells along x are one run of cell_items_ (consecutive linear cells)
+  // unless they wrap, so 9 runs are scanned in 3D instead of 27 cells; each candidate is
+  // tested and appended without a branch (j > i and the distance test are each about even
+  // odds: as branches they mispredicted about once per candidate). The row comes out
+  // sorted by finish_row, so the order of the scan does not matter.
+  std::size_t visit_neighbours(std::size_t i, double skin, std::vector<Index>& buf_j, std::vector<double>& buf_off,
+                               std::size_t count) const {
     int ci[Dim];
     for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, x_[d][i]);
-    int off[Dim];
-    const int total = Dim == 2 ? 9 : 27;
-    for (int k = 0; k < total; ++k) {
+    // runs [cell_start_[first], cell_start_[last + 1]) of cell items
+    std::size_t run_lo[18], run_hi[18];
+    int runs = 0;
+    std::size_t total = 0;
+    const int n0 = ncell_[0];
+    auto add_run = [&](std::size_t base, int c_first, int c_last) {
+      const std::size_t lo = cell_start_[base + static_cast<std::size_t>(c_first)];
+      const std::size_t hi = cell_start_[base + static_cast<std::size_t>(c_last) + 1];
+      run_lo[runs] = lo; run_hi[runs] = hi; ++runs;
+      total += hi - lo;
+    };
+    constexpr int outer = Dim == 2 ? 3 : 9;
+    for (int k = 0; k < outer; ++k) {
+      // the outer axes' cells (y and the vertical in 3D, the vertical in 2D)
       int kk = k;
       bool skip = false;
-      std::size_t lin = 0;
+      std::size_t base = 0;
       int cc[Dim];
-      for (int d = 0; d < Dim; ++d) { off[d] = kk % 3 - 1; kk /= 3; }
-      for (int d = 0; d < Dim; ++d) {
-        int c = ci[d] + off[d];
+      for (int d = 1; d < Dim; ++d) {
+        int c = ci[d] + (kk % 3 - 1);
+        kk /= 3;
         if (periodic_[d]) { if (c < 0) c += ncell_[d]; else if (c >= ncell_[d]) c -= ncell_[d]; }
         else if (c < 0 || c >= (d == V ? used_cell_layers_ : ncell_[d])) { skip = true; break; }
         cc[d] = c;
       }
       if (skip) continue;
-      // with fewer than 3 cells along a non-periodic axis, offsets can repeat a cell
-      for (int d = 0; d < Dim && !skip; ++d)
-        if (!periodic_[d] && ncell_[d] < 3 && off[d] != 0 && cc[d] == ci[d]) skip = true;
-      if (skip) continue;
-      for (int d = Dim - 1; d >= 0; --d) lin = lin * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cc[d]);
-      for (std::size_t s = cell_start_[lin]; s < cell_start_[lin + 1]; ++s) {
-        std::uint32_t j = cell_items_[s];
-        if (j <= i) continue;
+      for (int d = Dim - 1; d >= 1; --d) base = base * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cc[d]);
+      base *= static_cast<std::size_t>(n0);
+      const int a = ci[0] - 1, z = ci[0] + 1;
+      if (!periodic_[0]) add_run(base, std::max(a, 0), std::min(z, n0 - 1));
+      else if (a < 0) { add_run(base, n0 - 1, n0 - 1); add_run(base, 0, z); }
+      else if (z >= n0) { add_run(base, a, n0 - 1); add_run(base, 0, 0); }
+      else add_run(base, a, z);
+    }
+    if (buf_j.size() < count + total) {
+      const std::size_t want = std::max(2 * buf_j.size(), count + total + 1024);
+      buf_j.resize(want);
+      buf_off.resize(want * Dim);
+    }
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0;
+    const double* x0 = x_[0].data(); const double* x1 = x_[D1].data(); const double* x2 = x_[D2].data();
+    const double* rad = radius_.data();
+    const std::uint32_t* items = cell_items_.data();
+    const double xi0 = x0[i], xi1 = x1[i], xi2 = x2[i], ri = rad[i];
+    // a periodic axis's half box and box (the nearest image: coordinates stray at most a
+    // little outside the box between sorts, so the shift is 0 or one box length); an open
+    // axis never shifts
+    double half[3], full[3];
+    for (int d = 0; d < Dim; ++d) {
+      half[d] = periodic_[d] ? 0.5 * len_[d] : std::numeric_limits<double>::infinity();
+      full[d] = periodic_[d] ? len_[d] : 0.0;
+    }
+    Index* out_j = buf_j.data();
+    double* out_off = buf_off.data();
+    const std::uint32_t self = static_cast<std::uint32_t>(i);
+    for (int r = 0; r < runs; ++r) {
+      for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) {
+        const std::uint32_t j = items[s];
+        // LAMMPS's minimum image: x_i - (x_j + shift) with shift 0 is x_i - x_j exactly
+        const double u0 = xi0 - x0[j];
+        const double sh0 = u0 > half[0] ? full[0] : (u0 < -half[0] ? -full[0] : 0.0);
+        const double del0 = xi0 - (x0[j] + sh0);
+        const double u1 = xi1 - x1[j];
+        const double sh1 = u1 > half[D1] ? full[D1] : (u1 < -half[D1] ? -full[D1] : 0.0);
+        const double del1 = xi1 - (x1[j] + sh1);
         double rsq = 0;
-        double sh[Dim];
-        for (int d = 0; d < Dim; ++d) {
-          double del = x_[d][i] - x_[d][j];
-          sh[d] = 0;
-          if (periodic_[d]) {
-            // the nearest image (LAMMPS's minimum image; coordinates stray at most a little
-            // outside the box between sorts): shift 0 or one box length
-            if (del > 0.5 * len_[d]) sh[d] = len_[d];
-            else if (del < -0.5 * len_[d]) sh[d] = -len_[d];
-            if (sh[d] != 0.0) del = x_[d][i] - (x_[d][j] + sh[d]);
-          }
-          rsq += del * del;
+        rsq += del0 * del0;
+        rsq += del1 * del1;
+        double sh2 = 0.0;
+        if constexpr (Dim == 3) {
+          const double u2 = xi2 - x2[j];
+          sh2 = u2 > half[D2] ? full[D2] : (u2 < -half[D2] ? -full[D2] : 0.0);
+          const double del2 = xi2 - (x2[j] + sh2);
+          rsq += del2 * del2;
         }
-        const double cut = radius_[i] + radius_[j] + skin;
-        if (rsq < cut * cut) {
-          out_j.push_back(j);
-          for (int d = 0; d < Dim; ++d) out_off.push_back(sh[d]);
-        }
+        const double cut = ri + rad[j] + skin;
+        const bool take = (j > self) & (rsq < cut * cut);
+        out_j[count] = j;
+        out_off[count * Dim] = sh0;
+        out_off[count * Dim + D1] = sh1;
+        if constexpr (Dim == 3) out_off[count * Dim + D2] = sh2;
+        count += take;
       }
     }
+    return count;
   }
 
   // v = n copies of `value`, growing the capacity with room to spare: the lists' length
