@@ -586,13 +586,18 @@ class EngineImpl final : public Engine {
       {
         for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] += nbr_start_[i];
         const std::size_t m = nbr_start_[n_];
-        nbr_j_.resize(m);
-        nbr_off_.resize(m * Dim);
-        nbr_i_.resize(m);
-        for (int d = 0; d < Dim; ++d) pair_f_[d].resize(m);
-        for (int d = 0; d < R; ++d) pair_t_[d].resize(m);
-        pair_ov_.resize(m);
-        pair_meff_.resize(m);
+        resize_with_room(nbr_j_, m);
+        resize_with_room(nbr_off_, m * Dim);
+        resize_with_room(nbr_i_, m);
+        for (int d = 0; d < Dim; ++d) resize_with_room(pair_f_[d], m);
+        for (int d = 0; d < R; ++d) resize_with_room(pair_t_[d], m);
+        resize_with_room(pair_ov_, m);
+        resize_with_room(pair_meff_, m);
+        // the buffers save_history swaps in at the next rebuild, as large (so that their
+        // pages are faulted in here, once, and not in the middle of a run)
+        old_j_.reserve(nbr_j_.capacity());
+        old_touching_.reserve(touching_.capacity());
+        if constexpr (Friction) old_shear_.reserve(shear_.capacity());
         assign_with_room(touching_, m, Index{0});
         assign_with_room(sliding_, m, Index{0});
         if constexpr (Friction) assign_with_room(shear_, m * H, 0.0);
@@ -795,6 +800,13 @@ class EngineImpl final : public Engine {
   static void assign_with_room(std::vector<T>& v, std::size_t n, T value) {
     if (v.capacity() < n) v.reserve(n + n / 4);
     v.assign(n, value);
+  }
+  // v resized to n, growing the capacity with the same room (a plain resize doubles it for
+  // a list four entries longer: 45 MB of fresh pages at the first 3D rebuild, ~100 ms)
+  template <class T>
+  static void resize_with_room(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n) v.reserve(n + n / 4);
+    v.resize(n);
   }
 
   // Walls: 0 the bottom, then 1,2 x lo/hi and 3,4 y lo/hi for non-periodic sides.
