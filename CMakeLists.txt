@@ -22,6 +22,20 @@ option(CRATER_NATIVE "Tune for this CPU (-march=native)" ON)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The vectorised pair and list loops read the grains' data per entry: with GCC's
+# -mtune-ctrl=^use_gather they load it element by element instead of with AVX-512 gather
+# instructions, bitwise the same results and measured faster on the development machine
+# (AMD EPYC, alternating benchmark runs: 2D -9% on one thread, -16% on two, 3D -3%; there
+# an 8-double gather from L1 takes 2.5 ns, its eight loads 1.4 ns). Off for a CPU whose
+# gathers are fast.
+option(CRATER_EMULATED_GATHERS "Vectorise with element-wise loads instead of gather instructions (GCC, x86)" ON)
+if(CRATER_EMULATED_GATHERS)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-mtune-ctrl=^use_gather" CRATER_HAS_TUNE_GATHER)
+  if(CRATER_HAS_TUNE_GATHER)
+    add_compile_options("-mtune-ctrl=^use_gather")
+  endif()
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
