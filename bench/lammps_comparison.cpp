@@ -90,9 +90,12 @@ int main(int argc, char** argv) {
     lr.final_dump = true;
 
     const double atoms = static_cast<double>(start_read.particles.size());
-    // crater's impact on `cores` threads from the common start: advance()'s wall time (s),
-    // and the final state in `s`
-    std::int64_t crater_rebuilds = 0;  // of the last run_crater
+    // crater's impact on `cores` threads from the common start: advance()'s wall time (s)
+    // and the number of list builds, and the final state in `s`
+    struct CraterRun {
+      double seconds;
+      std::int64_t list_builds;
+    };
     auto run_crater = [&](int cores, Snapshot& s) {
       omp_set_num_threads(cores);
       auto e = make_scene_engine(scene, p, start_read.particles, false);  // no ledger: LAMMPS keeps none
@@ -101,19 +104,19 @@ int main(int argc, char** argv) {
       e->advance(steps);
       const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       e->snapshot(SnapshotFields{}, s);
-      crater_rebuilds = e->rebuild_count();
-      return sec;
+      return CraterRun{sec, e->rebuild_count()};
     };
     if (crater_only > 0) {
       std::vector<double> secs;
       for (int rep = 0; rep < repeats; ++rep) {
         Snapshot s;
-        secs.push_back(run_crater(crater_only, s));
+        const CraterRun run = run_crater(crater_only, s);
+        secs.push_back(run.seconds);
         double digest = 0;  // order-dependent, so any change of any bit shows
         for (std::size_t k = 0; k < s.position.size(); ++k) digest = digest * 0.999 + s.position[k];
         std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, %lld list builds, position digest %.17g\n",
                     crater_only, secs.back(), atoms * static_cast<double>(steps) / secs.back(),
-                    static_cast<long long>(crater_rebuilds), digest);
+                    static_cast<long long>(run.list_builds), digest);
       }
       const bench::Spread c = bench::spread(secs);
       std::printf("median %.4f s [%.4f, %.4f]\n", c.median, c.min, c.max);
@@ -129,7 +132,7 @@ int main(int argc, char** argv) {
         lmp_rate[cores].push_back(atoms * static_cast<double>(steps) / ref.loop_seconds);
 
         Snapshot s;
-        const double sec = run_crater(cores, s);
+        const double sec = run_crater(cores, s).seconds;
         crater_rate[cores].push_back(atoms * static_cast<double>(steps) / sec);
         std::fprintf(stderr, "repeat %d, %d core(s): LAMMPS %.3g s, crater %.3g s\n", rep + 1, cores, ref.loop_seconds, sec);
 

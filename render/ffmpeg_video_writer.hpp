@@ -15,7 +15,7 @@ class FfmpegVideoWriter {
   // width, height even (H.264 yuv420p); fps >= 1. Throws std::runtime_error if ffmpeg
   // cannot be started.
   // preset: an x264 preset (is_x264_preset).
-  FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset = "veryfast");
+  FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset);
   ~FfmpegVideoWriter();  // closes without throwing (errors are lost: call close())
   FfmpegVideoWriter(const FfmpegVideoWriter&) = delete;
   FfmpegVideoWriter& operator=(const FfmpegVideoWriter&) = delete;

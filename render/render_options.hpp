@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/scene.hpp"
 #include "sim/snapshot.hpp"
 
 namespace crater {
@@ -41,7 +42,7 @@ struct RenderOptions {
   double bottom_fraction = 0.0;
   double fringe = 2.0;               // photoelastic: fringe stress in units of <sigma1 - sigma2>, > 0
   std::string title;                 // shown top-left of the frame; empty = run name or none
-  std::string preset = "veryfast";   // x264 preset (kX264Presets in sim/scene.hpp)
+  std::string preset = kDefaultX264Preset;  // x264 preset (kX264Presets in sim/scene.hpp)
 
   bool has_region() const { return region_h1 > region_h0 && region_v1 > region_v0; }
   // Throws InputError naming the option (as `crater render` spells it) and what is allowed.

@@ -238,62 +238,9 @@ class EngineImpl final : public Engine {
     const double dt = cfg_.dt;
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / cfg_.inertia_factor;
-    double maxdisp2 = 0;
-    std::int64_t bad = -1;
     int left_box = 0;  // some grain is outside the box (check_box then names it)
-    refresh_kick_factors();
-    const double* kick_v = kick_v_.data();
-    const double* kick_w = kick_w_.data();
-    // Named per-axis pointers and straight-line axes (as in pair_lanes) so that GCC
-    // vectorises the update; the box test (outside_box) as per-axis bounds: a periodic axis
-    // has infinite ones, and only the vertical's top ignores the radius.
-    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
-    double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
-    double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
-    const double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
-    const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
-    const double *b0 = xbuild_[0].data(), *b1 = xbuild_[D1].data(), *b2 = xbuild_[D2].data();
-    const double* rad = radius_.data();
-    double lo[3], hi[3], top_r[3];
-    for (int d = 0; d < Dim; ++d) {
-      const bool open = d == V || !periodic_[d];
-      lo[d] = open ? lo_[d] : -std::numeric_limits<double>::infinity();
-      hi[d] = open ? hi_[d] : std::numeric_limits<double>::infinity();
-      top_r[d] = d == V ? 0.0 : 1.0;
-    }
-    const std::size_t n = n_;
-    // (firstprivate: shared pointers would be reloaded from the thread's frame every grain)
-#pragma omp parallel for simd schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin) \
-    firstprivate(x0, x1, x2, v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, b0, b1, b2, rad, kick_v, kick_w, lo, hi, top_r, dt)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dtfm = kick_v[i];
-      const double r = rad[i];
-      v0[i] += dtfm * f0[i];
-      x0[i] += dt * v0[i];
-      const double u0 = x0[i] - b0[i];
-      double disp2 = 0;
-      disp2 += u0 * u0;
-      int out = (x0[i] < lo[0] - r) | (x0[i] > hi[0] + top_r[0] * r);
-      v1[i] += dtfm * f1[i];
-      x1[i] += dt * v1[i];
-      const double u1 = x1[i] - b1[i];
-      disp2 += u1 * u1;
-      out |= (x1[i] < lo[D1] - r) | (x1[i] > hi[D1] + top_r[D1] * r);
-      if constexpr (Dim == 3) {
-        v2[i] += dtfm * f2[i];
-        x2[i] += dt * v2[i];
-        const double u2 = x2[i] - b2[i];
-        disp2 += u2 * u2;
-        out |= (x2[i] < lo[D2] - r) | (x2[i] > hi[D2] + top_r[D2] * r);
-      }
-      left_box = std::max(left_box, out);
-      const double dtirotate = kick_w[i];
-      w0[i] += dtirotate * t0[i];
-      if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
-      maxdisp2 = std::max(maxdisp2, disp2);
-    }
-    if (!(maxdisp2 <= std::numeric_limits<double>::max())) bad = find_bad_state();
+    const double maxdisp2 = kick_and_drift(left_box);
+    const std::int64_t bad = maxdisp2 <= std::numeric_limits<double>::max() ? -1 : find_bad_state();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
       for (int d = 0; d < Dim; ++d) { body_.v[d] += dtfm * body_.f[d]; body_.x[d] += dt * body_.v[d]; }
@@ -317,12 +264,83 @@ class EngineImpl final : public Engine {
     }
     compute_forces(true);
 
-    refresh_kick_factors();  // the grains may have been re-sorted above: the arrays too
-    kick_v = kick_v_.data(); kick_w = kick_w_.data();
-    v0 = v_[0].data(); v1 = v_[D1].data(); v2 = v_[D2].data();
-    w0 = w_[0].data(); w1 = w_[R1].data(); w2 = w_[R2].data();
-    f0 = f_[0].data(); f1 = f_[D1].data(); f2 = f_[D2].data();
-    t0 = t_[0].data(); t1 = t_[R1].data(); t2 = t_[R2].data();
+    kick();
+    if (body_.present) {
+      const double dtfm = dtf / body_.mass;
+      for (int d = 0; d < Dim; ++d) body_.v[d] += dtfm * body_.f[d];
+      const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
+      for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
+    }
+    if (ledger_on()) account_damping();
+    if (fire_.on) fire_mix();
+  }
+
+  // The grains' first half kick and drift, with the box test folded in (left_box set if a
+  // grain is outside: box_bounds); returns the largest squared displacement since the last
+  // list build (NaN or infinite if the state is bad). Named per-axis pointers and
+  // straight-line axes (as in pair_lanes) so that GCC vectorises the loop; firstprivate,
+  // as shared pointers would be reloaded from the thread's frame every grain.
+  double kick_and_drift(int& left_box_out) {
+    refresh_kick_factors();
+    const double dt = cfg_.dt;
+    const double* kick_v = kick_v_.data();
+    const double* kick_w = kick_w_.data();
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+    double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
+    double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
+    double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    const double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
+    const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
+    const double *b0 = xbuild_[0].data(), *b1 = xbuild_[D1].data(), *b2 = xbuild_[D2].data();
+    const double* rad = radius_.data();
+    const BoxBounds box = box_bounds();
+    const std::size_t n = n_;
+    double maxdisp2 = 0;
+    int left_box = 0;
+#pragma omp parallel for simd schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin) \
+    firstprivate(x0, x1, x2, v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, b0, b1, b2, rad, kick_v, kick_w, box, dt)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dtfm = kick_v[i];
+      const double r = rad[i];
+      v0[i] += dtfm * f0[i];
+      x0[i] += dt * v0[i];
+      const double u0 = x0[i] - b0[i];
+      double disp2 = 0;
+      disp2 += u0 * u0;
+      int out = box.outside(0, x0[i], r);
+      v1[i] += dtfm * f1[i];
+      x1[i] += dt * v1[i];
+      const double u1 = x1[i] - b1[i];
+      disp2 += u1 * u1;
+      out |= box.outside(D1, x1[i], r);
+      if constexpr (Dim == 3) {
+        v2[i] += dtfm * f2[i];
+        x2[i] += dt * v2[i];
+        const double u2 = x2[i] - b2[i];
+        disp2 += u2 * u2;
+        out |= box.outside(D2, x2[i], r);
+      }
+      left_box = std::max(left_box, out);
+      const double dtirotate = kick_w[i];
+      w0[i] += dtirotate * t0[i];
+      if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
+      maxdisp2 = std::max(maxdisp2, disp2);
+    }
+    left_box_out = left_box;
+    return maxdisp2;
+  }
+
+  // The grains' second half kick (vectorised as kick_and_drift).
+  void kick() {
+    refresh_kick_factors();  // stale if the grains were re-sorted since the first half
+    const double* kick_v = kick_v_.data();
+    const double* kick_w = kick_w_.data();
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+    double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
+    double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    const double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
+    const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
+    const std::size_t n = n_;
 #pragma omp parallel for simd schedule(static) if (n_ > kParallelMin) \
     firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w)
     for (std::size_t i = 0; i < n; ++i) {
@@ -334,14 +352,6 @@ class EngineImpl final : public Engine {
       w0[i] += dtirotate * t0[i];
       if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
     }
-    if (body_.present) {
-      const double dtfm = dtf / body_.mass;
-      for (int d = 0; d < Dim; ++d) body_.v[d] += dtfm * body_.f[d];
-      const double dtirotate = dtfrotate / (body_.radius * body_.radius * body_.mass);
-      for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
-    }
-    if (ledger_on()) account_damping();
-    if (fire_.on) fire_mix();
   }
 
   // Each grain's half-step kicks, dtf/m (s/kg) and dtf/(I_factor r^2 m) (s/(kg m^2)): the
@@ -349,7 +359,7 @@ class EngineImpl final : public Engine {
   // (so bitwise the same) but once per grain order: two divisions per grain and half-step
   // were a tenth of a 2D step. Stale after resize() and resort(), which clear kicks_valid_.
   void refresh_kick_factors() {
-    if (kicks_valid_ && kick_v_.size() == n_) return;
+    if (kicks_valid_) return;
     const double dtf = 0.5 * cfg_.dt;
     const double dtfrotate = dtf / cfg_.inertia_factor;
     kick_v_.resize(n_);
@@ -407,21 +417,33 @@ class EngineImpl final : public Engine {
     throw RunError(buf);
   }
 
-  // Grain i is outside the box along d: above the top or through the floor, or beyond a
-  // side wall (periodic axes have none). Tested in the threaded position update; check_box
+  // The box as per-axis bounds: a grain is outside along d when x < lo - r or
+  // x > hi + top_r r (above the top or through the floor, or beyond a side wall); a periodic
+  // axis has infinite bounds (no walls), and only the vertical's top ignores the radius.
+  // One form for the threaded position update (kick_and_drift) and for check_box, which
   // then finds the first such grain and stops the run naming it.
-  bool outside_box(int d, std::size_t i) const {
-    const double x = x_[d][i];
-    return d == V ? (x > hi_[d] || x < lo_[d] - radius_[i])
-                  : (!periodic_[d] && (x < lo_[d] - radius_[i] || x > hi_[d] + radius_[i]));
+  struct BoxBounds {
+    double lo[3], hi[3], top_r[3];
+    bool outside(int d, double x, double r) const { return (x < lo[d] - r) | (x > hi[d] + top_r[d] * r); }
+  };
+  BoxBounds box_bounds() const {
+    BoxBounds b{};
+    for (int d = 0; d < Dim; ++d) {
+      const bool open = d == V || !periodic_[d];
+      b.lo[d] = open ? lo_[d] : -std::numeric_limits<double>::infinity();
+      b.hi[d] = open ? hi_[d] : std::numeric_limits<double>::infinity();
+      b.top_r[d] = d == V ? 0.0 : 1.0;
+    }
+    return b;
   }
 
   void check_box() const {
+    const BoxBounds box = box_bounds();
     for (std::size_t i = 0; i < n_; ++i) {
       for (int d = 0; d < Dim; ++d) {
         const double x = x_[d][i];
         if (!std::isfinite(x)) fail_state(static_cast<std::int64_t>(i));
-        if (outside_box(d, i)) {
+        if (box.outside(d, x, radius_[i])) {
           static const char* axis = "xyz";
           char buf[512];
           std::snprintf(buf, sizeof buf,
@@ -460,6 +482,8 @@ class EngineImpl final : public Engine {
         throw InputError("the periodic box is narrower than 3 cells of (largest diameter + skin) along " +
                          std::string(1, "xyz"[d]) + "; widen the box");
       cell_size_[d] = len_[d] / ncell_[d];
+      image_half_[d] = periodic_[d] ? 0.5 * len_[d] : std::numeric_limits<double>::infinity();
+      image_len_[d] = periodic_[d] ? len_[d] : 0.0;
     }
     ncells_total_ = 1;
     for (int d = 0; d < Dim; ++d) ncells_total_ *= static_cast<std::size_t>(ncell_[d]);
@@ -593,14 +617,14 @@ class EngineImpl final : public Engine {
         for (int d = 0; d < R; ++d) resize_with_room(pair_t_[d], m);
         resize_with_room(pair_ov_, m);
         resize_with_room(pair_meff_, m);
+        assign_with_room(touching_, m, Index{0});
+        assign_with_room(sliding_, m, Index{0});
+        if constexpr (Friction) assign_with_room(shear_, m * H, 0.0);
         // the buffers save_history swaps in at the next rebuild, as large (so that their
         // pages are faulted in here, once, and not in the middle of a run)
         old_j_.reserve(nbr_j_.capacity());
         old_touching_.reserve(touching_.capacity());
         if constexpr (Friction) old_shear_.reserve(shear_.capacity());
-        assign_with_room(touching_, m, Index{0});
-        assign_with_room(sliding_, m, Index{0});
-        if constexpr (Friction) assign_with_room(shear_, m * H, 0.0);
         if (ledger_on()) {
           assign_with_room(pair_diss_, m, 0.0);
           assign_with_room(pair_damp_, m, 0.0);
@@ -695,6 +719,13 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // The periodic image of a partner at separation u = x_i - x_j along d: the shift added
+  // to x_j, 0 or one box length (coordinates stray at most a little outside the box between
+  // sorts); an open axis never shifts (image_half_ infinite, image_len_ 0).
+  double image_shift(int d, double u) const {
+    return u > image_half_[d] ? image_len_[d] : (u < -image_half_[d] ? -image_len_[d] : 0.0);
+  }
+
   // Writes the neighbours j > i of grain i within radsum + skin and their image offsets
   // into buf_j / buf_off from position `count` on (growing them as needed); returns the new
   // count. The three cells along x are one run of cell_items_ (consecutive linear cells)
@@ -750,14 +781,6 @@ class EngineImpl final : public Engine {
     const double* rad = radius_.data();
     const std::uint32_t* items = cell_items_.data();
     const double xi0 = x0[i], xi1 = x1[i], xi2 = x2[i], ri = rad[i];
-    // a periodic axis's half box and box (the nearest image: coordinates stray at most a
-    // little outside the box between sorts, so the shift is 0 or one box length); an open
-    // axis never shifts
-    double half[3], full[3];
-    for (int d = 0; d < Dim; ++d) {
-      half[d] = periodic_[d] ? 0.5 * len_[d] : std::numeric_limits<double>::infinity();
-      full[d] = periodic_[d] ? len_[d] : 0.0;
-    }
     Index* out_j = buf_j.data();
     double* out_off = buf_off.data();
     const std::uint32_t self = static_cast<std::uint32_t>(i);
@@ -765,19 +788,16 @@ class EngineImpl final : public Engine {
       for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) {
         const std::uint32_t j = items[s];
         // LAMMPS's minimum image: x_i - (x_j + shift) with shift 0 is x_i - x_j exactly
-        const double u0 = xi0 - x0[j];
-        const double sh0 = u0 > half[0] ? full[0] : (u0 < -half[0] ? -full[0] : 0.0);
+        const double sh0 = image_shift(0, xi0 - x0[j]);
         const double del0 = xi0 - (x0[j] + sh0);
-        const double u1 = xi1 - x1[j];
-        const double sh1 = u1 > half[D1] ? full[D1] : (u1 < -half[D1] ? -full[D1] : 0.0);
+        const double sh1 = image_shift(D1, xi1 - x1[j]);
         const double del1 = xi1 - (x1[j] + sh1);
         double rsq = 0;
         rsq += del0 * del0;
         rsq += del1 * del1;
         double sh2 = 0.0;
         if constexpr (Dim == 3) {
-          const double u2 = xi2 - x2[j];
-          sh2 = u2 > half[D2] ? full[D2] : (u2 < -half[D2] ? -full[D2] : 0.0);
+          sh2 = image_shift(D2, xi2 - x2[j]);
           const double del2 = xi2 - (x2[j] + sh2);
           rsq += del2 * del2;
         }
@@ -802,7 +822,7 @@ class EngineImpl final : public Engine {
     v.assign(n, value);
   }
   // v resized to n, growing the capacity with the same room (a plain resize doubles it for
-  // a list four entries longer: 45 MB of fresh pages at the first 3D rebuild, ~100 ms)
+  // a list four entries longer: about 45 MB of fresh pages at the first 3D rebuild)
   template <class T>
   static void resize_with_room(std::vector<T>& v, std::size_t n) {
     if (v.capacity() < n) v.reserve(n + n / 4);
@@ -1777,6 +1797,7 @@ class EngineImpl final : public Engine {
 
   int ncell_[Dim]{};
   double cell_size_[Dim]{};
+  double image_half_[Dim]{}, image_len_[Dim]{};  // setup_cells: image_shift's bounds
   std::size_t ncells_total_ = 0;
   std::vector<std::size_t> cell_start_, cell_of_, cell_fill_;
   int used_cell_layers_ = 0;  // vertical layers of cells binned by build_lists

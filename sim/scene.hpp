@@ -90,6 +90,13 @@ struct OutputSpec {
   std::int64_t vtu_interval = 0;      // steps, 0 = no vtu/
 };
 
+// The x264 presets a video may be encoded with, fastest (largest file) first, as the
+// message of an error lists them; and whether `name` is one.
+inline constexpr const char* kX264Presets = "ultrafast, superfast, veryfast, faster, fast, medium";
+bool is_x264_preset(const std::string& name);
+// The one a video is encoded with unless the scene or `crater render --preset` names another.
+inline constexpr const char* kDefaultX264Preset = "veryfast";
+
 struct VideoSpec {
   std::string view;                   // force-chains, displacement, velocity, quantity, photoelastic
   std::string file;                   // under DIR/videos/
@@ -100,13 +107,8 @@ struct VideoSpec {
   std::string quantity = "speed";
   double threshold = 0.0;             // f/<f> below which contacts are not drawn
   std::string camera = "bed";         // bed or follow
-  std::string preset = "veryfast";    // x264 preset (kX264Presets): speed of encoding against file size
+  std::string preset = kDefaultX264Preset;  // x264 preset (kX264Presets): speed of encoding against file size
 };
-
-// The x264 presets a video may be encoded with, fastest (largest file) first, as the
-// message of an error lists them; and whether `name` is one.
-inline constexpr const char* kX264Presets = "ultrafast, superfast, veryfast, faster, fast, medium";
-bool is_x264_preset(const std::string& name);
 
 struct GuardSpec {
   double max_overlap = 0.5;           // fraction of the smaller diameter

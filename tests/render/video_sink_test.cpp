@@ -58,7 +58,7 @@ TEST(VideoSink, WritesH264Yuv420pWithEveryFrame) {
 
 TEST(FfmpegVideoWriter, ReportsFfmpegFailureWithItsMessage) {
   // A directory that does not exist: ffmpeg fails to open the output, close() says why.
-  FfmpegVideoWriter writer("/nonexistent-dir-crater/x.mp4", 64, 64, 10);
+  FfmpegVideoWriter writer("/nonexistent-dir-crater/x.mp4", 64, 64, 10, kDefaultX264Preset);
   std::vector<std::uint8_t> frame(64 * 64 * 3, 0);
   try {
     for (int k = 0; k < 200; ++k) writer.write(frame);
