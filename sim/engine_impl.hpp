@@ -37,6 +37,8 @@ class EngineImpl final : public Engine {
   static constexpr int kPairFd = 3 * Dim;
   // Below this many grains a step is too short for threads to pay for their start-up.
   static constexpr std::size_t kParallelMin = 4000;
+  // entries per chunk of the one-thread pair loop: 7 results of 8 bytes each, 14 kB, in L1
+  static constexpr std::size_t kPairChunk = 256;
 
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
@@ -84,8 +86,18 @@ class EngineImpl final : public Engine {
     rebase_sliding();
   }
 
+  // Only the last step keeps every entry's force and sliding flag for snapshot(); the
+  // steps before it add each chunk of entries into the grains as it is evaluated
+  // (compute_forces_impl).
   void advance(std::int64_t n) override {
-    for (std::int64_t k = 0; k < n; ++k) one_step();
+    struct KeepAfter {
+      bool& keep;
+      ~KeepAfter() { keep = true; }
+    } reset{keep_contacts_};
+    for (std::int64_t k = 0; k < n; ++k) {
+      keep_contacts_ = k + 1 == n;
+      one_step();
+    }
   }
   std::int64_t step() const override { return step_; }
   double time() const override { return time_; }
@@ -591,18 +603,16 @@ class EngineImpl final : public Engine {
     const double skin = cfg_.skin;
     const int threads = n_ > kParallelMin ? omp_get_max_threads() : 1;
     scratch_j_.resize(static_cast<std::size_t>(threads));
-    scratch_off_.resize(static_cast<std::size_t>(threads));
 #pragma omp parallel num_threads(threads)
     {
       const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
       const std::size_t r0 = n_ * t / nt, r1 = n_ * (t + 1) / nt;
       std::vector<Index>& sj = scratch_j_[t];
-      std::vector<double>& soff = scratch_off_[t];
       std::size_t count = 0;
       for (std::size_t i = r0; i < r1; ++i) {
         const std::size_t before = count;
-        count = visit_neighbours(i, skin, sj, soff, count);
+        count = visit_neighbours(i, skin, sj, count);
         nbr_start_[i + 1] = count - before;
       }
 #pragma omp barrier
@@ -611,7 +621,6 @@ class EngineImpl final : public Engine {
         for (std::size_t i = 0; i < n_; ++i) nbr_start_[i + 1] += nbr_start_[i];
         const std::size_t m = nbr_start_[n_];
         resize_with_room(nbr_j_, m);
-        resize_with_room(nbr_off_, m * Dim);
         resize_with_room(nbr_i_, m);
         for (int d = 0; d < Dim; ++d) resize_with_room(pair_f_[d], m);
         for (int d = 0; d < R; ++d) resize_with_room(pair_t_[d], m);
@@ -637,8 +646,6 @@ class EngineImpl final : public Engine {
       }
       std::copy(sj.begin(), sj.begin() + static_cast<std::ptrdiff_t>(count),
                 nbr_j_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0]));
-      std::copy(soff.begin(), soff.begin() + static_cast<std::ptrdiff_t>(count * Dim),
-                nbr_off_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0] * Dim));
       for (std::size_t i = r0; i < r1; ++i) finish_row(i);
     }
     old_rows_ = false;
@@ -673,16 +680,12 @@ class EngineImpl final : public Engine {
     // insertion sort by j (rows are short)
     for (std::size_t a = b + 1; a < nbr_start_[i + 1]; ++a) {
       const Index j = nbr_j_[a];
-      double sh[Dim];
-      for (int d = 0; d < Dim; ++d) sh[d] = nbr_off_[a * Dim + d];
       std::size_t k = a;
       while (k > b && nbr_j_[k - 1] > j) {
         nbr_j_[k] = nbr_j_[k - 1];
-        for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = nbr_off_[(k - 1) * Dim + d];
         --k;
       }
       nbr_j_[k] = j;
-      for (int d = 0; d < Dim; ++d) nbr_off_[k * Dim + d] = sh[d];
     }
     for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
       const Index j = nbr_j_[e];
@@ -721,20 +724,24 @@ class EngineImpl final : public Engine {
 
   // The periodic image of a partner at separation u = x_i - x_j along d: the shift added
   // to x_j, 0 or one box length (coordinates stray at most a little outside the box between
-  // sorts); an open axis never shifts (image_half_ infinite, image_len_ 0).
-  double image_shift(int d, double u) const {
-    return u > image_half_[d] ? image_len_[d] : (u < -image_half_[d] ? -image_len_[d] : 0.0);
+  // sorts); an open axis never shifts (image_half_ infinite, image_len_ 0). An entry's shift
+  // is worked out again wherever it is needed instead of being stored with the entry (24
+  // bytes per entry that the pair loop streamed from memory): a partner is within
+  // radsum + skin, a few diameters, and the box is at least three cells wide, so u is
+  // nowhere near half the box and the shift is the same for the list's whole life.
+  static double image_shift(double u, double half, double len) {
+    return u > half ? len : (u < -half ? -len : 0.0);
   }
+  double image_shift(int d, double u) const { return image_shift(u, image_half_[d], image_len_[d]); }
 
-  // Writes the neighbours j > i of grain i within radsum + skin and their image offsets
-  // into buf_j / buf_off from position `count` on (growing them as needed); returns the new
+  // Writes the neighbours j > i of grain i within radsum + skin into buf_j from position
+  // `count` on (growing it as needed); returns the new
   // count. The three cells along x are one run of cell_items_ (consecutive linear cells)
   // unless they wrap, so 9 runs are scanned in 3D instead of 27 cells; each candidate is
   // tested and appended without a branch (j > i and the distance test are each about even
   // odds: as branches they mispredicted about once per candidate). The row comes out
   // sorted by finish_row, so the order of the scan does not matter.
-  std::size_t visit_neighbours(std::size_t i, double skin, std::vector<Index>& buf_j, std::vector<double>& buf_off,
-                               std::size_t count) const {
+  std::size_t visit_neighbours(std::size_t i, double skin, std::vector<Index>& buf_j, std::size_t count) const {
     int ci[Dim];
     for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, x_[d][i]);
     // runs [cell_start_[first], cell_start_[last + 1]) of cell items
@@ -774,7 +781,6 @@ class EngineImpl final : public Engine {
     if (buf_j.size() < count + total) {
       const std::size_t want = std::max(2 * buf_j.size(), count + total + 1024);
       buf_j.resize(want);
-      buf_off.resize(want * Dim);
     }
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0;
     const double* x0 = x_[0].data(); const double* x1 = x_[D1].data(); const double* x2 = x_[D2].data();
@@ -782,7 +788,6 @@ class EngineImpl final : public Engine {
     const std::uint32_t* items = cell_items_.data();
     const double xi0 = x0[i], xi1 = x1[i], xi2 = x2[i], ri = rad[i];
     Index* out_j = buf_j.data();
-    double* out_off = buf_off.data();
     const std::uint32_t self = static_cast<std::uint32_t>(i);
     for (int r = 0; r < runs; ++r) {
       for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) {
@@ -795,18 +800,14 @@ class EngineImpl final : public Engine {
         double rsq = 0;
         rsq += del0 * del0;
         rsq += del1 * del1;
-        double sh2 = 0.0;
         if constexpr (Dim == 3) {
-          sh2 = image_shift(D2, xi2 - x2[j]);
+          const double sh2 = image_shift(D2, xi2 - x2[j]);
           const double del2 = xi2 - (x2[j] + sh2);
           rsq += del2 * del2;
         }
         const double cut = ri + rad[j] + skin;
         const bool take = (j > self) & (rsq < cut * cut);
         out_j[count] = j;
-        out_off[count * Dim] = sh0;
-        out_off[count * Dim + D1] = sh1;
-        if constexpr (Dim == 3) out_off[count * Dim + D2] = sh2;
         count += take;
       }
     }
@@ -910,7 +911,7 @@ class EngineImpl final : public Engine {
   void pair_del(std::size_t i, std::size_t e, double* del) const {
     const Index j = nbr_j_[e];
     for (int d = 0; d < Dim; ++d)
-      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + nbr_off_[e * Dim + d]) : x_[d][i] - x_[d][j];
+      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + image_shift(d, x_[d][i] - x_[d][j])) : x_[d][i] - x_[d][j];
   }
 
   void compute_forces(bool update) {
@@ -1025,17 +1026,24 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // Where the lane loop writes entry e's force, torque factor and overlap: at e - base of
+  // each array (the lists' own arrays with base 0, or one chunk's buffers).
+  struct PairResultArrays {
+    double *f0, *f1, *f2, *t0, *t1, *t2, *ov;
+    std::size_t base;
+  };
+
   // The grain-grain entries [e0, e1) without the ledger, in one loop the compiler
   // vectorises across entries (8 lanes of AVX-512 here; `ivdep`, as `omp simd` would make the
   // contact structs per-lane arrays in memory). Every entry is
   // evaluated and the open ones' results are selected away, so there is no branch on
   // "touching" to mispredict. The arithmetic is evaluate_contact's, lane by lane, so the
   // results are bitwise those of a loop over single entries (no fused multiply-add:
-  // -ffp-contract=off; a non-periodic axis has offset 0, and x_j + 0 is x_j). Everything the
-  // loop reads or writes is 8 bytes wide (indices, flags, offsets), so that it runs 8 lanes of
+  // -ffp-contract=off; an open axis shifts by 0, and x_j + 0 is x_j). Everything the
+  // loop reads or writes is 8 bytes wide (indices, flags), so that it runs 8 lanes of
   // doubles: one 1-byte or 4-byte array sets 64 or 16 lanes, and the registers spill.
-  template <bool Update>
-  void pair_lanes(std::size_t e0, std::size_t e1) {
+  template <bool Update, bool Keep>
+  void pair_lanes(std::size_t e0, std::size_t e1, const PairResultArrays& out) {
     const double dt = cfg_.dt;
     const Law law = law_;
     // per-axis arrays as named pointers, indexed by axis in straight-line code: GCC 12 does
@@ -1050,25 +1058,28 @@ class EngineImpl final : public Engine {
       vd0 = vd_[0].data(); vd1 = vd_[D1].data(); vd2 = vd_[D2].data();
       wd0 = wd_[0].data(); wd1 = wd_[R1].data(); wd2 = wd_[R2].data();
     }
-    double *f0 = pair_f_[0].data(), *f1 = pair_f_[D1].data(), *f2 = pair_f_[D2].data();
-    double *t0 = pair_t_[0].data(), *t1 = pair_t_[R1].data(), *t2 = pair_t_[R2].data();
+    double *f0 = out.f0, *f1 = out.f1, *f2 = out.f2, *t0 = out.t0, *t1 = out.t1, *t2 = out.t2, *ovo = out.ov;
+    const std::size_t base = out.base;
     const Index* ni = nbr_i_.data();
     const Index* nj = nbr_j_.data();
-    const double* off = nbr_off_.data();
+    const double h0 = image_half_[0], h1 = image_half_[D1], l0 = image_len_[0], l1 = image_len_[D1];
     double* shear = Friction ? shear_.data() : nullptr;
     Index* touching = touching_.data();
     Index* sliding = sliding_.data();
-    double* ovo = pair_ov_.data();
     const double* rad = radius_.data();
     const double* pmeff = pair_meff_.data();
 #pragma GCC ivdep
     for (std::size_t e = e0; e < e1; ++e) {
       const Index i = ni[e], j = nj[e];
       ContactInput<Dim> in;
-      const double* off_e = off + e * Dim;
-      in.del[0] = x0[i] - (x0[j] + off_e[0]);
-      in.del[1] = x1[i] - (x1[j] + off_e[1]);
-      if constexpr (Dim == 3) in.del[2] = x2[i] - (x2[j] + off_e[D2]);
+      // the vertical (the last axis) is never periodic
+      in.del[0] = x0[i] - (x0[j] + image_shift(x0[i] - x0[j], h0, l0));
+      if constexpr (Dim == 3) {
+        in.del[1] = x1[i] - (x1[j] + image_shift(x1[i] - x1[j], h1, l1));
+        in.del[2] = x2[i] - x2[j];
+      } else {
+        in.del[1] = x1[i] - x1[j];
+      }
       in.rsq = rsq_of(in.del);
       in.radi = rad[i];
       in.radj = rad[j];
@@ -1093,17 +1104,30 @@ class EngineImpl final : public Engine {
       evaluate_contact<Dim, Law, Friction, false, false>(law, in, sh, dt, Update, co);
       if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear[e * H + d] = touch ? sh[d] : 0.0;
       touching[e] = touch;
-      sliding[e] = touch && co.sliding;
-      f0[e] = touch ? co.f[0] : 0.0;
-      f1[e] = touch ? co.f[1] : 0.0;
-      if constexpr (Dim == 3) f2[e] = touch ? co.f[D2] : 0.0;
-      t0[e] = touch ? co.tor[0] : 0.0;
-      if constexpr (R == 3) { t1[e] = touch ? co.tor[R1] : 0.0; t2[e] = touch ? co.tor[R2] : 0.0; }
-      ovo[e] = touch ? co.overlap : 0.0;
+      if constexpr (Keep) sliding[e] = touch && co.sliding;
+      const std::size_t k = e - base;
+      f0[k] = touch ? co.f[0] : 0.0;
+      f1[k] = touch ? co.f[1] : 0.0;
+      if constexpr (Dim == 3) f2[k] = touch ? co.f[D2] : 0.0;
+      t0[k] = touch ? co.tor[0] : 0.0;
+      if constexpr (R == 3) { t1[k] = touch ? co.tor[R1] : 0.0; t2[k] = touch ? co.tor[R2] : 0.0; }
+      ovo[k] = touch ? co.overlap : 0.0;
     }
   }
 
-  // Entries [e0, e1) of either kind of loop.
+  // The lane loop's results into the lists' own arrays (base 0).
+  PairResultArrays list_results() {
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+    return {pair_f_[0].data(), pair_f_[D1].data(), pair_f_[D2].data(), pair_t_[0].data(), pair_t_[R1].data(),
+            pair_t_[R2].data(), pair_ov_.data(), 0};
+  }
+  template <bool Keep>
+  void lane_loop(std::size_t e0, std::size_t e1, bool update, const PairResultArrays& out) {
+    if (update) pair_lanes<true, Keep>(e0, e1, out);
+    else pair_lanes<false, Keep>(e0, e1, out);
+  }
+
+  // Entries [e0, e1) of either kind of loop, the results in the lists' arrays.
   template <bool Ledger>
   void pair_range(std::size_t e0, std::size_t e1, bool update, bool cache_valid, double& my_il) {
     if constexpr (Ledger) {
@@ -1115,14 +1139,14 @@ class EngineImpl final : public Engine {
       }
     } else {
       (void)cache_valid; (void)my_il;
-      if (update) pair_lanes<true>(e0, e1);
-      else pair_lanes<false>(e0, e1);
+      if (keep_contacts_) lane_loop<true>(e0, e1, update, list_results());
+      else lane_loop<false>(e0, e1, update, list_results());
     }
   }
 
-  // Entry e's overlap as a fraction of the smaller diameter, if larger than `worst`.
-  void note_fraction(std::size_t e, double radi, double radj, double& worst, std::size_t& worst_e) const {
-    const double frac = pair_ov_[e] / (2.0 * std::min(radi, radj));
+  // Entry e's overlap ov as a fraction of the smaller diameter, if larger than `worst`.
+  static void note_fraction(double ov, std::size_t e, double radi, double radj, double& worst, std::size_t& worst_e) {
+    const double frac = ov / (2.0 * std::min(radi, radj));
     if (frac > worst) { worst = frac; worst_e = e; }
   }
 
@@ -1150,7 +1174,11 @@ class EngineImpl final : public Engine {
     // that could beat the running largest: ov / (2 r_min) bounds it (margin for rounding)
     const double bound_d = 2.0 * min_radius_ * (1.0 - 1e-12);
     if (direct) {
-      pair_range<Ledger>(0, m, update, cache_valid, il);
+      // The entries go in chunks: the lane loop evaluates a chunk into buffers small enough
+      // to stay in L1 and the loop below adds them into the grains straight away, so the
+      // per-entry results never go out to memory (in 3D the lists are 270000 entries of 56
+      // bytes of results each step); the last step of an advance() writes them into the
+      // lists' arrays, which snapshot() reads.
       // The sums go into one record per grain (force, torque: one cache line per partner
       // instead of one per component array), copied into f_ and t_ afterwards. Row i's own
       // sums stay in registers: every entry naming i as partner lies in an earlier row, so
@@ -1160,27 +1188,54 @@ class EngineImpl final : public Engine {
       // of the whole array every step was 4% of a 3D step
       if (acc_.size() != n_ * S) acc_.assign(n_ * S, 0.0);
       double* acc = acc_.data();
-      for (std::size_t i = 0; i < n_; ++i) {
-        const double radi = radius_[i];
-        double* ai = acc + i * S;
-        double fi[Dim], ti[R];
-        for (int d = 0; d < Dim; ++d) fi[d] = ai[d];
-        for (int d = 0; d < R; ++d) ti[d] = ai[Dim + d];
-        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+      constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+      chunk_results_.resize((Dim + R + 1) * kPairChunk);
+      double* cb = chunk_results_.data();
+      const PairResultArrays chunk_out{cb, cb + D1 * kPairChunk, cb + D2 * kPairChunk, cb + Dim * kPairChunk,
+                                       cb + (Dim + R1) * kPairChunk, cb + (Dim + R2) * kPairChunk,
+                                       cb + (Dim + R) * kPairChunk, 0};
+      const bool keep = keep_contacts_;
+      std::size_t i = 0;
+      double fi[Dim] = {}, ti[R] = {}, radi = 0;
+      auto enter_row = [&](std::size_t r) {
+        const double* ar = acc + r * S;
+        for (int d = 0; d < Dim; ++d) fi[d] = ar[d];
+        for (int d = 0; d < R; ++d) ti[d] = ar[Dim + d];
+        radi = radius_[r];
+      };
+      auto leave_row = [&](std::size_t r) {
+        double* ar = acc + r * S;
+        for (int d = 0; d < Dim; ++d) ar[d] = fi[d];
+        for (int d = 0; d < R; ++d) ar[Dim + d] = ti[d];
+      };
+      if (m > 0) enter_row(0);
+      for (std::size_t c0 = 0; c0 < m; c0 += kPairChunk) {
+        const std::size_t c1 = std::min(m, c0 + kPairChunk);
+        PairResultArrays out = chunk_out;
+        if (keep) {
+          out = list_results();
+          lane_loop<true>(c0, c1, update, out);
+        } else {
+          out.base = c0;
+          lane_loop<false>(c0, c1, update, out);
+        }
+        for (std::size_t e = c0; e < c1; ++e) {
+          while (e >= nbr_start_[i + 1]) { leave_row(i); enter_row(++i); }
+          const std::size_t k = e - out.base;
+          const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
           const Index j = nbr_j_[e];
           const double radj = radius_[j];
           double* aj = acc + j * S;
-          for (int d = 0; d < Dim; ++d) { aj[d] -= pair_f_[d][e]; fi[d] += pair_f_[d][e]; }
-          for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * pair_t_[d][e]; ti[d] -= radi * pair_t_[d][e]; }
-          if (pair_ov_[e] > worst * bound_d) note_fraction(e, radi, radj, worst, worst_e);
+          for (int d = 0; d < Dim; ++d) { aj[d] -= f[d]; fi[d] += f[d]; }
+          for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * t[d]; ti[d] -= radi * t[d]; }
+          if (out.ov[k] > worst * bound_d) note_fraction(out.ov[k], e, radi, radj, worst, worst_e);
         }
-        for (int d = 0; d < Dim; ++d) ai[d] = fi[d];
-        for (int d = 0; d < R; ++d) ai[Dim + d] = ti[d];
       }
-      for (std::size_t i = 0; i < n_; ++i) {
-        for (int d = 0; d < Dim; ++d) f_[d][i] = acc[i * S + d];
-        for (int d = 0; d < R; ++d) t_[d][i] = acc[i * S + Dim + d];
-        for (int d = 0; d < S; ++d) acc[i * S + d] = 0.0;
+      if (m > 0) leave_row(i);
+      for (std::size_t g = 0; g < n_; ++g) {
+        for (int d = 0; d < Dim; ++d) f_[d][g] = acc[g * S + d];
+        for (int d = 0; d < R; ++d) t_[d][g] = acc[g * S + Dim + d];
+        for (int d = 0; d < S; ++d) acc[g * S + d] = 0.0;
       }
     } else {
     build_transposed();
@@ -1218,7 +1273,7 @@ class EngineImpl final : public Engine {
           for (int d = 0; d < Dim; ++d) fi[d] += pair_f_[d][e];
           for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
           if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
-          if (pair_ov_[e] > my_worst * bound_d) note_fraction(e, radi, radius_[nbr_j_[e]], my_worst, my_e);
+          if (pair_ov_[e] > my_worst * bound_d) note_fraction(pair_ov_[e], e, radi, radius_[nbr_j_[e]], my_worst, my_e);
         }
         for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
@@ -1808,14 +1863,15 @@ class EngineImpl final : public Engine {
   std::vector<std::uint32_t> rev_entry_;
   bool rev_built_ = false;  // rev_start_, rev_entry_ are those of the current lists
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
+  // one thread: the lane loop's results of one chunk of entries (f, t, overlap; kPairChunk each)
+  std::vector<double> chunk_results_;
+  bool keep_contacts_ = true;  // this step's entry results go into pair_f_, pair_t_, pair_ov_, sliding_
   std::vector<std::vector<Index>> scratch_j_;    // build_lists: each thread's rows
-  std::vector<std::vector<double>> scratch_off_;
   // the lists before a rebuild that keeps the grain order (save_history)
   bool old_rows_ = false;
   std::vector<std::size_t> old_start_;
   std::vector<Index> old_j_, old_touching_;
   std::vector<double> old_shear_, old_spring_;
-  std::vector<double> nbr_off_;  // m: periodic image offset of j per axis (shift times box length)
   std::vector<Index> nbr_i_;     // the row of each entry (the lane loop's i)
   // each entry's contact result, structure of arrays (the lane loop writes them in lanes):
   // force on the row's grain (N), torque factor (N, times -radius on each grain), overlap
