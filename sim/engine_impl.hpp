@@ -37,8 +37,9 @@ class EngineImpl final : public Engine {
   static constexpr int kPairFd = 3 * Dim;
   // Below this many grains a step is too short for threads to pay for their start-up.
   static constexpr std::size_t kParallelMin = 4000;
-  // entries per chunk of the one-thread pair loop: 7 results of 8 bytes each, 14 kB, in L1
-  static constexpr std::size_t kPairChunk = 256;
+  // entries per chunk of the one-thread pair loop: 4 (2D) or 7 (3D) results of 8 bytes each,
+  // 32 or 56 kB, in L2 (256 measured 1-2% slower, 64 25% slower: the loop's set-up per chunk)
+  static constexpr std::size_t kPairChunk = 1024;
 
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
@@ -1175,7 +1176,7 @@ class EngineImpl final : public Engine {
     const double bound_d = 2.0 * min_radius_ * (1.0 - 1e-12);
     if (direct) {
       // The entries go in chunks: the lane loop evaluates a chunk into buffers small enough
-      // to stay in L1 and the loop below adds them into the grains straight away, so the
+      // to stay in cache (kPairChunk) and the loop below adds them into the grains straight away, so the
       // per-entry results never go out to memory (in 3D the lists are 270000 entries of 56
       // bytes of results each step); the last step of an advance() writes them into the
       // lists' arrays, which snapshot() reads.
