@@ -597,6 +597,10 @@ class EngineImpl final : public Engine {
     cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n_; ++i) cell_items_[cell_fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     used_cell_layers_ = static_cast<int>(layers);
+    // each cell's items are ascending (binned in grain order): its last is its largest
+    cell_last_.resize(nc);
+    for (std::size_t c = 0; c < nc; ++c)
+      cell_last_[c] = cell_start_[c + 1] > cell_start_[c] ? cell_items_[cell_start_[c + 1] - 1] : 0;
     // Rows in one visit of the cells per grain: each thread collects the rows of its share
     // of grains in its own buffers, which are then copied into place; each row is sorted by
     // partner index.
@@ -738,7 +742,8 @@ class EngineImpl final : public Engine {
   // Writes the neighbours j > i of grain i within radsum + skin into buf_j from position
   // `count` on (growing it as needed); returns the new
   // count. The three cells along x are one run of cell_items_ (consecutive linear cells)
-  // unless they wrap, so 9 runs are scanned in 3D instead of 27 cells; each candidate is
+  // unless they wrap, so 9 runs are scanned in 3D instead of 27 cells, and a run whose
+  // largest grain index is below i is skipped whole (cell_last_); each candidate is
   // tested and appended without a branch (j > i and the distance test are each about even
   // odds: as branches they mispredicted about once per candidate). The row comes out
   // sorted by finish_row, so the order of the scan does not matter.
@@ -750,7 +755,13 @@ class EngineImpl final : public Engine {
     int runs = 0;
     std::size_t total = 0;
     const int n0 = ncell_[0];
+    const std::uint32_t* last = cell_last_.data();
     auto add_run = [&](std::size_t base, int c_first, int c_last) {
+      // a run whose grains all come before i holds no partner j > i (below i's layer of
+      // cells, about half the runs, as the grains are sorted by cell)
+      std::uint32_t top = 0;
+      for (int c = c_first; c <= c_last; ++c) top = std::max(top, last[base + static_cast<std::size_t>(c)]);
+      if (top <= i) return;
       const std::size_t lo = cell_start_[base + static_cast<std::size_t>(c_first)];
       const std::size_t hi = cell_start_[base + static_cast<std::size_t>(c_last) + 1];
       run_lo[runs] = lo; run_hi[runs] = hi; ++runs;
@@ -1856,6 +1867,7 @@ class EngineImpl final : public Engine {
   double image_half_[Dim]{}, image_len_[Dim]{};  // setup_cells: image_shift's bounds
   std::size_t ncells_total_ = 0;
   std::vector<std::size_t> cell_start_, cell_of_, cell_fill_;
+  std::vector<std::uint32_t> cell_last_;  // each binned cell's largest grain index (0 if empty)
   int used_cell_layers_ = 0;  // vertical layers of cells binned by build_lists
   std::vector<std::uint32_t> cell_items_;
 
