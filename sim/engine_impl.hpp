@@ -804,17 +804,15 @@ class EngineImpl final : public Engine {
     for (int r = 0; r < runs; ++r) {
       for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) {
         const std::uint32_t j = items[s];
-        // LAMMPS's minimum image: x_i - (x_j + shift) with shift 0 is x_i - x_j exactly
-        const double sh0 = image_shift(0, xi0 - x0[j]);
-        const double del0 = xi0 - (x0[j] + sh0);
-        const double sh1 = image_shift(D1, xi1 - x1[j]);
-        const double del1 = xi1 - (x1[j] + sh1);
+        // LAMMPS's minimum image: x_i - (x_j + shift) with shift 0 is x_i - x_j exactly; the
+        // vertical (the last axis) is never periodic, as in pair_lanes
+        const double del0 = xi0 - (x0[j] + image_shift(0, xi0 - x0[j]));
+        const double del1 = Dim == 3 ? xi1 - (x1[j] + image_shift(D1, xi1 - x1[j])) : xi1 - x1[j];
         double rsq = 0;
         rsq += del0 * del0;
         rsq += del1 * del1;
         if constexpr (Dim == 3) {
-          const double sh2 = image_shift(D2, xi2 - x2[j]);
-          const double del2 = xi2 - (x2[j] + sh2);
+          const double del2 = xi2 - x2[j];
           rsq += del2 * del2;
         }
         const double cut = ri + rad[j] + skin;
@@ -1133,10 +1131,11 @@ class EngineImpl final : public Engine {
     return {pair_f_[0].data(), pair_f_[D1].data(), pair_f_[D2].data(), pair_t_[0].data(), pair_t_[R1].data(),
             pair_t_[R2].data(), pair_ov_.data(), 0};
   }
-  template <bool Keep>
-  void lane_loop(std::size_t e0, std::size_t e1, bool update, const PairResultArrays& out) {
-    if (update) pair_lanes<true, Keep>(e0, e1, out);
-    else pair_lanes<false, Keep>(e0, e1, out);
+  // The lane loop's instantiation for this call; `keep`: also the sliding flags (the step's
+  // results are the ones snapshot() reads, keep_contacts_).
+  void lane_loop(std::size_t e0, std::size_t e1, bool update, bool keep, const PairResultArrays& out) {
+    if (update) keep ? pair_lanes<true, true>(e0, e1, out) : pair_lanes<true, false>(e0, e1, out);
+    else keep ? pair_lanes<false, true>(e0, e1, out) : pair_lanes<false, false>(e0, e1, out);
   }
 
   // Entries [e0, e1) of either kind of loop, the results in the lists' arrays.
@@ -1151,8 +1150,7 @@ class EngineImpl final : public Engine {
       }
     } else {
       (void)cache_valid; (void)my_il;
-      if (keep_contacts_) lane_loop<true>(e0, e1, update, list_results());
-      else lane_loop<false>(e0, e1, update, list_results());
+      lane_loop(e0, e1, update, keep_contacts_, list_results());
     }
   }
 
@@ -1224,13 +1222,9 @@ class EngineImpl final : public Engine {
       for (std::size_t c0 = 0; c0 < m; c0 += kPairChunk) {
         const std::size_t c1 = std::min(m, c0 + kPairChunk);
         PairResultArrays out = chunk_out;
-        if (keep) {
-          out = list_results();
-          lane_loop<true>(c0, c1, update, out);
-        } else {
-          out.base = c0;
-          lane_loop<false>(c0, c1, update, out);
-        }
+        out.base = c0;
+        if (keep) out = list_results();
+        lane_loop(c0, c1, update, keep, out);
         for (std::size_t e = c0; e < c1; ++e) {
           while (e >= nbr_start_[i + 1]) { leave_row(i); enter_row(++i); }
           const std::size_t k = e - out.base;
