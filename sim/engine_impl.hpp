@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -221,6 +222,9 @@ class EngineImpl final : public Engine {
 
   // --- state -------------------------------------------------------------------------
   void resize(std::size_t n) {
+    // grain indices are 32-bit in the cells and the transposed lists
+    if (n >= (std::size_t{1} << 32) - 1)
+      throw InputError("at most 4294967294 grains per run (" + std::to_string(n) + " given)");
     n_ = n;
     for (int d = 0; d < Dim; ++d) {
       x_[d].assign(n, 0); v_[d].assign(n, 0); f_[d].assign(n, 0); xbuild_[d].assign(n, 0); xref_[d].assign(n, 0);
@@ -564,7 +568,7 @@ class EngineImpl final : public Engine {
       if (!old_rows_ && lists_built())
         for (std::size_t i = 0; i < n_; ++i)
           for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
-            if (touching_[e]) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
+            if (carries_shear(touching_, shear_, e)) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
       for (std::size_t e = 0; e < wall_grain_.size(); ++e)
         if (wall_touching_[e]) history_.put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
       for (std::size_t e = 0; e < body_grain_.size(); ++e)
@@ -677,11 +681,26 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // Whether entry e of these lists (the current or the saved ones) carries its shear history
+  // into the new lists: a contact touching at the last evaluation. With the ledger every
+  // step writes the touching flags; without it the lane loop writes them only at the steps
+  // snapshot() reads (pair_lanes' Keep), so the test is then on the history itself: every
+  // step stores +0 into each component of an open entry, and a touching entry whose shear
+  // is all +0 carries exactly what a new entry starts with.
+  bool carries_shear(const std::vector<Index>& touching, const std::vector<double>& shear, std::size_t e) const {
+    if (ledger_on()) return touching[e] != 0;
+    for (int d = 0; d < H; ++d) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &shear[e * H + d], sizeof bits);
+      if (bits != 0) return true;
+    }
+    return false;
+  }
+
   // Row i of the new lists, its entries in place: sorted by partner, each entry's row and
   // effective mass, and the history carried over (merged with the old row, or by id pair).
   void finish_row(std::size_t i) {
     std::size_t b = nbr_start_[i];
-    std::fill(nbr_i_.begin() + b, nbr_i_.begin() + nbr_start_[i + 1], static_cast<Index>(i));
     // insertion sort by j (rows are short)
     for (std::size_t a = b + 1; a < nbr_start_[i + 1]; ++a) {
       const Index j = nbr_j_[a];
@@ -692,6 +711,7 @@ class EngineImpl final : public Engine {
       }
       nbr_j_[k] = j;
     }
+    std::fill(nbr_i_.begin() + b, nbr_i_.begin() + nbr_start_[i + 1], static_cast<Index>(i));
     for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
       const Index j = nbr_j_[e];
       const double mi = mass_[i], mj = mass_[j];
@@ -705,12 +725,14 @@ class EngineImpl final : public Engine {
         const Index j = nbr_j_[e];
         while (a < a_end && old_j_[a] < j) ++a;
         if (a == a_end) break;
-        if (old_j_[a] != j || !old_touching_[a]) continue;
+        if (old_j_[a] != j) continue;
         if constexpr (Friction) {
-          for (int d = 0; d < H; ++d) shear_[e * H + d] = old_shear_[a * H + d];
-          touching_[e] = 1;
+          if (carries_shear(old_touching_, old_shear_, a)) {
+            for (int d = 0; d < H; ++d) shear_[e * H + d] = old_shear_[a * H + d];
+            touching_[e] = 1;
+          }
         }
-        if (spring_cache_valid_) {
+        if (spring_cache_valid_ && old_touching_[a]) {
           for (int d = 0; d <= Dim; ++d) pair_spring_[e * (Dim + 1) + d] = old_spring_[a * (Dim + 1) + d];
           touching_[e] = 1;
         }
@@ -1113,8 +1135,10 @@ class EngineImpl final : public Engine {
       ContactOutput<Dim> co;
       evaluate_contact<Dim, Law, Friction, false, false>(law, in, sh, dt, Update, co);
       if constexpr (Friction) for (int d = 0; d < Dim; ++d) shear[e * H + d] = touch ? sh[d] : 0.0;
-      touching[e] = touch;
-      if constexpr (Keep) sliding[e] = touch && co.sliding;
+      if constexpr (Keep) {
+        touching[e] = touch;
+        sliding[e] = touch && co.sliding;
+      }
       const std::size_t k = e - base;
       f0[k] = touch ? co.f[0] : 0.0;
       f1[k] = touch ? co.f[1] : 0.0;
@@ -1165,6 +1189,7 @@ class EngineImpl final : public Engine {
     return static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), e) - nbr_start_.begin()) - 1;
   }
 
+  static constexpr std::size_t kAccAhead = 32;
   template <bool Ledger>
   void compute_forces_impl(bool update) {
     if constexpr (Law::full_step_dashpot) predict_dashpot_velocities(update);
@@ -1229,6 +1254,13 @@ class EngineImpl final : public Engine {
           while (e >= nbr_start_[i + 1]) { leave_row(i); enter_row(++i); }
           const std::size_t k = e - out.base;
           const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
+          // the partner's record was last written about a layer of cells ago and is
+          // mostly out of L2 by now: fetched a few entries ahead
+          if (e + kAccAhead < m) {
+            const double* ahead = acc + nbr_j_[e + kAccAhead] * S;
+            __builtin_prefetch(ahead, 1);
+            __builtin_prefetch(ahead + S - 1, 1);
+          }
           const Index j = nbr_j_[e];
           const double radj = radius_[j];
           double* aj = acc + j * S;
