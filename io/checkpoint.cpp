@@ -83,6 +83,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     write_rows(f, "force", s.force, n, dim);
     write_rows(f, "torque", s.torque, n, spin);
     write_rows(f, "reference_position", s.reference_position, s.reference_position.empty() ? 0 : n, dim);
+    write_rows(f, "list_position", s.list_position, s.list_position.size() / dim, dim);
     write_rows(f, "history_id_i", s.history_id_i, h, 1);
     write_rows(f, "history_id_j", s.history_id_j, h, 1);
     write_rows(f, "history_shear", s.history_shear, h, dim);
@@ -134,6 +135,11 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   const hdf5::Shape reference = hdf5::read_dataset(f, "reference_position", s.reference_position, path);
   if (reference.rows != 0 && (reference.rows != n || reference.columns != dim))
     throw InputError(path + ": dataset 'reference_position' does not match the particle count");
+  if (hdf5::has_link(f, "list_position")) {  // absent from checkpoints of before session 8
+    const hdf5::Shape listed = hdf5::read_dataset(f, "list_position", s.list_position, path);
+    if (listed.rows > n || (listed.rows != 0 && listed.columns != dim))
+      throw InputError(path + ": dataset 'list_position' does not match the particle count");
+  }
   read_exact(f, "history_id_i", s.history_id_i, h, 1, path);
   read_exact(f, "history_id_j", s.history_id_j, h, 1, path);
   read_exact(f, "history_shear", s.history_shear, h, dim, path);

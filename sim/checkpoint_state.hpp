@@ -18,6 +18,11 @@ struct CheckpointState {
   std::vector<double> position, velocity, omega;  // dimension or spin components each
   std::vector<double> force, torque;              // of the last step, so a restart is bitwise
   std::vector<double> reference_position;         // pre-impact state (may be empty)
+  // The grains' positions (not the intruder's) when the grain lists were last built, in
+  // the engine's order (may be empty): a restart builds the same lists from them, which
+  // a bitwise continuation needs (the lists' split into near and far entries fixes the
+  // order in which each grain's forces are summed; sim/engine_impl.hpp split_lists).
+  std::vector<double> list_position;
 
   // Contact history: one entry per touching pair, keyed by particle ids; shear has
   // `dimension` components, from id_i's side. id_j = -1 for the bottom wall.

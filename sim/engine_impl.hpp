@@ -3,11 +3,13 @@
 // skin for the grains, the intruder handled apart (its own list, so it does not inflate the
 // grain cells), flat walls, velocity Verlet as LAMMPS fix nve/sphere.
 //
-// Determinism: every list row is kept sorted by partner index and the pair forces are
-// written to a per-entry buffer, then gathered per particle in a fixed order. So results
-// are bitwise independent of the thread count and of when the Verlet list is rebuilt;
-// particles are re-sorted (and wrapped into the periodic box) only at fixed step
-// multiples, so a restart from a checkpoint reproduces an uninterrupted run bitwise.
+// Determinism: every list row is kept sorted by partner index, the lists are split at each
+// build into the entries touching then and the rest (split_lists), and every grain's forces
+// are summed in one fixed order of those entries, whichever loop and thread count adds
+// them. So results are bitwise independent of the thread count; particles are re-sorted
+// (and wrapped into the periodic box) only at fixed step multiples, and a checkpoint holds
+// the positions the lists were built from, so a restart reproduces an uninterrupted run
+// bitwise.
 #include <omp.h>
 
 #include <algorithm>
@@ -553,6 +555,7 @@ class EngineImpl final : public Engine {
     old_rows_ = same_order && lists_built();
     if (old_rows_) {
       old_start_.swap(nbr_start_);
+      old_far_start_.swap(far_start_);
       old_j_.swap(nbr_j_);
       old_touching_.swap(touching_);
       if constexpr (Friction) old_shear_.swap(shear_);
@@ -560,14 +563,14 @@ class EngineImpl final : public Engine {
     } else if (spring_saved_) {
       spring_history_.clear_and_reserve(nbr_j_.size());
       for (std::size_t i = 0; i < n_; ++i)
-        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+        for (std::size_t e : row_entries(i))
           if (touching_[e]) spring_history_.put(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)]);
     }
     if constexpr (Friction) {
       history_.clear_and_reserve((old_rows_ ? 0 : nbr_j_.size()) + wall_grain_.size() + body_grain_.size());
       if (!old_rows_ && lists_built())
         for (std::size_t i = 0; i < n_; ++i)
-          for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+          for (std::size_t e : row_entries(i))
             if (carries_shear(touching_, shear_, e)) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
       for (std::size_t e = 0; e < wall_grain_.size(); ++e)
         if (wall_touching_[e]) history_.put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
@@ -631,6 +634,8 @@ class EngineImpl final : public Engine {
         const std::size_t m = nbr_start_[n_];
         resize_with_room(nbr_j_, m);
         resize_with_room(nbr_i_, m);
+        resize_with_room(split_near_, m);
+        split_count_.resize(n_);
         for (int d = 0; d < Dim; ++d) resize_with_room(pair_f_[d], m);
         for (int d = 0; d < R; ++d) resize_with_room(pair_t_[d], m);
         resize_with_room(pair_ov_, m);
@@ -657,6 +662,7 @@ class EngineImpl final : public Engine {
                 nbr_j_.begin() + static_cast<std::ptrdiff_t>(nbr_start_[r0]));
       for (std::size_t i = r0; i < r1; ++i) finish_row(i);
     }
+    split_lists();
     old_rows_ = false;
     rev_built_ = false;  // built when a gather needs it (build_transposed)
     if (ledger_on()) build_transposed();  // pending_pair_damping reads them at any time
@@ -670,15 +676,16 @@ class EngineImpl final : public Engine {
   void build_transposed() {
     if (rev_built_) return;
     rev_built_ = true;
-    const std::size_t m = nbr_j_.size();
-    rev_start_.assign(n_ + 1, 0);
-    for (std::size_t e = 0; e < m; ++e) ++rev_start_[nbr_j_[e] + 1];
-    for (std::size_t i = 0; i < n_; ++i) rev_start_[i + 1] += rev_start_[i];
-    rev_entry_.resize(m);
-    {
-      std::vector<std::size_t> fill(rev_start_.begin(), rev_start_.end() - 1);
-      for (std::size_t e = 0; e < m; ++e) rev_entry_[fill[nbr_j_[e]]++] = static_cast<std::uint32_t>(e);
-    }
+    auto transpose = [&](std::size_t e0, std::size_t e1, std::vector<std::size_t>& start, std::vector<std::uint32_t>& entry) {
+      start.assign(n_ + 1, 0);
+      for (std::size_t e = e0; e < e1; ++e) ++start[nbr_j_[e] + 1];
+      for (std::size_t i = 0; i < n_; ++i) start[i + 1] += start[i];
+      entry.resize(e1 - e0);
+      std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+      for (std::size_t e = e0; e < e1; ++e) entry[fill[nbr_j_[e]]++] = static_cast<std::uint32_t>(e);
+    };
+    transpose(0, nbr_start_[n_], rev_start_, rev_entry_);
+    if (ledger_on()) transpose(nbr_start_[n_], nbr_j_.size(), far_rev_start_, far_rev_entry_);
   }
 
   // Whether entry e of these lists (the current or the saved ones) carries its shear history
@@ -717,15 +724,19 @@ class EngineImpl final : public Engine {
       const double mi = mass_[i], mj = mass_[j];
       pair_meff_[e] = mi * mj / (mi + mj);
     }
+    classify_row(i);
     if (old_rows_) {
-      // merge with the old row: same grains, both sorted by partner
-      std::size_t a = old_start_[i];
-      const std::size_t a_end = old_start_[i + 1];
+      // merge with the old row's near and far parts: same grains, each sorted by partner
+      std::size_t a_near = old_start_[i], a_far = old_far_start_[i];
+      const std::size_t near_end = old_start_[i + 1], far_end = old_far_start_[i + 1];
       for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
         const Index j = nbr_j_[e];
-        while (a < a_end && old_j_[a] < j) ++a;
-        if (a == a_end) break;
-        if (old_j_[a] != j) continue;
+        while (a_near < near_end && old_j_[a_near] < j) ++a_near;
+        while (a_far < far_end && old_j_[a_far] < j) ++a_far;
+        std::size_t a;
+        if (a_near < near_end && old_j_[a_near] == j) a = a_near;
+        else if (a_far < far_end && old_j_[a_far] == j) a = a_far;
+        else continue;
         if constexpr (Friction) {
           if (carries_shear(old_touching_, old_shear_, a)) {
             for (int d = 0; d < H; ++d) shear_[e * H + d] = old_shear_[a * H + d];
@@ -746,6 +757,75 @@ class EngineImpl final : public Engine {
     if (spring_cache_valid_) {
       for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
         if (spring_history_.get(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
+    }
+  }
+
+  // Which entries of the finished row i touch at these positions (the lane loop's test on
+  // the same numbers), and how many.
+  void classify_row(std::size_t i) {
+    const double radi = radius_[i];
+    std::size_t count = 0;
+    for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+      double del[Dim];
+      pair_del(i, e, del);
+      const double radsum = radi + radius_[nbr_j_[e]];
+      const bool near = rsq_of(del) < radsum * radsum;
+      split_near_[e] = near;
+      count += near;
+    }
+    split_count_[i] = count;
+  }
+
+  // Splits the finished rows (nbr_start_: each row whole, sorted by partner) into the near
+  // segment (the entries touching now) and the far one, each in row order and keeping the
+  // rows' partner order. Most far entries stay open for the lists' life: the pair loop
+  // skips their blocks of 8 after a test of the distance alone (far_blocks). Without the
+  // split the open entries, half of the 3D list, are spread over nearly every vector of
+  // the lane loop.
+  void split_lists() {
+    const std::size_t m = nbr_j_.size();
+    std::vector<std::size_t>& near_start = old_start_;  // free once the rows are merged
+    std::vector<std::size_t>& far_start = old_far_start_;
+    near_start.assign(n_ + 1, 0);
+    far_start.assign(n_ + 1, 0);
+    for (std::size_t i = 0; i < n_; ++i) near_start[i + 1] = near_start[i] + split_count_[i];
+    far_start[0] = near_start[n_];
+    for (std::size_t i = 0; i < n_; ++i)
+      far_start[i + 1] = far_start[i] + (nbr_start_[i + 1] - nbr_start_[i] - split_count_[i]);
+    // the destination of each entry
+    resize_with_room(split_index_, m);
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i) {
+      std::size_t a = near_start[i], c = far_start[i];
+      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) split_index_[e] = split_near_[e] ? a++ : c++;
+    }
+    auto permute = [&](auto& v, std::size_t width, auto& tmp) {
+      resize_with_room(tmp, m * width);
+      const Index* to = split_index_.data();
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+      for (std::size_t e = 0; e < m; ++e)
+        for (std::size_t d = 0; d < width; ++d) tmp[to[e] * width + d] = v[e * width + d];
+      v.swap(tmp);
+    };
+    permute(nbr_j_, 1, old_j_);
+    permute(nbr_i_, 1, old_touching_);
+    permute(touching_, 1, old_touching_);
+    permute(pair_meff_, 1, split_value_);
+    if constexpr (Friction) permute(shear_, H, old_shear_);
+    if (ledger_on()) permute(pair_spring_, Dim + 1, old_spring_);
+    nbr_start_.swap(near_start);
+    far_start_.swap(far_start);
+    // a far block is dirty if a history carried into it is not all +0 (carries_shear's test)
+    const std::size_t far0 = nbr_start_[n_];
+    far_dirty_.assign((m - far0 + 7) / 8, 0);
+    far_live_.assign(far_dirty_.size(), std::uint8_t{1});
+    if constexpr (Friction) {
+      for (std::size_t e = far0; e < m; ++e)
+        for (int d = 0; d < H; ++d) {
+          std::uint64_t bits;
+          std::memcpy(&bits, &shear_[e * H + d], sizeof bits);
+          if (bits != 0) far_dirty_[(e - far0) / 8] = 1;
+        }
     }
   }
 
@@ -940,6 +1020,23 @@ class EngineImpl final : public Engine {
 
   // del = r_i - r_j of grain-grain entry e of row i (LAMMPS: delx = xtmp - x[j] with the
   // ghost x[j] = x + pbc*prd), m.
+  // Row i's entries, its near part then its far part: `for (std::size_t e : row_entries(i))`.
+  struct RowEntries {
+    std::size_t a0, a1, b0, b1;
+    struct It {
+      std::size_t e, a1, b0;
+      std::size_t operator*() const { return e; }
+      It& operator++() {
+        if (++e == a1) e = b0;
+        return *this;
+      }
+      bool operator!=(const It& o) const { return e != o.e; }
+    };
+    It begin() const { return {a0 == a1 ? b0 : a0, a1, b0}; }
+    It end() const { return {b1, a1, b0}; }
+  };
+  RowEntries row_entries(std::size_t i) const { return {nbr_start_[i], nbr_start_[i + 1], far_start_[i], far_start_[i + 1]}; }
+
   void pair_del(std::size_t i, std::size_t e, double* del) const {
     const Index j = nbr_j_[e];
     for (int d = 0; d < Dim; ++d)
@@ -1149,6 +1246,138 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // Whether each far entry of [c0, c1) touches (flags[e - c0]; the lane loop's test on the
+  // same numbers), in a loop vectorised like pair_lanes.
+  void far_touch_flags(std::size_t c0, std::size_t c1, Index* flags) const {
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0;
+    const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
+    const Index* ni = nbr_i_.data();
+    const Index* nj = nbr_j_.data();
+    const double* rad = radius_.data();
+    const double h0 = image_half_[0], h1 = image_half_[D1], l0 = image_len_[0], l1 = image_len_[D1];
+#pragma GCC ivdep
+    for (std::size_t e = c0; e < c1; ++e) {
+      const Index i = ni[e], j = nj[e];
+      double del[Dim];
+      del[0] = x0[i] - (x0[j] + image_shift(x0[i] - x0[j], h0, l0));
+      if constexpr (Dim == 3) {
+        del[1] = x1[i] - (x1[j] + image_shift(x1[i] - x1[j], h1, l1));
+        del[2] = x2[i] - x2[j];
+      } else {
+        del[1] = x1[i] - x1[j];
+      }
+      const double radsum = rad[i] + rad[j];
+      flags[e - c0] = rsq_of(del) < radsum * radsum;
+    }
+  }
+
+  // The far segment on one thread: each chunk's distances first, then only its blocks of 8
+  // entries holding a touching one (or a history to clear, far_dirty_) through the lane
+  // loop, their results added into the grains in entry order (straight into the records:
+  // a far row's own additions follow every entry naming its grain). A skipped block's
+  // forces are all zero and the sums never hold -0 (they start at +0), so leaving them out
+  // changes no bit.
+  void far_blocks(bool update, bool keep, const PairResultArrays& chunk_out, double bound_d, double& worst_out,
+                  std::size_t& worst_e_out) {
+    constexpr int S = Dim + R;
+    const std::size_t far0 = nbr_start_[n_], m = nbr_j_.size();
+    double worst = worst_out;
+    std::size_t worst_e = worst_e_out;
+    double* acc = acc_.data();
+    far_flags_.resize(kPairChunk);
+    Index* flags = far_flags_.data();
+    for (std::size_t c0 = far0; c0 < m; c0 += kPairChunk) {
+      const std::size_t c1 = std::min(m, c0 + kPairChunk);
+      far_touch_flags(c0, c1, flags);
+      PairResultArrays out = chunk_out;
+      out.base = c0;
+      if (keep) out = list_results();
+      for (std::size_t b0 = c0; b0 < c1; b0 += 8) {
+        const std::size_t b1 = std::min(c1, b0 + 8), block = (b0 - far0) / 8;
+        Index any = 0;
+        for (std::size_t e = b0; e < b1; ++e) any |= flags[e - c0];
+        if (!any && !far_dirty_[block]) {
+          if (keep) clear_results(b0, b1);
+          continue;
+        }
+        lane_loop(b0, b1, update, keep, out);
+        far_dirty_[block] = Friction && any;  // the lanes stored +0 into every open one's history
+        for (std::size_t e = b0; e < b1; ++e) {
+          const std::size_t k = e - out.base;
+          const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
+          const Index i = nbr_i_[e], j = nbr_j_[e];
+          const double radi = radius_[i], radj = radius_[j];
+          double *ai = acc + i * S, *aj = acc + j * S;
+          for (int d = 0; d < Dim; ++d) { aj[d] -= f[d]; ai[d] += f[d]; }
+          for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * t[d]; ai[Dim + d] -= radi * t[d]; }
+          if (out.ov[k] > worst * bound_d) note_fraction(out.ov[k], e, radi, radj, worst, worst_e);
+        }
+      }
+    }
+    worst_out = worst;
+    worst_e_out = worst_e;
+  }
+
+  // Far entries [e0, e1) (from a block boundary) on one of several threads, as far_blocks
+  // evaluates them but with the results in the lists' arrays for the gather, which leaves
+  // out the skipped blocks (far_live_ 0; their forces are zero).
+  void far_blocks_in_lists(std::size_t e0, std::size_t e1, bool update, Index* flags) {
+    const std::size_t far0 = nbr_start_[n_];
+    const bool keep = keep_contacts_;
+    for (std::size_t c0 = e0; c0 < e1; c0 += kPairChunk) {
+      const std::size_t c1 = std::min(e1, c0 + kPairChunk);
+      far_touch_flags(c0, c1, flags);
+      for (std::size_t b0 = c0; b0 < c1; b0 += 8) {
+        const std::size_t b1 = std::min(c1, b0 + 8), block = (b0 - far0) / 8;
+        Index any = 0;
+        for (std::size_t e = b0; e < b1; ++e) any |= flags[e - c0];
+        far_live_[block] = any || far_dirty_[block];
+        if (!far_live_[block]) {
+          if (keep) clear_results(b0, b1);
+          continue;
+        }
+        lane_loop(b0, b1, update, keep, list_results());
+        far_dirty_[block] = Friction && any;
+      }
+    }
+  }
+
+  // Several threads without the ledger: the evaluated far blocks' results (far_live_) added
+  // into f_ and t_ after the gather of the near ones, in entry order, so each grain's sum
+  // takes them in the one-thread order (far entries naming it, then its own far row). The
+  // live blocks are few (new contacts since the lists were built), so this serial pass is
+  // short.
+  void far_additions(double bound_d, double& worst_out, std::size_t& worst_e_out) {
+    const std::size_t far0 = nbr_start_[n_], m = nbr_j_.size();
+    double worst = worst_out;
+    std::size_t worst_e = worst_e_out;
+    for (std::size_t block = 0; block < far_live_.size(); ++block) {
+      if (!far_live_[block]) continue;
+      const std::size_t b0 = far0 + block * 8, b1 = std::min(m, b0 + 8);
+      for (std::size_t e = b0; e < b1; ++e) {
+        if (pair_ov_[e] == 0.0) continue;  // open: its force and torque are +0
+        const Index i = nbr_i_[e], j = nbr_j_[e];
+        const double radi = radius_[i], radj = radius_[j];
+        for (int d = 0; d < Dim; ++d) { f_[d][j] -= pair_f_[d][e]; f_[d][i] += pair_f_[d][e]; }
+        for (int d = 0; d < R; ++d) { t_[d][j] -= radj * pair_t_[d][e]; t_[d][i] -= radi * pair_t_[d][e]; }
+        if (pair_ov_[e] > worst * bound_d) note_fraction(pair_ov_[e], e, radi, radj, worst, worst_e);
+      }
+    }
+    worst_out = worst;
+    worst_e_out = worst_e;
+  }
+
+  // Entries [e0, e1) open: what the lane loop stores for them (the flags only at a step
+  // snapshot() reads).
+  void clear_results(std::size_t e0, std::size_t e1, bool flags = true) {
+    for (std::size_t e = e0; e < e1; ++e) {
+      for (int d = 0; d < Dim; ++d) pair_f_[d][e] = 0.0;
+      for (int d = 0; d < R; ++d) pair_t_[d][e] = 0.0;
+      pair_ov_[e] = 0.0;
+      if (flags) { touching_[e] = 0; sliding_[e] = 0; }
+    }
+  }
+
   // The lane loop's results into the lists' own arrays (base 0).
   PairResultArrays list_results() {
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
@@ -1166,10 +1395,8 @@ class EngineImpl final : public Engine {
   template <bool Ledger>
   void pair_range(std::size_t e0, std::size_t e1, bool update, bool cache_valid, double& my_il) {
     if constexpr (Ledger) {
-      if (e0 >= e1) return;
-      std::size_t i = row_of(e0);
       for (std::size_t e = e0; e < e1; ++e) {
-        while (e >= nbr_start_[i + 1]) ++i;
+        const std::size_t i = nbr_i_[e];
         pair_entry_ledger(i, radius_[i], e, update, cache_valid, my_il);
       }
     } else {
@@ -1181,13 +1408,12 @@ class EngineImpl final : public Engine {
   // Entry e's overlap ov as a fraction of the smaller diameter, if larger than `worst`.
   static void note_fraction(double ov, std::size_t e, double radi, double radj, double& worst, std::size_t& worst_e) {
     const double frac = ov / (2.0 * std::min(radi, radj));
-    if (frac > worst) { worst = frac; worst_e = e; }
+    // the smallest entry of equal largest ones, whatever the order the entries come in
+    if (frac > worst || (frac == worst && e < worst_e)) { worst = frac; worst_e = e; }
   }
 
   // The row of entry e.
-  std::size_t row_of(std::size_t e) const {
-    return static_cast<std::size_t>(std::upper_bound(nbr_start_.begin(), nbr_start_.end(), e) - nbr_start_.begin()) - 1;
-  }
+  std::size_t row_of(std::size_t e) const { return static_cast<std::size_t>(nbr_i_[e]); }
 
   static constexpr std::size_t kAccAhead = 32;
   template <bool Ledger>
@@ -1243,9 +1469,10 @@ class EngineImpl final : public Engine {
         for (int d = 0; d < Dim; ++d) ar[d] = fi[d];
         for (int d = 0; d < R; ++d) ar[Dim + d] = ti[d];
       };
-      if (m > 0) enter_row(0);
-      for (std::size_t c0 = 0; c0 < m; c0 += kPairChunk) {
-        const std::size_t c1 = std::min(m, c0 + kPairChunk);
+      const std::size_t near_end = nbr_start_[n_];
+      if (near_end > 0) enter_row(0);
+      for (std::size_t c0 = 0; c0 < near_end; c0 += kPairChunk) {
+        const std::size_t c1 = std::min(near_end, c0 + kPairChunk);
         PairResultArrays out = chunk_out;
         out.base = c0;
         if (keep) out = list_results();
@@ -1269,13 +1496,18 @@ class EngineImpl final : public Engine {
           if (out.ov[k] > worst * bound_d) note_fraction(out.ov[k], e, radi, radj, worst, worst_e);
         }
       }
-      if (m > 0) leave_row(i);
+      if (near_end > 0) leave_row(i);
+      far_blocks(update, keep, chunk_out, bound_d, worst, worst_e);
       for (std::size_t g = 0; g < n_; ++g) {
         for (int d = 0; d < Dim; ++d) f_[d][g] = acc[g * S + d];
         for (int d = 0; d < R; ++d) t_[d][g] = acc[g * S + Dim + d];
         for (int d = 0; d < S; ++d) acc[g * S + d] = 0.0;
       }
     } else {
+    // the ledger's loop may leave a history in any far block (far_blocks skips clean ones)
+    if constexpr (Ledger) std::fill(far_dirty_.begin(), far_dirty_.end(), std::uint8_t{1});
+    far_flags_.resize(static_cast<std::size_t>(omp_get_max_threads()) * kPairChunk);
+    far_live_.resize(far_dirty_.size());
     build_transposed();
 #pragma omp parallel if (n_ > kParallelMin)
     {
@@ -1283,35 +1515,56 @@ class EngineImpl final : public Engine {
       std::size_t my_e = 0;
       double my_il = 0;
       {
-        // equal shares of entries, on 8-entry boundaries (whole vectors); the rows of a
-        // thread's gather below are about those of its entries, so their data stays in its
-        // cache (handing out chunks dynamically measured 30% slower in 2D)
+        // equal shares of each segment's entries, on 8-entry boundaries from the segment's
+        // start (whole vectors, whole far blocks); the rows of a thread's gather below are
+        // about those of its entries, so their data stays in its cache (handing out chunks
+        // dynamically measured 30% slower in 2D)
         const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        const std::size_t share = (m / nt + 7) / 8 * 8;
-        const std::size_t e0 = std::min(m, t * share), e1 = t + 1 == nt ? m : std::min(m, (t + 1) * share);
+        auto share = [&](std::size_t a, std::size_t b, std::size_t& s0, std::size_t& s1) {
+          const std::size_t step = ((b - a) / nt + 7) / 8 * 8;
+          s0 = std::min(b, a + t * step);
+          s1 = t + 1 == nt ? b : std::min(b, a + (t + 1) * step);
+        };
+        const std::size_t near_end = nbr_start_[n_];
+        std::size_t e0, e1;
+        share(0, near_end, e0, e1);
         pair_range<Ledger>(e0, e1, update, cache_valid, my_il);
+        share(near_end, m, e0, e1);
+        if constexpr (Ledger) pair_range<true>(e0, e1, update, cache_valid, my_il);
+        else far_blocks_in_lists(e0, e1, update, far_flags_.data() + t * kPairChunk);
       }
 #pragma omp barrier
-      // gather in a fixed order: transposed entries (i as partner, in entry order) then the
-      // row's own (the order the direct loop above adds them in)
+      // gather in a fixed order (the order the direct loop above adds them in): the near
+      // entries naming i as partner (in entry order), i's own near row, then the same for
+      // the far segment (without the ledger: far_additions, after this region)
 #pragma omp for schedule(static)
       for (std::size_t i = 0; i < n_; ++i) {
         double fi[Dim] = {};
         double ti[R] = {};
         double di = 0;
         const double radi = radius_[i];
-        for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) {
-          const std::size_t e = rev_entry_[k];
-          for (int d = 0; d < Dim; ++d) fi[d] -= pair_f_[d][e];
-          for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
-          if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
-        }
-        for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
-          for (int d = 0; d < Dim; ++d) fi[d] += pair_f_[d][e];
-          for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
-          if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
-          if (pair_ov_[e] > my_worst * bound_d) note_fraction(pair_ov_[e], e, radi, radius_[nbr_j_[e]], my_worst, my_e);
+        auto partner_of = [&](const std::vector<std::size_t>& start, const std::vector<std::uint32_t>& entry) {
+          for (std::size_t k = start[i]; k < start[i + 1]; ++k) {
+            const std::size_t e = entry[k];
+            for (int d = 0; d < Dim; ++d) fi[d] -= pair_f_[d][e];
+            for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
+            if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
+          }
+        };
+        auto own = [&](std::size_t e0, std::size_t e1) {
+          for (std::size_t e = e0; e < e1; ++e) {
+            for (int d = 0; d < Dim; ++d) fi[d] += pair_f_[d][e];
+            for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
+            if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
+            if (pair_ov_[e] > my_worst * bound_d) note_fraction(pair_ov_[e], e, radi, radius_[nbr_j_[e]], my_worst, my_e);
+          }
+        };
+        partner_of(rev_start_, rev_entry_);
+        own(nbr_start_[i], nbr_start_[i + 1]);
+        if constexpr (Ledger) {
+          partner_of(far_rev_start_, far_rev_entry_);
+          own(far_start_[i], far_start_[i + 1]);
         }
         for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
@@ -1323,6 +1576,7 @@ class EngineImpl final : public Engine {
         il += my_il;
       }
     }
+    if constexpr (!Ledger) far_additions(bound_d, worst, worst_e);
     }
     if (worst > 0) {
       const std::size_t i = row_of(worst_e);
@@ -1438,7 +1692,7 @@ class EngineImpl final : public Engine {
     if (!ledger_on()) return;
     for (std::size_t i = 0; i < n_; ++i) {
       const double radi = radius_[i];
-      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+      for (std::size_t e : row_entries(i)) {
         double del[Dim];
         pair_del(i, e, del);
         const double rsq = rsq_of(del), radj = radius_[nbr_j_[e]], radsum = radi + radj;
@@ -1538,7 +1792,7 @@ class EngineImpl final : public Engine {
     double dn = 0, dtd = 0, ds = 0, sa = 0;
 #pragma omp parallel for schedule(static) reduction(+ : dn, dtd, ds, sa) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
-      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+      for (std::size_t e : row_entries(i)) {
         if (!touching_[e]) { pair_damp_[e] = 0; continue; }
         double p[3];
         pair_dashpot_power(i, e, false, p);
@@ -1588,8 +1842,9 @@ class EngineImpl final : public Engine {
   // rebuild, a set-up evaluation and snapshot() take it from here.
   double pending_pair_damping(std::size_t i) const {
     double di = 0;
-    for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) di += 0.5 * pair_damp_[e];
+    for (std::size_t e : row_entries(i)) di += 0.5 * pair_damp_[e];
     for (std::size_t k = rev_start_[i]; k < rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[rev_entry_[k]];
+    for (std::size_t k = far_rev_start_[i]; k < far_rev_start_[i + 1]; ++k) di += 0.5 * pair_damp_[far_rev_entry_[k]];
     return di;
   }
   bool pair_damping_pending() const { return ledger_on() && lists_built() && !pair_damp_.empty(); }
@@ -1615,7 +1870,7 @@ class EngineImpl final : public Engine {
     };
     double p[3];
     for (std::size_t i = 0; i < n_; ++i)
-      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+      for (std::size_t e : row_entries(i))
         if (touching_[e]) { pair_dashpot_power(i, e, true, p); add(p, sliding_[e]); }
     for (std::size_t e = 0; e < wall_grain_.size(); ++e)
       if (wall_touching_[e]) { wall_dashpot_power(e, true, p); add(p, wall_sliding_[e]); }
@@ -1897,9 +2152,24 @@ class EngineImpl final : public Engine {
   int used_cell_layers_ = 0;  // vertical layers of cells binned by build_lists
   std::vector<std::uint32_t> cell_items_;
 
-  std::vector<std::size_t> nbr_start_{0}, rev_start_;
+  // The grain lists come in two segments, each in row order and sorted by partner within a
+  // row: the near entries [0, nbr_start_[n_]), whose grains touched when the lists were
+  // built (row i's: [nbr_start_[i], nbr_start_[i + 1])), then the far ones (row i's:
+  // [far_start_[i], far_start_[i + 1]), far_start_[n_] the entry count). Every grain's sum
+  // takes, in this order: the near entries naming it as partner, its own near row, the far
+  // entries naming it, its own far row (row_entries(i) visits a row's both parts).
+  std::vector<std::size_t> nbr_start_{0}, far_start_{0}, rev_start_, far_rev_start_;
   std::vector<Index> nbr_j_;
-  std::vector<std::uint32_t> rev_entry_;
+  std::vector<std::uint32_t> rev_entry_, far_rev_entry_;
+  // per block of 8 far entries (from nbr_start_[n_]): 1 if a shear history in it may be
+  // non-zero (so that a block found all open must still be evaluated to clear it)
+  std::vector<std::uint8_t> far_dirty_;
+  std::vector<Index> far_flags_;  // far_blocks: one chunk's touching flags (per thread)
+  std::vector<std::uint8_t> far_live_;  // several threads: each far block evaluated this step
+  std::vector<std::uint8_t> split_near_;  // build_lists: each entry of a finished row touches
+  std::vector<std::size_t> split_count_;  // build_lists: each row's near entries
+  std::vector<Index> split_index_;        // split_lists' scratch
+  std::vector<double> split_value_;
   bool rev_built_ = false;  // rev_start_, rev_entry_ are those of the current lists
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
   // one thread: the lane loop's results of one chunk of entries (f, t, overlap; kPairChunk each)
@@ -1908,7 +2178,7 @@ class EngineImpl final : public Engine {
   std::vector<std::vector<Index>> scratch_j_;    // build_lists: each thread's rows
   // the lists before a rebuild that keeps the grain order (save_history)
   bool old_rows_ = false;
-  std::vector<std::size_t> old_start_;
+  std::vector<std::size_t> old_start_, old_far_start_;
   std::vector<Index> old_j_, old_touching_;
   std::vector<double> old_shear_, old_spring_;
   std::vector<Index> nbr_i_;     // the row of each entry (the lane loop's i)
@@ -2025,7 +2295,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
     (void)sh; (void)scale;
   };
   for (std::size_t i = 0; i < n_; ++i) {
-    for (std::size_t e2 = nbr_start_[i]; e2 < nbr_start_[i + 1]; ++e2) {
+    for (std::size_t e2 : row_entries(i)) {
       if (!touching_[e2]) continue;
       const Index j = nbr_j_[e2];
       double del[Dim];
@@ -2143,7 +2413,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     out.sliding.push_back(slid ? 1 : 0);
   };
   for (std::size_t i = 0; i < n_; ++i) {
-    for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
+    for (std::size_t e : row_entries(i)) {
       if (!touching_[e]) continue;
       const Index j = nbr_j_[e];
       double del[Dim];
@@ -2186,6 +2456,11 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   s.id.resize(np); s.kind.resize(np); s.radius.resize(np); s.mass.resize(np);
   s.position.resize(np * Dim); s.velocity.resize(np * Dim); s.force.resize(np * Dim);
   s.omega.resize(np * R); s.torque.resize(np * R); s.reference_position.resize(np * Dim);
+  if (lists_built()) {
+    s.list_position.resize(n_ * Dim);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int d = 0; d < Dim; ++d) s.list_position[i * Dim + d] = xbuild_[d][i];
+  }
   for (std::size_t i = 0; i < n_; ++i) {
     s.id[i] = id_[i]; s.kind[i] = 0; s.radius[i] = radius_[i]; s.mass[i] = mass_[i];
     for (int d = 0; d < Dim; ++d) {
@@ -2211,7 +2486,7 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
       for (int d = 0; d < Dim; ++d) s.history_shear.push_back(sh[d]);
     };
     for (std::size_t i = 0; i < n_; ++i)
-      for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e)
+      for (std::size_t e : row_entries(i))
         if (touching_[e]) put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
     for (std::size_t e = 0; e < wall_grain_.size(); ++e)
       if (wall_touching_[e]) put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
@@ -2286,9 +2561,18 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
       history_.put(s.history_id_i[k], s.history_id_j[k], &s.history_shear[k * Dim]);
     }
   }
-  // lists without re-sorting: the order stays as saved, so the continuation is bitwise
+  // lists without re-sorting: the order stays as saved, and the grain lists are built from
+  // the positions the saved run built its lists from, so the continuation is bitwise
   body_grain_.clear(); body_touching_.clear(); body_id_of_.clear();
-  build_lists();
+  if (s.list_position.size() == n_ * Dim && n_ > 0) {
+    std::array<std::vector<double>, Dim> now = x_;
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int d = 0; d < Dim; ++d) x_[d][i] = s.list_position[i * Dim + d];
+    build_lists();  // xbuild_ = the saved list positions
+    x_ = std::move(now);
+  } else {
+    build_lists();
+  }
   refresh_spring_cache();
   if constexpr (Friction) {
     if (body_.present) {

@@ -83,7 +83,9 @@ void check(int dim, ContactLaw law, bool ledger = true) {
   std::printf("  %dD %s: %zu particles, %lld list builds, positions bitwise equal: %s; ledger total %.17g vs %.17g\n",
               dim, law == ContactLaw::hooke ? "hooke" : "hertz", one.snap.particle_count(),
               static_cast<long long>(one.rebuilds), same_bits(one.snap.position, two.snap.position) ? "yes" : "no", t1, t2);
-  if (ledger) EXPECT_NEAR(t1, t2, 1e-12 * std::fabs(t1));
+  if (ledger) {
+    EXPECT_NEAR(t1, t2, 1e-12 * std::fabs(t1));
+  }
 }
 
 TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdentical2DHooke) { check(2, ContactLaw::hooke); }
