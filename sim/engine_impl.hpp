@@ -1343,11 +1343,12 @@ class EngineImpl final : public Engine {
   }
 
   // Several threads without the ledger: the evaluated far blocks' results (far_live_) added
-  // into f_ and t_ after the gather of the near ones, in entry order, so each grain's sum
-  // takes them in the one-thread order (far entries naming it, then its own far row). The
-  // live blocks are few (new contacts since the lists were built), so this serial pass is
-  // short.
-  void far_additions(double bound_d, double& worst_out, std::size_t& worst_e_out) {
+  // into grains [g0, g1) of f_ and t_, which this thread has just gathered the near entries
+  // into, in entry order, so each grain's sum takes them in the one-thread order (far
+  // entries naming it, then its own far row). Every thread reads all evaluated blocks and
+  // adds what falls into its grains; they are few (contacts formed since the lists were
+  // built).
+  void far_additions(std::size_t g0, std::size_t g1, double bound_d, double& worst_out, std::size_t& worst_e_out) {
     const std::size_t far0 = nbr_start_[n_], m = nbr_j_.size();
     double worst = worst_out;
     std::size_t worst_e = worst_e_out;
@@ -1357,10 +1358,17 @@ class EngineImpl final : public Engine {
       for (std::size_t e = b0; e < b1; ++e) {
         if (pair_ov_[e] == 0.0) continue;  // open: its force and torque are +0
         const Index i = nbr_i_[e], j = nbr_j_[e];
-        const double radi = radius_[i], radj = radius_[j];
-        for (int d = 0; d < Dim; ++d) { f_[d][j] -= pair_f_[d][e]; f_[d][i] += pair_f_[d][e]; }
-        for (int d = 0; d < R; ++d) { t_[d][j] -= radj * pair_t_[d][e]; t_[d][i] -= radi * pair_t_[d][e]; }
-        if (pair_ov_[e] > worst * bound_d) note_fraction(pair_ov_[e], e, radi, radj, worst, worst_e);
+        if (j >= g0 && j < g1) {
+          const double radj = radius_[j];
+          for (int d = 0; d < Dim; ++d) f_[d][j] -= pair_f_[d][e];
+          for (int d = 0; d < R; ++d) t_[d][j] -= radj * pair_t_[d][e];
+        }
+        if (i >= g0 && i < g1) {
+          const double radi = radius_[i];
+          for (int d = 0; d < Dim; ++d) f_[d][i] += pair_f_[d][e];
+          for (int d = 0; d < R; ++d) t_[d][i] -= radi * pair_t_[d][e];
+          if (pair_ov_[e] > worst * bound_d) note_fraction(pair_ov_[e], e, radi, radius_[j], worst, worst_e);
+        }
       }
     }
     worst_out = worst;
@@ -1537,9 +1545,11 @@ class EngineImpl final : public Engine {
 #pragma omp barrier
       // gather in a fixed order (the order the direct loop above adds them in): the near
       // entries naming i as partner (in entry order), i's own near row, then the same for
-      // the far segment (without the ledger: far_additions, after this region)
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n_; ++i) {
+      // the far segment (without the ledger: far_additions, for the same grains)
+      const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t g0 = n_ * t / nt, g1 = n_ * (t + 1) / nt;
+      for (std::size_t i = g0; i < g1; ++i) {
         double fi[Dim] = {};
         double ti[R] = {};
         double di = 0;
@@ -1570,13 +1580,13 @@ class EngineImpl final : public Engine {
         for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
         if constexpr (Ledger) if (update) dissipated_[i] += di;
       }
+      if constexpr (!Ledger) far_additions(g0, g1, bound_d, my_worst, my_e);
 #pragma omp critical
       {
         if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
         il += my_il;
       }
     }
-    if constexpr (!Ledger) far_additions(bound_d, worst, worst_e);
     }
     if (worst > 0) {
       const std::size_t i = row_of(worst_e);
