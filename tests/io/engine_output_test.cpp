@@ -3,7 +3,9 @@
 // through run.h5 and the VTU series unchanged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "io/hdf5_archive_sink.hpp"
@@ -78,40 +80,73 @@ SnapshotFields all_fields() {
 
 class CheckpointRestart : public ::testing::TestWithParam<int> {};
 
-TEST_P(CheckpointRestart, ThroughTheFileIsBitwise) {
-  const int dim = GetParam();
+// An engine run 400 steps on the small bed, and a second one restored from its checkpoint
+// through the file (the list positions dropped first unless keep_list_positions), then
+// both advanced `after` steps; their final frames.
+struct RestartedRun {
+  std::unique_ptr<Engine> unbroken, restarted;
+  CheckpointState saved, read;
+  Snapshot a, b;
+};
+RestartedRun restart_through_file(int dim, bool keep_list_positions, std::int64_t after) {
   ScratchDir dir;
   const SmallBed bed = make_bed(dim);
-  auto unbroken = make_engine(dim, ContactLaw::hooke, true, bed.config, bed.particles);
-  unbroken->setup();
-  unbroken->set_reference();
-  unbroken->advance(400);
-
-  CheckpointState state = unbroken->checkpoint();
-  state.bed_hash = "0123456789abcdef";
+  RestartedRun r;
+  r.unbroken = make_engine(dim, ContactLaw::hooke, true, bed.config, bed.particles);
+  r.unbroken->setup();
+  r.unbroken->set_reference();
+  r.unbroken->advance(400);
+  r.saved = r.unbroken->checkpoint();
+  r.saved.bed_hash = "0123456789abcdef";
+  if (!keep_list_positions) r.saved.list_position.clear();
   const std::string path = dir / "bed.h5";
-  write_checkpoint(path, state);
-  auto restarted = make_engine(dim, ContactLaw::hooke, true, bed.config, bed.particles);
-  restarted->restore(read_checkpoint(path, state.bed_hash));
+  write_checkpoint(path, r.saved);
+  r.read = read_checkpoint(path, r.saved.bed_hash);
+  r.restarted = make_engine(dim, ContactLaw::hooke, true, bed.config, bed.particles);
+  r.restarted->restore(r.read);
+  r.unbroken->advance(after);
+  r.restarted->advance(after);
+  r.unbroken->snapshot(all_fields(), r.a);
+  r.restarted->snapshot(all_fields(), r.b);
+  return r;
+}
 
-  unbroken->advance(400);
-  restarted->advance(400);
-  Snapshot a, b;
-  unbroken->snapshot(all_fields(), a);
-  restarted->snapshot(all_fields(), b);
-  ASSERT_GT(a.contact_count(), 10u);
+TEST_P(CheckpointRestart, ThroughTheFileIsBitwise) {
+  const int dim = GetParam();
+  RestartedRun r = restart_through_file(dim, true, 400);
+  // the positions of the last list build: a restart builds the same lists from them
+  EXPECT_EQ(r.saved.list_position.size(), (r.a.particle_count() - 1) * static_cast<std::size_t>(dim));
+  EXPECT_EQ(r.read.list_position, r.saved.list_position);
+  ASSERT_GT(r.a.contact_count(), 10u);
   // CheckpointState has no per-grain dissipated energy (sim/checkpoint_state.hpp), so the
   // restarted engine counts it from the restart on; everything else must be identical.
-  EXPECT_NE(a.dissipated, b.dissipated);
-  a.dissipated.clear();
-  b.dissipated.clear();
-  crater::testing::expect_same_frame(a, b);
-  const EnergyLedger ea = unbroken->energy(), eb = restarted->energy();
+  EXPECT_NE(r.a.dissipated, r.b.dissipated);
+  r.a.dissipated.clear();
+  r.b.dissipated.clear();
+  crater::testing::expect_same_frame(r.a, r.b);
+  const EnergyLedger ea = r.unbroken->energy(), eb = r.restarted->energy();
   EXPECT_EQ(ea.kinetic_translation, eb.kinetic_translation);
   EXPECT_EQ(ea.elastic_tangential, eb.elastic_tangential);
   EXPECT_EQ(ea.dissipated_normal_damping, eb.dissipated_normal_damping);
   EXPECT_EQ(ea.dissipated_sliding, eb.dissipated_sliding);
   EXPECT_EQ(ea.total(), eb.total());
+}
+
+// A checkpoint without the list positions (written before they were kept) restarts with
+// lists built afresh from the saved positions: the same physics, the force sums in another
+// order wherever a contact formed or broke since the saved run's last build, so the run
+// stays within round-off of the unbroken one over a short stretch (bitwise only if no
+// contact changed in between).
+TEST_P(CheckpointRestart, WithoutListPositionsRestartsWithinRoundOff) {
+  const int dim = GetParam();
+  const RestartedRun r = restart_through_file(dim, false, 400);
+  EXPECT_TRUE(r.read.list_position.empty());
+  ASSERT_EQ(r.a.id, r.b.id);
+  ASSERT_GT(r.a.contact_count(), 10u);
+  double worst = 0;
+  for (std::size_t k = 0; k < r.a.position.size(); ++k) worst = std::max(worst, std::fabs(r.a.position[k] - r.b.position[k]));
+  EXPECT_LT(worst, 1e-9);  // m; grains of 0.1 m radius
+  std::printf("  %dD: largest position difference after the restart %.3g m\n", dim, worst);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, CheckpointRestart, ::testing::Values(2, 3),
