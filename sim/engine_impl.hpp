@@ -696,16 +696,21 @@ class EngineImpl final : public Engine {
   // is all +0 carries exactly what a new entry starts with.
   bool carries_shear(const std::vector<Index>& touching, const std::vector<double>& shear, std::size_t e) const {
     if (ledger_on()) return touching[e] != 0;
+    return !all_plus_zero(&shear[e * H]);
+  }
+  // Whether every component of a shear history is +0 (bits; -0 is a history to keep).
+  static bool all_plus_zero(const double* sh) {
     for (int d = 0; d < H; ++d) {
       std::uint64_t bits;
-      std::memcpy(&bits, &shear[e * H + d], sizeof bits);
-      if (bits != 0) return true;
+      std::memcpy(&bits, &sh[d], sizeof bits);
+      if (bits != 0) return false;
     }
-    return false;
+    return true;
   }
 
-  // Row i of the new lists, its entries in place: sorted by partner, each entry's row and
-  // effective mass, and the history carried over (merged with the old row, or by id pair).
+  // Row i of the new lists, its entries in place: sorted by partner, each entry's effective
+  // mass and whether it touches, and the history carried over (merged with the old row, or
+  // by id pair); split_lists then moves the entries into their segments.
   void finish_row(std::size_t i) {
     std::size_t b = nbr_start_[i];
     // insertion sort by j (rows are short)
@@ -718,7 +723,6 @@ class EngineImpl final : public Engine {
       }
       nbr_j_[k] = j;
     }
-    std::fill(nbr_i_.begin() + b, nbr_i_.begin() + nbr_start_[i + 1], static_cast<Index>(i));
     for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
       const Index j = nbr_j_[e];
       const double mi = mass_[i], mj = mass_[j];
@@ -792,12 +796,16 @@ class EngineImpl final : public Engine {
     far_start[0] = near_start[n_];
     for (std::size_t i = 0; i < n_; ++i)
       far_start[i + 1] = far_start[i] + (nbr_start_[i + 1] - nbr_start_[i] - split_count_[i]);
-    // the destination of each entry
+    // the destination of each entry, and each new entry's row (the lane loop's i)
     resize_with_room(split_index_, m);
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       std::size_t a = near_start[i], c = far_start[i];
       for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) split_index_[e] = split_near_[e] ? a++ : c++;
+      std::fill(nbr_i_.begin() + static_cast<std::ptrdiff_t>(near_start[i]),
+                nbr_i_.begin() + static_cast<std::ptrdiff_t>(near_start[i + 1]), static_cast<Index>(i));
+      std::fill(nbr_i_.begin() + static_cast<std::ptrdiff_t>(far_start[i]),
+                nbr_i_.begin() + static_cast<std::ptrdiff_t>(far_start[i + 1]), static_cast<Index>(i));
     }
     auto permute = [&](auto& v, std::size_t width, auto& tmp) {
       resize_with_room(tmp, m * width);
@@ -808,7 +816,6 @@ class EngineImpl final : public Engine {
       v.swap(tmp);
     };
     permute(nbr_j_, 1, old_j_);
-    permute(nbr_i_, 1, old_touching_);
     permute(touching_, 1, old_touching_);
     permute(pair_meff_, 1, split_value_);
     if constexpr (Friction) permute(shear_, H, old_shear_);
@@ -819,14 +826,9 @@ class EngineImpl final : public Engine {
     const std::size_t far0 = nbr_start_[n_];
     far_dirty_.assign((m - far0 + 7) / 8, 0);
     far_live_.assign(far_dirty_.size(), std::uint8_t{1});
-    if constexpr (Friction) {
+    if constexpr (Friction)
       for (std::size_t e = far0; e < m; ++e)
-        for (int d = 0; d < H; ++d) {
-          std::uint64_t bits;
-          std::memcpy(&bits, &shear_[e * H + d], sizeof bits);
-          if (bits != 0) far_dirty_[(e - far0) / 8] = 1;
-        }
-    }
+        if (!all_plus_zero(&shear_[e * H])) far_dirty_[(e - far0) / 8] = 1;
   }
 
   // The periodic image of a partner at separation u = x_i - x_j along d: the shift added
@@ -1018,8 +1020,6 @@ class EngineImpl final : public Engine {
   // the grain lists exist (not before the first build)
   bool lists_built() const { return nbr_start_.size() == n_ + 1; }
 
-  // del = r_i - r_j of grain-grain entry e of row i (LAMMPS: delx = xtmp - x[j] with the
-  // ghost x[j] = x + pbc*prd), m.
   // Row i's entries, its near part then its far part: `for (std::size_t e : row_entries(i))`.
   struct RowEntries {
     std::size_t a0, a1, b0, b1;
@@ -1037,6 +1037,8 @@ class EngineImpl final : public Engine {
   };
   RowEntries row_entries(std::size_t i) const { return {nbr_start_[i], nbr_start_[i + 1], far_start_[i], far_start_[i + 1]}; }
 
+  // del = r_i - r_j of grain-grain entry e of row i (LAMMPS: delx = xtmp - x[j] with the
+  // ghost x[j] = x + pbc*prd), m.
   void pair_del(std::size_t i, std::size_t e, double* del) const {
     const Index j = nbr_j_[e];
     for (int d = 0; d < Dim; ++d)
@@ -1155,6 +1157,23 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // del = r_i - r_j of an entry in the lane loops (pair_lanes, far_touch_flags), from the
+  // per-axis position arrays and image_shift's bounds of the two horizontal axes: the same
+  // numbers as pair_del (the vertical, the last axis, is never periodic; an open axis
+  // shifts by 0, and x_j + 0 is x_j). Its arguments are plain pointers and values, so that
+  // the loops stay vectorised (see pair_lanes).
+  [[gnu::always_inline]] static inline void lane_del(const double* x0, const double* x1, const double* x2, Index i,
+                                                     Index j, double h0, double l0, double h1, double l1, double* del) {
+    del[0] = x0[i] - (x0[j] + image_shift(x0[i] - x0[j], h0, l0));
+    if constexpr (Dim == 3) {
+      del[1] = x1[i] - (x1[j] + image_shift(x1[i] - x1[j], h1, l1));
+      del[2] = x2[i] - x2[j];
+    } else {
+      (void)x2; (void)h1; (void)l1;
+      del[1] = x1[i] - x1[j];
+    }
+  }
+
   // Where the lane loop writes entry e's force, torque factor and overlap: at e - base of
   // each array (the lists' own arrays with base 0, or one chunk's buffers).
   struct PairResultArrays {
@@ -1201,14 +1220,7 @@ class EngineImpl final : public Engine {
     for (std::size_t e = e0; e < e1; ++e) {
       const Index i = ni[e], j = nj[e];
       ContactInput<Dim> in;
-      // the vertical (the last axis) is never periodic
-      in.del[0] = x0[i] - (x0[j] + image_shift(x0[i] - x0[j], h0, l0));
-      if constexpr (Dim == 3) {
-        in.del[1] = x1[i] - (x1[j] + image_shift(x1[i] - x1[j], h1, l1));
-        in.del[2] = x2[i] - x2[j];
-      } else {
-        in.del[1] = x1[i] - x1[j];
-      }
+      lane_del(x0, x1, x2, i, j, h0, l0, h1, l1, in.del);
       in.rsq = rsq_of(in.del);
       in.radi = rad[i];
       in.radj = rad[j];
@@ -1259,74 +1271,31 @@ class EngineImpl final : public Engine {
     for (std::size_t e = c0; e < c1; ++e) {
       const Index i = ni[e], j = nj[e];
       double del[Dim];
-      del[0] = x0[i] - (x0[j] + image_shift(x0[i] - x0[j], h0, l0));
-      if constexpr (Dim == 3) {
-        del[1] = x1[i] - (x1[j] + image_shift(x1[i] - x1[j], h1, l1));
-        del[2] = x2[i] - x2[j];
-      } else {
-        del[1] = x1[i] - x1[j];
-      }
+      lane_del(x0, x1, x2, i, j, h0, l0, h1, l1, del);
       const double radsum = rad[i] + rad[j];
       flags[e - c0] = rsq_of(del) < radsum * radsum;
     }
   }
 
-  // The far segment on one thread: each chunk's distances first, then only its blocks of 8
-  // entries holding a touching one (or a history to clear, far_dirty_) through the lane
-  // loop, their results added into the grains in entry order (straight into the records:
-  // a far row's own additions follow every entry naming its grain). A skipped block's
-  // forces are all zero and the sums never hold -0 (they start at +0), so leaving them out
-  // changes no bit.
-  void far_blocks(bool update, bool keep, const PairResultArrays& chunk_out, double bound_d, double& worst_out,
-                  std::size_t& worst_e_out) {
-    constexpr int S = Dim + R;
-    const std::size_t far0 = nbr_start_[n_], m = nbr_j_.size();
-    double worst = worst_out;
-    std::size_t worst_e = worst_e_out;
-    double* acc = acc_.data();
-    far_flags_.resize(kPairChunk);
-    Index* flags = far_flags_.data();
-    for (std::size_t c0 = far0; c0 < m; c0 += kPairChunk) {
-      const std::size_t c1 = std::min(m, c0 + kPairChunk);
-      far_touch_flags(c0, c1, flags);
-      PairResultArrays out = chunk_out;
-      out.base = c0;
-      if (keep) out = list_results();
-      for (std::size_t b0 = c0; b0 < c1; b0 += 8) {
-        const std::size_t b1 = std::min(c1, b0 + 8), block = (b0 - far0) / 8;
-        Index any = 0;
-        for (std::size_t e = b0; e < b1; ++e) any |= flags[e - c0];
-        if (!any && !far_dirty_[block]) {
-          if (keep) clear_results(b0, b1);
-          continue;
-        }
-        lane_loop(b0, b1, update, keep, out);
-        far_dirty_[block] = Friction && any;  // the lanes stored +0 into every open one's history
-        for (std::size_t e = b0; e < b1; ++e) {
-          const std::size_t k = e - out.base;
-          const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
-          const Index i = nbr_i_[e], j = nbr_j_[e];
-          const double radi = radius_[i], radj = radius_[j];
-          double *ai = acc + i * S, *aj = acc + j * S;
-          for (int d = 0; d < Dim; ++d) { aj[d] -= f[d]; ai[d] += f[d]; }
-          for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * t[d]; ai[Dim + d] -= radi * t[d]; }
-          if (out.ov[k] > worst * bound_d) note_fraction(out.ov[k], e, radi, radj, worst, worst_e);
-        }
-      }
-    }
-    worst_out = worst;
-    worst_e_out = worst_e;
-  }
-
-  // Far entries [e0, e1) (from a block boundary) on one of several threads, as far_blocks
-  // evaluates them but with the results in the lists' arrays for the gather, which leaves
-  // out the skipped blocks (far_live_ 0; their forces are zero).
-  void far_blocks_in_lists(std::size_t e0, std::size_t e1, bool update, Index* flags) {
+  // The far entries [e0, e1) (from a block boundary) in chunks: each chunk's distances
+  // first, then only its blocks of 8 entries holding a touching one, or a history to clear
+  // (far_dirty_), through the lane loop, into a chunk's buffers (chunk_out, unless keep) or
+  // the lists' arrays (chunk_out null), each such block then handed to `evaluated(b0, b1,
+  // out)`; far_live_ records which blocks went through. A skipped block's forces are all
+  // zero and a grain's sums never hold -0 (they start at +0), so leaving it out changes no
+  // bit.
+  template <class Evaluated>
+  void scan_far_blocks(std::size_t e0, std::size_t e1, bool update, bool keep, const PairResultArrays* chunk_out,
+                       Index* flags, Evaluated&& evaluated) {
     const std::size_t far0 = nbr_start_[n_];
-    const bool keep = keep_contacts_;
     for (std::size_t c0 = e0; c0 < e1; c0 += kPairChunk) {
       const std::size_t c1 = std::min(e1, c0 + kPairChunk);
       far_touch_flags(c0, c1, flags);
+      PairResultArrays out = list_results();
+      if (chunk_out && !keep) {
+        out = *chunk_out;
+        out.base = c0;
+      }
       for (std::size_t b0 = c0; b0 < c1; b0 += 8) {
         const std::size_t b1 = std::min(c1, b0 + 8), block = (b0 - far0) / 8;
         Index any = 0;
@@ -1336,10 +1305,38 @@ class EngineImpl final : public Engine {
           if (keep) clear_results(b0, b1);
           continue;
         }
-        lane_loop(b0, b1, update, keep, list_results());
-        far_dirty_[block] = Friction && any;
+        lane_loop(b0, b1, update, keep, out);
+        far_dirty_[block] = Friction && any;  // the lanes stored +0 into every open one's history
+        evaluated(b0, b1, out);
       }
     }
+  }
+
+  // The far segment on one thread: the evaluated blocks' results added into the grains in
+  // entry order (straight into the records: a far row's own additions follow every entry
+  // naming its grain).
+  void far_blocks(bool update, bool keep, const PairResultArrays& chunk_out, double bound_d, double& worst_out,
+                  std::size_t& worst_e_out) {
+    constexpr int S = Dim + R;
+    double worst = worst_out;
+    std::size_t worst_e = worst_e_out;
+    double* acc = acc_.data();
+    far_flags_.resize(kPairChunk);
+    scan_far_blocks(nbr_start_[n_], nbr_j_.size(), update, keep, &chunk_out, far_flags_.data(),
+                    [&](std::size_t b0, std::size_t b1, const PairResultArrays& out) {
+                      for (std::size_t e = b0; e < b1; ++e) {
+                        const std::size_t k = e - out.base;
+                        const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
+                        const Index i = nbr_i_[e], j = nbr_j_[e];
+                        const double radi = radius_[i], radj = radius_[j];
+                        double *ai = acc + i * S, *aj = acc + j * S;
+                        for (int d = 0; d < Dim; ++d) { aj[d] -= f[d]; ai[d] += f[d]; }
+                        for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * t[d]; ai[Dim + d] -= radi * t[d]; }
+                        if (out.ov[k] > worst * bound_d) note_fraction(out.ov[k], e, radi, radj, worst, worst_e);
+                      }
+                    });
+    worst_out = worst;
+    worst_e_out = worst_e;
   }
 
   // Several threads without the ledger: the evaluated far blocks' results (far_live_) added
@@ -1491,7 +1488,7 @@ class EngineImpl final : public Engine {
           const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
           // the partner's record was last written about a layer of cells ago and is
           // mostly out of L2 by now: fetched a few entries ahead
-          if (e + kAccAhead < m) {
+          if (e + kAccAhead < near_end) {
             const double* ahead = acc + nbr_j_[e + kAccAhead] * S;
             __builtin_prefetch(ahead, 1);
             __builtin_prefetch(ahead + S - 1, 1);
@@ -1512,10 +1509,7 @@ class EngineImpl final : public Engine {
         for (int d = 0; d < S; ++d) acc[g * S + d] = 0.0;
       }
     } else {
-    // the ledger's loop may leave a history in any far block (far_blocks skips clean ones)
-    if constexpr (Ledger) std::fill(far_dirty_.begin(), far_dirty_.end(), std::uint8_t{1});
     far_flags_.resize(static_cast<std::size_t>(omp_get_max_threads()) * kPairChunk);
-    far_live_.resize(far_dirty_.size());
     build_transposed();
 #pragma omp parallel if (n_ > kParallelMin)
     {
@@ -1540,7 +1534,8 @@ class EngineImpl final : public Engine {
         pair_range<Ledger>(e0, e1, update, cache_valid, my_il);
         share(near_end, m, e0, e1);
         if constexpr (Ledger) pair_range<true>(e0, e1, update, cache_valid, my_il);
-        else far_blocks_in_lists(e0, e1, update, far_flags_.data() + t * kPairChunk);
+        else scan_far_blocks(e0, e1, update, keep_contacts_, nullptr, far_flags_.data() + t * kPairChunk,
+                             [](std::size_t, std::size_t, const PairResultArrays&) {});
       }
 #pragma omp barrier
       // gather in a fixed order (the order the direct loop above adds them in): the near
@@ -2172,7 +2167,8 @@ class EngineImpl final : public Engine {
   std::vector<Index> nbr_j_;
   std::vector<std::uint32_t> rev_entry_, far_rev_entry_;
   // per block of 8 far entries (from nbr_start_[n_]): 1 if a shear history in it may be
-  // non-zero (so that a block found all open must still be evaluated to clear it)
+  // non-zero (so that a block found all open must still be evaluated to clear it); read
+  // only without the ledger (a ledger run, fixed by the config, evaluates every entry)
   std::vector<std::uint8_t> far_dirty_;
   std::vector<Index> far_flags_;  // far_blocks: one chunk's touching flags (per thread)
   std::vector<std::uint8_t> far_live_;  // several threads: each far block evaluated this step
