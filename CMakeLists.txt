@@ -17,7 +17,14 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3")
 # as LAMMPS's (Debian builds it without FMA); needed for round-off parity.
 # -fno-math-errno: sqrt is the instruction alone (no errno branch), so the contact loop
 # vectorises; results are the same (sqrt is correctly rounded either way).
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno)
+# -fno-trapping-math: floating-point operations are taken not to trap (crater never
+# unmasks FP exceptions; NaN is caught by tests on the values), so the compiler may work
+# out a lane's division or square root that the scalar code only reaches on a branch
+# (the Coulomb cap of the contact law) and select it away. Without it GCC if-converts the
+# pair loop only with AVX-512's masked instructions: on an AVX2 CPU (AMD EPYC Zen 3,
+# alternating runs) the loop stayed scalar and the 2D step was 36% and the 3D step 29%
+# slower. Values are unchanged: the same trajectories bit for bit.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -fno-trapping-math)
 option(CRATER_NATIVE "Tune for this CPU (-march=native)" ON)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)

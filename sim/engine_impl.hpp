@@ -1182,7 +1182,7 @@ class EngineImpl final : public Engine {
   };
 
   // The grain-grain entries [e0, e1) without the ledger, in one loop the compiler
-  // vectorises across entries (8 lanes of AVX-512 here; `ivdep`, as `omp simd` would make the
+  // vectorises across entries (8 lanes of AVX-512, 4 of AVX2; `ivdep`, as `omp simd` would make the
   // contact structs per-lane arrays in memory). Every entry is
   // evaluated and the open ones' results are selected away, so there is no branch on
   // "touching" to mispredict. The arithmetic is evaluate_contact's, lane by lane, so the
