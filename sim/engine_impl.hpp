@@ -1372,6 +1372,52 @@ class EngineImpl final : public Engine {
     worst_e_out = worst_e;
   }
 
+  // The threads' runs of the near segment [0, near_end) for this step (near_bound_, on
+  // 8-entry boundaries), from near_share_, which moves halfway each step towards the shares
+  // that would have given every thread the same time on the last step: its near entries at
+  // its measured rate plus its far share's time (pair_seconds_). Equal entry counts left
+  // one of two threads waiting 14% of a 3D impact's time: the contacts forming at the
+  // intruder fall in one thread's far share, and the near entries there cost more (the
+  // grains' data moves). Which thread evaluates an entry changes no result.
+  void set_near_bounds(std::size_t threads, std::size_t near_end) {
+    if (near_share_.size() != threads) {
+      near_share_.assign(threads, 1.0 / static_cast<double>(threads));
+      pair_seconds_.assign(2 * threads, 0.0);
+    } else if (threads > 1) {
+      // rate r_t = near seconds per entry; the common time T solves sum_t (T - F_t) / r_t = N
+      double inv_r = 0, f_over_r = 0;
+      bool measured = true;
+      for (std::size_t t = 0; t < threads; ++t) {
+        const double n = static_cast<double>(near_bound_[t + 1] - near_bound_[t]);
+        if (n < 64 || pair_seconds_[2 * t] <= 0) measured = false;
+        else { inv_r += n / pair_seconds_[2 * t]; f_over_r += pair_seconds_[2 * t + 1] * n / pair_seconds_[2 * t]; }
+      }
+      if (measured) {
+        const double total_t = (static_cast<double>(near_bound_[threads]) + f_over_r) / inv_r;
+        double want[64], sum = 0;
+        for (std::size_t t = 0; t < threads && t < 64; ++t) {
+          const double n = static_cast<double>(near_bound_[t + 1] - near_bound_[t]);
+          // at least a tenth of an equal share, so that every thread's rate stays measured
+          want[t] = std::max(0.1 / static_cast<double>(threads),
+                             (total_t - pair_seconds_[2 * t + 1]) * n / pair_seconds_[2 * t] /
+                                 static_cast<double>(near_bound_[threads]));
+          sum += want[t];
+        }
+        if (threads <= 64)
+          for (std::size_t t = 0; t < threads; ++t) near_share_[t] = 0.5 * near_share_[t] + 0.5 * want[t] / sum;
+      }
+    }
+    near_bound_.resize(threads + 1);
+    near_bound_[0] = 0;
+    double cum = 0;
+    for (std::size_t t = 0; t + 1 < threads; ++t) {
+      cum += near_share_[t];
+      const auto b = static_cast<std::size_t>(cum * static_cast<double>(near_end)) / 8 * 8;
+      near_bound_[t + 1] = std::clamp(b, near_bound_[t], near_end);
+    }
+    near_bound_[threads] = near_end;
+  }
+
   // Entries [e0, e1) open: what the lane loop stores for them (the flags only at a step
   // snapshot() reads).
   void clear_results(std::size_t e0, std::size_t e1, bool flags = true) {
@@ -1509,33 +1555,39 @@ class EngineImpl final : public Engine {
         for (int d = 0; d < S; ++d) acc[g * S + d] = 0.0;
       }
     } else {
-    far_flags_.resize(static_cast<std::size_t>(omp_get_max_threads()) * kPairChunk);
+    const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
+    far_flags_.resize(threads * kPairChunk);
     build_transposed();
+    const std::size_t near_end = nbr_start_[n_];
+    set_near_bounds(threads, near_end);
 #pragma omp parallel if (n_ > kParallelMin)
     {
       double my_worst = 0;
       std::size_t my_e = 0;
       double my_il = 0;
       {
-        // equal shares of each segment's entries, on 8-entry boundaries from the segment's
-        // start (whole vectors, whole far blocks); the rows of a thread's gather below are
-        // about those of its entries, so their data stays in its cache (handing out chunks
-        // dynamically measured 30% slower in 2D)
+        // Each thread one run of each segment's entries, on 8-entry boundaries from the
+        // segment's start (whole vectors, whole far blocks); the rows of a thread's gather
+        // below are about those of its entries, so their data stays in its cache (handing
+        // out chunks dynamically measured 30% slower in 2D). The far segment in equal shares;
+        // the near one as set_near_bounds balanced it on the last step's times.
         const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-        auto share = [&](std::size_t a, std::size_t b, std::size_t& s0, std::size_t& s1) {
-          const std::size_t step = ((b - a) / nt + 7) / 8 * 8;
-          s0 = std::min(b, a + t * step);
-          s1 = t + 1 == nt ? b : std::min(b, a + (t + 1) * step);
-        };
-        const std::size_t near_end = nbr_start_[n_];
-        std::size_t e0, e1;
-        share(0, near_end, e0, e1);
+        const double t_start = omp_get_wtime();
+        std::size_t e0 = 0, e1 = near_end;
+        if (nt == threads) { e0 = near_bound_[t]; e1 = near_bound_[t + 1]; }
         pair_range<Ledger>(e0, e1, update, cache_valid, my_il);
-        share(near_end, m, e0, e1);
+        const double t_near = omp_get_wtime();
+        const std::size_t step = ((m - near_end) / nt + 7) / 8 * 8;
+        e0 = std::min(m, near_end + t * step);
+        e1 = t + 1 == nt ? m : std::min(m, near_end + (t + 1) * step);
         if constexpr (Ledger) pair_range<true>(e0, e1, update, cache_valid, my_il);
         else scan_far_blocks(e0, e1, update, keep_contacts_, nullptr, far_flags_.data() + t * kPairChunk,
                              [](std::size_t, std::size_t, const PairResultArrays&) {});
+        if (nt == threads) {
+          pair_seconds_[2 * t] = t_near - t_start;
+          pair_seconds_[2 * t + 1] = omp_get_wtime() - t_near;
+        }
       }
 #pragma omp barrier
       // gather in a fixed order (the order the direct loop above adds them in): the near
@@ -2180,6 +2232,11 @@ class EngineImpl final : public Engine {
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
   // one thread: the lane loop's results of one chunk of entries (f, t, overlap; kPairChunk each)
   std::vector<double> chunk_results_;
+  // threaded pair loop's balance (set_near_bounds): each thread's share of the near
+  // segment, its run of it this step, and the last step's near and far seconds per thread
+  std::vector<double> near_share_;
+  std::vector<std::size_t> near_bound_;
+  std::vector<double> pair_seconds_;
   bool keep_contacts_ = true;  // this step's entry results go into pair_f_, pair_t_, pair_ov_, sliding_
   std::vector<std::vector<Index>> scratch_j_;    // build_lists: each thread's rows
   // the lists before a rebuild that keeps the grain order (save_history)
