@@ -281,9 +281,13 @@ class EngineImpl final : public Engine {
       const double allow = 0.5 * (cfg_.intruder_skin - cfg_.skin);
       if (b2 > allow * allow) build_intruder_list();
     }
-    compute_forces(true);
+    // the grains' gravity is added by the kick that follows, in the same loop (one parallel
+    // region less per step), unless local damping reads the whole force first
+    const bool defer_gravity = local_damping_ <= 0 && cfg_.gravity != 0.0;
+    compute_forces(true, defer_gravity);
 
-    kick();
+    if (defer_gravity) kick<true>();
+    else kick<false>();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
       for (int d = 0; d < Dim; ++d) body_.v[d] += dtfm * body_.f[d];
@@ -349,7 +353,10 @@ class EngineImpl final : public Engine {
     return maxdisp2;
   }
 
-  // The grains' second half kick (vectorised as kick_and_drift).
+  // The grains' second half kick (vectorised as kick_and_drift); with Gravity, first the
+  // gravity compute_forces left out (defer_gravity), f += m * (-g) along the vertical, the
+  // same operation in the same order (after every contact force).
+  template <bool Gravity>
   void kick() {
     refresh_kick_factors();  // stale if the grains were re-sorted since the first half
     const double* kick_v = kick_v_.data();
@@ -357,12 +364,16 @@ class EngineImpl final : public Engine {
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
     double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
     double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
-    const double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
+    double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
     const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
+    double* fv = f_[V].data();
+    const double* mass = mass_.data();
+    const double gacc = -cfg_.gravity;
     const std::size_t n = n_;
 #pragma omp parallel for simd schedule(static) if (n_ > kParallelMin) \
-    firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w)
+    firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w, fv, mass, gacc)
     for (std::size_t i = 0; i < n; ++i) {
+      if constexpr (Gravity) fv[i] += mass[i] * gacc;
       const double dtfm = kick_v[i];
       v0[i] += dtfm * f0[i];
       v1[i] += dtfm * f1[i];
@@ -1045,10 +1056,11 @@ class EngineImpl final : public Engine {
       del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + image_shift(d, x_[d][i] - x_[d][j])) : x_[d][i] - x_[d][j];
   }
 
-  void compute_forces(bool update) {
+  // defer_gravity: the grains' gravity left to the kick that follows (kick<true>)
+  void compute_forces(bool update, bool defer_gravity = false) {
     if (!update) flush_pair_damping();  // this gather does not add the pending dashpot work
-    if (ledger_on()) compute_forces_impl<true>(update);
-    else compute_forces_impl<false>(update);
+    if (ledger_on()) compute_forces_impl<true>(update, defer_gravity);
+    else compute_forces_impl<false>(update, defer_gravity);
   }
 
   // The end-of-step velocities the dashpots see when Law::full_step_dashpot
@@ -1468,7 +1480,7 @@ class EngineImpl final : public Engine {
 
   static constexpr std::size_t kAccAhead = 32;
   template <bool Ledger>
-  void compute_forces_impl(bool update) {
+  void compute_forces_impl(bool update, bool defer_gravity) {
     if constexpr (Law::full_step_dashpot) predict_dashpot_velocities(update);
     double worst = 0;
     std::size_t worst_e = 0;
@@ -1647,8 +1659,10 @@ class EngineImpl final : public Engine {
     // gravity (LAMMPS fix gravity: f += m * (-g) along the vertical)
     const double gacc = -cfg_.gravity;
     if (gacc != 0.0) {
+      if (!defer_gravity) {
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-      for (std::size_t i = 0; i < n_; ++i) f_[V][i] += mass_[i] * gacc;
+        for (std::size_t i = 0; i < n_; ++i) f_[V][i] += mass_[i] * gacc;
+      }
       if (body_.present) body_.f[V] += body_.mass * gacc;
     }
     if (bad_frac_ > cfg_.max_overlap_fraction) fail_overlap();
