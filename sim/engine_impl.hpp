@@ -100,7 +100,7 @@ class EngineImpl final : public Engine {
     } reset{keep_contacts_};
     for (std::int64_t k = 0; k < n; ++k) {
       keep_contacts_ = k + 1 == n;
-      one_step();
+      one_step(k + 1 < n);
     }
   }
   std::int64_t step() const override { return step_; }
@@ -253,12 +253,20 @@ class EngineImpl final : public Engine {
   }
 
   // --- integration (LAMMPS fix nve/sphere) -------------------------------------------
-  void one_step() {
+  // `more`: another step follows in this advance(), so the grains' second half kick may be
+  // left to the next step's first half kick, in one loop (kick_pending_; not with the
+  // ledger or FIRE, which read the velocities in between). Between advance() calls the
+  // state is whole.
+  void one_step(bool more) {
     const double dt = cfg_.dt;
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / cfg_.inertia_factor;
     int left_box = 0;  // some grain is outside the box (check_box then names it)
-    const double maxdisp2 = kick_and_drift(left_box);
+    double maxdisp2;
+    if (kick_pending_ == KickPending::none) maxdisp2 = kick_and_drift<KickPending::none>(left_box);
+    else if (kick_pending_ == KickPending::plain) maxdisp2 = kick_and_drift<KickPending::plain>(left_box);
+    else maxdisp2 = kick_and_drift<KickPending::with_gravity>(left_box);
+    kick_pending_ = KickPending::none;
     const std::int64_t bad = maxdisp2 <= std::numeric_limits<double>::max() ? -1 : find_bad_state();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
@@ -286,7 +294,8 @@ class EngineImpl final : public Engine {
     const bool defer_gravity = local_damping_ <= 0 && cfg_.gravity != 0.0;
     compute_forces(true, defer_gravity);
 
-    if (defer_gravity) kick<true>();
+    if (more && !ledger_on() && !fire_.on) kick_pending_ = defer_gravity ? KickPending::with_gravity : KickPending::plain;
+    else if (defer_gravity) kick<true>();
     else kick<false>();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
@@ -303,6 +312,13 @@ class EngineImpl final : public Engine {
   // list build (NaN or infinite if the state is bad). Named per-axis pointers and
   // straight-line axes (as in pair_lanes) so that GCC vectorises the loop; firstprivate,
   // as shared pointers would be reloaded from the thread's frame every grain.
+  //
+  // Pending: the last step's second half kick (second_half_kick, with or without its
+  // gravity) first, in the same loop: the same operations on each grain in the same
+  // order, so bitwise the same as two loops, with one pass over the grains' arrays and one
+  // parallel region less per step.
+  enum class KickPending { none, plain, with_gravity };
+  template <KickPending Pending>
   double kick_and_drift(int& left_box_out) {
     refresh_kick_factors();
     const double dt = cfg_.dt;
@@ -312,19 +328,25 @@ class EngineImpl final : public Engine {
     double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
     double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
     double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
-    const double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
+    double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
     const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
     const double *b0 = xbuild_[0].data(), *b1 = xbuild_[D1].data(), *b2 = xbuild_[D2].data();
     const double* rad = radius_.data();
     const BoxBounds box = box_bounds();
     const std::size_t n = n_;
+    const double* mass = mass_.data();
+    const double gacc = -cfg_.gravity;
     double maxdisp2 = 0;
     int left_box = 0;
 #pragma omp parallel for simd schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin) \
-    firstprivate(x0, x1, x2, v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, b0, b1, b2, rad, kick_v, kick_w, box, dt)
+    firstprivate(x0, x1, x2, v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, b0, b1, b2, rad, kick_v, kick_w, box, dt, \
+                 mass, gacc)
     for (std::size_t i = 0; i < n; ++i) {
       const double dtfm = kick_v[i];
       const double r = rad[i];
+      if constexpr (Pending != KickPending::none)
+        second_half_kick<Pending == KickPending::with_gravity>(i, f0, f1, f2, v0, v1, v2, w0, w1, w2, t0, t1, t2, dtfm,
+                                                                kick_w[i], mass[i] * gacc);
       v0[i] += dtfm * f0[i];
       x0[i] += dt * v0[i];
       const double u0 = x0[i] - b0[i];
@@ -366,22 +388,33 @@ class EngineImpl final : public Engine {
     double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
     double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
     const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
-    double* fv = f_[V].data();
     const double* mass = mass_.data();
     const double gacc = -cfg_.gravity;
     const std::size_t n = n_;
 #pragma omp parallel for simd schedule(static) if (n_ > kParallelMin) \
-    firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w, fv, mass, gacc)
-    for (std::size_t i = 0; i < n; ++i) {
-      if constexpr (Gravity) fv[i] += mass[i] * gacc;
-      const double dtfm = kick_v[i];
-      v0[i] += dtfm * f0[i];
-      v1[i] += dtfm * f1[i];
-      if constexpr (Dim == 3) v2[i] += dtfm * f2[i];
-      const double dtirotate = kick_w[i];
-      w0[i] += dtirotate * t0[i];
-      if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
+    firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w, mass, gacc)
+    for (std::size_t i = 0; i < n; ++i)
+      second_half_kick<Gravity>(i, f0, f1, f2, v0, v1, v2, w0, w1, w2, t0, t1, t2, kick_v[i], kick_w[i], mass[i] * gacc);
+  }
+  // Grain i's second half kick, with Gravity its weight mg (N, along the vertical) added to
+  // its force first (fix gravity after every contact force), on the per-axis pointers of
+  // kick() and kick_and_drift (f2, v2, w1, w2 are not touched when the axis is absent).
+  template <bool Gravity>
+  [[gnu::always_inline]] static inline void second_half_kick(std::size_t i, double* f0, double* f1, double* f2, double* v0,
+                                                             double* v1, double* v2, double* w0, double* w1, double* w2,
+                                                             const double* t0, const double* t1, const double* t2,
+                                                             double dtfm, double dtirotate, double mg) {
+    double fa[3] = {f0[i], f1[i], Dim == 3 ? f2[i] : 0.0};
+    if constexpr (Gravity) {
+      fa[V] += mg;
+      if constexpr (V == 1) f1[i] = fa[1];
+      else f2[i] = fa[2];
     }
+    v0[i] += dtfm * fa[0];
+    v1[i] += dtfm * fa[1];
+    if constexpr (Dim == 3) v2[i] += dtfm * fa[2];
+    w0[i] += dtirotate * t0[i];
+    if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
   }
 
   // Each grain's half-step kicks, dtf/m (s/kg) and dtf/(I_factor r^2 m) (s/(kg m^2)): the
@@ -2246,6 +2279,7 @@ class EngineImpl final : public Engine {
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
   // one thread: the lane loop's results of one chunk of entries (f, t, overlap; kPairChunk each)
   std::vector<double> chunk_results_;
+  KickPending kick_pending_ = KickPending::none;  // one_step: the last step's second half kick, still to do
   // threaded pair loop's balance (set_near_bounds): each thread's share of the near
   // segment, its run of it this step, and the last step's near and far seconds per thread
   std::vector<double> near_share_;

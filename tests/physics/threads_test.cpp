@@ -28,7 +28,9 @@ struct Result {
   std::int64_t rebuilds = 0;
 };
 
-Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = false, bool clip = false) {
+// step_by_step: every advance() one step long (else 3000 and 1500 steps in one call each)
+Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = false, bool clip = false,
+           bool step_by_step = false) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   // above the engine's kParallelMin (4000 grains), below which every loop runs on one thread
@@ -44,7 +46,11 @@ Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = f
     cfg.gamma_t /= std::sqrt(0.05 * 1e-3);
   }
   auto e = build(dim, law, true, cfg, column(dim, cols, layers));
-  e->advance(3000);
+  auto advance = [&](std::int64_t n) {
+    if (!step_by_step) e->advance(n);
+    else for (std::int64_t k = 0; k < n; ++k) e->advance(1);
+  };
+  advance(3000);
   Snapshot top;
   e->snapshot(SnapshotFields{}, top);
   double h = 0;
@@ -53,7 +59,7 @@ Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = f
   x[dim - 1] = h + 0.55;
   v[dim - 1] = -5.0;
   e->add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
-  e->advance(1500);
+  advance(1500);
   Result r;
   SnapshotFields all;
   all.velocities = all.spins = true;
@@ -111,6 +117,24 @@ TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoop3DHertz) { check_lanes(3, 
 TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoopFullStepClipped) {
   check_lanes(2, ContactLaw::hooke, true, true);
   check_lanes(3, ContactLaw::hertz, true, false);
+}
+
+// Within one advance() the engine leaves each step's second half kick to the next step's
+// first (one loop over the grains, engine_impl.hpp kick_and_drift): an advance() of many
+// steps must be bitwise the one-step advance()s, which kick at the end of every step.
+void check_step_by_step(int dim, ContactLaw law, int threads) {
+  const Result whole = run(threads, dim, law, false), steps = run(threads, dim, law, false, false, false, true);
+  ASSERT_EQ(whole.snap.id, steps.snap.id);
+  ASSERT_GT(whole.snap.particle_count(), 4001u) << "too few grains for the threaded loops";
+  EXPECT_GT(whole.rebuilds, 3);
+  EXPECT_TRUE(same_bits(whole.snap.position, steps.snap.position));
+  EXPECT_TRUE(same_bits(whole.snap.velocity, steps.snap.velocity));
+  EXPECT_TRUE(same_bits(whole.snap.omega, steps.snap.omega));
+  EXPECT_EQ(whole.rebuilds, steps.rebuilds);
+}
+TEST(PhysicsThreads, LongAdvanceBitwiseEqualsOneStepAdvances) {
+  check_step_by_step(2, ContactLaw::hooke, 1);
+  check_step_by_step(3, ContactLaw::hertz, 2);
 }
 
 }  // namespace
