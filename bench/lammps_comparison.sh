@@ -9,6 +9,8 @@ cd "$(dirname "$0")/.."
 beds=${1:?usage: bench/lammps_comparison.sh BEDS_DIR [REPEATS]}
 repeats=${2:-5}
 echo "machine: $(nproc) cores, $(lscpu | sed -n 's/^Model name: *//p'), $(date -u +%F)"
+# crater's pair loop runs 8 lanes with AVX-512 and 4 with AVX2 (BENCHMARKS.md, table 1)
+echo "vectors: -march=native is $(g++ -march=native -Q --help=target 2>/dev/null | sed -n 's/^ *-march=[[:space:]]*//p' | head -1), $(grep -q avx512f /proc/cpuinfo && echo AVX-512 || echo 'AVX2, no AVX-512')"
 echo "LAMMPS: $(lmp -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - *//p' | head -1)"
 if [ -f "$beds/2d/bed.data" ]; then
   echo; echo "2D reference bed, impact at V0/V_a = 0.03, 10000 steps:"
