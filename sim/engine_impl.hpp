@@ -1427,6 +1427,7 @@ class EngineImpl final : public Engine {
   void set_near_bounds(std::size_t threads, std::size_t near_end) {
     if (near_share_.size() != threads) {
       near_share_.assign(threads, 1.0 / static_cast<double>(threads));
+      near_want_.assign(threads, 0.0);
       pair_seconds_.assign(2 * threads, 0.0);
     } else if (threads > 1) {
       // rate r_t = near seconds per entry; the common time T solves sum_t (T - F_t) / r_t = N
@@ -1439,17 +1440,16 @@ class EngineImpl final : public Engine {
       }
       if (measured) {
         const double total_t = (static_cast<double>(near_bound_[threads]) + f_over_r) / inv_r;
-        double want[64], sum = 0;
-        for (std::size_t t = 0; t < threads && t < 64; ++t) {
+        double sum = 0;
+        for (std::size_t t = 0; t < threads; ++t) {
           const double n = static_cast<double>(near_bound_[t + 1] - near_bound_[t]);
           // at least a tenth of an equal share, so that every thread's rate stays measured
-          want[t] = std::max(0.1 / static_cast<double>(threads),
-                             (total_t - pair_seconds_[2 * t + 1]) * n / pair_seconds_[2 * t] /
-                                 static_cast<double>(near_bound_[threads]));
-          sum += want[t];
+          near_want_[t] = std::max(0.1 / static_cast<double>(threads),
+                                   (total_t - pair_seconds_[2 * t + 1]) * n / pair_seconds_[2 * t] /
+                                       static_cast<double>(near_bound_[threads]));
+          sum += near_want_[t];
         }
-        if (threads <= 64)
-          for (std::size_t t = 0; t < threads; ++t) near_share_[t] = 0.5 * near_share_[t] + 0.5 * want[t] / sum;
+        for (std::size_t t = 0; t < threads; ++t) near_share_[t] = 0.5 * near_share_[t] + 0.5 * near_want_[t] / sum;
       }
     }
     near_bound_.resize(threads + 1);
@@ -2282,7 +2282,7 @@ class EngineImpl final : public Engine {
   KickPending kick_pending_ = KickPending::none;  // one_step: the last step's second half kick, still to do
   // threaded pair loop's balance (set_near_bounds): each thread's share of the near
   // segment, its run of it this step, and the last step's near and far seconds per thread
-  std::vector<double> near_share_;
+  std::vector<double> near_share_, near_want_;
   std::vector<std::size_t> near_bound_;
   std::vector<double> pair_seconds_;
   bool keep_contacts_ = true;  // this step's entry results go into pair_f_, pair_t_, pair_ov_, sliding_
