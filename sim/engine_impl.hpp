@@ -43,6 +43,8 @@ class EngineImpl final : public Engine {
   // entries per chunk of the one-thread pair loop: 4 (2D) or 7 (3D) results of 8 bytes each,
   // 32 or 56 kB, in L2 (256 measured 1-2% slower, 64 25% slower: the loop's set-up per chunk)
   static constexpr std::size_t kPairChunk = 1024;
+  // visit_neighbours: candidates tested per vectorised pass
+  static constexpr std::size_t kCandidates = 512;
 
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
@@ -949,13 +951,23 @@ class EngineImpl final : public Engine {
     const double xi0 = x0[i], xi1 = x1[i], xi2 = x2[i], ri = rad[i];
     Index* out_j = buf_j.data();
     const std::uint32_t self = static_cast<std::uint32_t>(i);
-    for (int r = 0; r < runs; ++r) {
-      for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) {
-        const std::uint32_t j = items[s];
+    // The candidates copied after the row so far, then in batches of kCandidates: tested in
+    // one vectorised loop, and compacted in place (a write never passes the read).
+    Index* cand = out_j + count;
+    std::size_t k = 0;
+    for (int r = 0; r < runs; ++r)
+      for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) cand[k++] = items[s];
+    Index take[kCandidates];
+    const double h0 = image_half_[0], l0 = image_len_[0], h1 = image_half_[D1], l1 = image_len_[D1];
+    for (std::size_t c0 = 0; c0 < total; c0 += kCandidates) {
+      const std::size_t c1 = std::min(total, c0 + kCandidates);
+#pragma GCC ivdep
+      for (std::size_t c = c0; c < c1; ++c) {
+        const Index j = cand[c];
         // LAMMPS's minimum image: x_i - (x_j + shift) with shift 0 is x_i - x_j exactly; the
         // vertical (the last axis) is never periodic, as in pair_lanes
-        const double del0 = xi0 - (x0[j] + image_shift(0, xi0 - x0[j]));
-        const double del1 = Dim == 3 ? xi1 - (x1[j] + image_shift(D1, xi1 - x1[j])) : xi1 - x1[j];
+        const double del0 = xi0 - (x0[j] + image_shift(xi0 - x0[j], h0, l0));
+        const double del1 = Dim == 3 ? xi1 - (x1[j] + image_shift(xi1 - x1[j], h1, l1)) : xi1 - x1[j];
         double rsq = 0;
         rsq += del0 * del0;
         rsq += del1 * del1;
@@ -964,9 +976,11 @@ class EngineImpl final : public Engine {
           rsq += del2 * del2;
         }
         const double cut = ri + rad[j] + skin;
-        const bool take = (j > self) & (rsq < cut * cut);
-        out_j[count] = j;
-        count += take;
+        take[c - c0] = (j > self) & (rsq < cut * cut);
+      }
+      for (std::size_t c = c0; c < c1; ++c) {
+        out_j[count] = cand[c];
+        count += take[c - c0];
       }
     }
     return count;
