@@ -264,11 +264,14 @@ class EngineImpl final : public Engine {
     const double dtf = 0.5 * dt;
     const double dtfrotate = dtf / cfg_.inertia_factor;
     int left_box = 0;  // some grain is outside the box (check_box then names it)
+    // the grains' gravity goes into the second half kick's loop (one parallel region less per
+    // step), unless local damping reads the whole force first; fixed within an advance()
+    const bool gravity_in_kick = local_damping_ <= 0 && cfg_.gravity != 0.0;
     double maxdisp2;
-    if (kick_pending_ == KickPending::none) maxdisp2 = kick_and_drift<KickPending::none>(left_box);
-    else if (kick_pending_ == KickPending::plain) maxdisp2 = kick_and_drift<KickPending::plain>(left_box);
-    else maxdisp2 = kick_and_drift<KickPending::with_gravity>(left_box);
-    kick_pending_ = KickPending::none;
+    if (!kick_pending_) maxdisp2 = kick_and_drift<false, false>(left_box);
+    else if (gravity_in_kick) maxdisp2 = kick_and_drift<true, true>(left_box);
+    else maxdisp2 = kick_and_drift<true, false>(left_box);
+    kick_pending_ = false;
     const std::int64_t bad = maxdisp2 <= std::numeric_limits<double>::max() ? -1 : find_bad_state();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
@@ -291,13 +294,10 @@ class EngineImpl final : public Engine {
       const double allow = 0.5 * (cfg_.intruder_skin - cfg_.skin);
       if (b2 > allow * allow) build_intruder_list();
     }
-    // the grains' gravity is added by the kick that follows, in the same loop (one parallel
-    // region less per step), unless local damping reads the whole force first
-    const bool defer_gravity = local_damping_ <= 0 && cfg_.gravity != 0.0;
-    compute_forces(true, defer_gravity);
+    compute_forces(true, gravity_in_kick);
 
-    if (more && !ledger_on() && !fire_.on) kick_pending_ = defer_gravity ? KickPending::with_gravity : KickPending::plain;
-    else if (defer_gravity) kick<true>();
+    if (more && !ledger_on() && !fire_.on) kick_pending_ = true;
+    else if (gravity_in_kick) kick<true>();
     else kick<false>();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
@@ -315,12 +315,11 @@ class EngineImpl final : public Engine {
   // straight-line axes (as in pair_lanes) so that GCC vectorises the loop; firstprivate,
   // as shared pointers would be reloaded from the thread's frame every grain.
   //
-  // Pending: the last step's second half kick (second_half_kick, with or without its
+  // PendingKick: the last step's second half kick (second_half_kick, with Gravity its
   // gravity) first, in the same loop: the same operations on each grain in the same
   // order, so bitwise the same as two loops, with one pass over the grains' arrays and one
   // parallel region less per step.
-  enum class KickPending { none, plain, with_gravity };
-  template <KickPending Pending>
+  template <bool PendingKick, bool Gravity>
   double kick_and_drift(int& left_box_out) {
     refresh_kick_factors();
     const double dt = cfg_.dt;
@@ -346,9 +345,8 @@ class EngineImpl final : public Engine {
     for (std::size_t i = 0; i < n; ++i) {
       const double dtfm = kick_v[i];
       const double r = rad[i];
-      if constexpr (Pending != KickPending::none)
-        second_half_kick<Pending == KickPending::with_gravity>(i, f0, f1, f2, v0, v1, v2, w0, w1, w2, t0, t1, t2, dtfm,
-                                                                kick_w[i], mass[i] * gacc);
+      if constexpr (PendingKick)
+        second_half_kick<Gravity>(i, f0, f1, f2, v0, v1, v2, w0, w1, w2, t0, t1, t2, dtfm, kick_w[i], mass[i] * gacc);
       v0[i] += dtfm * f0[i];
       x0[i] += dt * v0[i];
       const double u0 = x0[i] - b0[i];
@@ -948,7 +946,7 @@ class EngineImpl final : public Engine {
     const double* x0 = x_[0].data(); const double* x1 = x_[D1].data(); const double* x2 = x_[D2].data();
     const double* rad = radius_.data();
     const std::uint32_t* items = cell_items_.data();
-    const double xi0 = x0[i], xi1 = x1[i], xi2 = x2[i], ri = rad[i];
+    const double ri = rad[i];
     Index* out_j = buf_j.data();
     const std::uint32_t self = static_cast<std::uint32_t>(i);
     // The candidates copied after the row so far, then in batches of kCandidates: tested in
@@ -964,19 +962,10 @@ class EngineImpl final : public Engine {
 #pragma GCC ivdep
       for (std::size_t c = c0; c < c1; ++c) {
         const Index j = cand[c];
-        // LAMMPS's minimum image: x_i - (x_j + shift) with shift 0 is x_i - x_j exactly; the
-        // vertical (the last axis) is never periodic, as in pair_lanes
-        const double del0 = xi0 - (x0[j] + image_shift(xi0 - x0[j], h0, l0));
-        const double del1 = Dim == 3 ? xi1 - (x1[j] + image_shift(xi1 - x1[j], h1, l1)) : xi1 - x1[j];
-        double rsq = 0;
-        rsq += del0 * del0;
-        rsq += del1 * del1;
-        if constexpr (Dim == 3) {
-          const double del2 = xi2 - x2[j];
-          rsq += del2 * del2;
-        }
+        double del[Dim];  // LAMMPS's minimum image, as in pair_lanes
+        lane_del(x0, x1, x2, i, j, h0, l0, h1, l1, del);
         const double cut = ri + rad[j] + skin;
-        take[c - c0] = (j > self) & (rsq < cut * cut);
+        take[c - c0] = (j > self) & (rsq_of(del) < cut * cut);
       }
       for (std::size_t c = c0; c < c1; ++c) {
         out_j[count] = cand[c];
@@ -1441,7 +1430,6 @@ class EngineImpl final : public Engine {
   void set_near_bounds(std::size_t threads, std::size_t near_end) {
     if (near_share_.size() != threads) {
       near_share_.assign(threads, 1.0 / static_cast<double>(threads));
-      near_want_.assign(threads, 0.0);
       pair_seconds_.assign(2 * threads, 0.0);
     } else if (threads > 1) {
       // rate r_t = near seconds per entry; the common time T solves sum_t (T - F_t) / r_t = N
@@ -1454,16 +1442,17 @@ class EngineImpl final : public Engine {
       }
       if (measured) {
         const double total_t = (static_cast<double>(near_bound_[threads]) + f_over_r) / inv_r;
-        double sum = 0;
-        for (std::size_t t = 0; t < threads; ++t) {
+        // thread t's share for the common time, at least a tenth of an equal share, so that
+        // every thread's rate stays measured
+        auto want = [&](std::size_t t) {
           const double n = static_cast<double>(near_bound_[t + 1] - near_bound_[t]);
-          // at least a tenth of an equal share, so that every thread's rate stays measured
-          near_want_[t] = std::max(0.1 / static_cast<double>(threads),
-                                   (total_t - pair_seconds_[2 * t + 1]) * n / pair_seconds_[2 * t] /
-                                       static_cast<double>(near_bound_[threads]));
-          sum += near_want_[t];
-        }
-        for (std::size_t t = 0; t < threads; ++t) near_share_[t] = 0.5 * near_share_[t] + 0.5 * near_want_[t] / sum;
+          return std::max(0.1 / static_cast<double>(threads), (total_t - pair_seconds_[2 * t + 1]) * n /
+                                                                   pair_seconds_[2 * t] /
+                                                                   static_cast<double>(near_bound_[threads]));
+        };
+        double sum = 0;
+        for (std::size_t t = 0; t < threads; ++t) sum += want(t);
+        for (std::size_t t = 0; t < threads; ++t) near_share_[t] = 0.5 * near_share_[t] + 0.5 * want(t) / sum;
       }
     }
     near_bound_.resize(threads + 1);
@@ -2293,10 +2282,10 @@ class EngineImpl final : public Engine {
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
   // one thread: the lane loop's results of one chunk of entries (f, t, overlap; kPairChunk each)
   std::vector<double> chunk_results_;
-  KickPending kick_pending_ = KickPending::none;  // one_step: the last step's second half kick, still to do
+  bool kick_pending_ = false;  // one_step: the last step's second half kick, still to do
   // threaded pair loop's balance (set_near_bounds): each thread's share of the near
   // segment, its run of it this step, and the last step's near and far seconds per thread
-  std::vector<double> near_share_, near_want_;
+  std::vector<double> near_share_;
   std::vector<std::size_t> near_bound_;
   std::vector<double> pair_seconds_;
   bool keep_contacts_ = true;  // this step's entry results go into pair_f_, pair_t_, pair_ov_, sliding_
