@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "sim/engine.hpp"
+#include "sim/fixed_order_sum.hpp"
 #include "sim/granular_contact.hpp"
 #include "sim/pair_history_table.hpp"
 
@@ -444,14 +445,16 @@ class EngineImpl final : public Engine {
     int positive_steps = 0;
   };
   void fire_mix() {
-    double power = 0, f2 = 0, v2 = 0;
-#pragma omp parallel for schedule(static) reduction(+ : power, f2, v2) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i)
+    // F.v, |F|^2, |v|^2 in a fixed order: the mixing steers the trajectory (a prepared
+    // bed), which must not depend on the thread count
+    const auto sums = fixed_order_sum<3>(n_, n_ > kParallelMin, sum_scratch_, [&](std::size_t i, double* s) {
       for (int d = 0; d < Dim; ++d) {
-        power += f_[d][i] * v_[d][i];
-        f2 += f_[d][i] * f_[d][i];
-        v2 += v_[d][i] * v_[d][i];
+        s[0] += f_[d][i] * v_[d][i];
+        s[1] += f_[d][i] * f_[d][i];
+        s[2] += v_[d][i] * v_[d][i];
       }
+    });
+    const double power = sums[0], f2 = sums[1], v2 = sums[2];
     if (power > 0 && f2 > 0) {
       const double a = fire_.alpha, turn = a * std::sqrt(v2 / f2);
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
@@ -1490,18 +1493,33 @@ class EngineImpl final : public Engine {
     else keep ? pair_lanes<false, true>(e0, e1, out) : pair_lanes<false, false>(e0, e1, out);
   }
 
-  // Entries [e0, e1) of either kind of loop, the results in the lists' arrays.
+  // Entries [e0, e1) of either kind of loop, the results in the lists' arrays; with the
+  // ledger, each entry's integration loss into its block's il_part_ (the threads' runs
+  // start on 8-entry boundaries of their segment, so each block is one thread's).
   template <bool Ledger>
-  void pair_range(std::size_t e0, std::size_t e1, bool update, bool cache_valid, double& my_il) {
+  void pair_range(std::size_t e0, std::size_t e1, bool update, bool cache_valid) {
     if constexpr (Ledger) {
-      for (std::size_t e = e0; e < e1; ++e) {
-        const std::size_t i = nbr_i_[e];
-        pair_entry_ledger(i, radius_[i], e, update, cache_valid, my_il);
+      const std::size_t near_end = nbr_start_[n_];
+      for (std::size_t e = e0; e < e1;) {
+        const std::size_t block = il_block(e);
+        const std::size_t seg = e < near_end ? 0 : near_end;
+        const std::size_t end = std::min({e1, seg + ((e - seg) / 8 + 1) * 8, e < near_end ? near_end : e1});
+        double loss = 0;  // J (in a register: the entries' stores could alias il_part_)
+        for (; e < end; ++e) {
+          const std::size_t i = nbr_i_[e];
+          pair_entry_ledger(i, radius_[i], e, update, cache_valid, loss);
+        }
+        il_part_[block] += loss;
       }
     } else {
-      (void)cache_valid; (void)my_il;
+      (void)cache_valid;
       lane_loop(e0, e1, update, keep_contacts_, list_results());
     }
+  }
+  // Entry e's block of il_part_: 8 entries from the start of its segment (near, far).
+  std::size_t il_block(std::size_t e) const {
+    const std::size_t near_end = nbr_start_[n_];
+    return e < near_end ? e / 8 : (near_end + 7) / 8 + (e - near_end) / 8;
   }
 
   // Entry e's overlap ov as a fraction of the smaller diameter, if larger than `worst`.
@@ -1522,9 +1540,9 @@ class EngineImpl final : public Engine {
     std::size_t worst_e = 0;
     worst_step_fraction_ = 0;
     bad_frac_ = 0;
-    double il = 0;
     const bool cache_valid = spring_cache_valid_;
     const std::size_t m = nbr_j_.size();
+    if constexpr (Ledger) il_part_.assign(m > 0 ? il_block(m - 1) + 1 : 0, 0.0);
     // One thread and no ledger (LAMMPS's kind of run): the forces are added to both grains
     // entry by entry, in the order the gather below sums them (the transposed entries,
     // then the row's), so the result is bitwise the same for any thread count
@@ -1612,7 +1630,6 @@ class EngineImpl final : public Engine {
     {
       double my_worst = 0;
       std::size_t my_e = 0;
-      double my_il = 0;
       {
         // Each thread one run of each segment's entries, on 8-entry boundaries from the
         // segment's start (whole vectors, whole far blocks); the rows of a thread's gather
@@ -1624,12 +1641,12 @@ class EngineImpl final : public Engine {
         const double t_start = omp_get_wtime();
         std::size_t e0 = 0, e1 = near_end;
         if (nt == threads) { e0 = near_bound_[t]; e1 = near_bound_[t + 1]; }
-        pair_range<Ledger>(e0, e1, update, cache_valid, my_il);
+        pair_range<Ledger>(e0, e1, update, cache_valid);
         const double t_near = omp_get_wtime();
         const std::size_t step = ((m - near_end) / nt + 7) / 8 * 8;
         e0 = std::min(m, near_end + t * step);
         e1 = t + 1 == nt ? m : std::min(m, near_end + (t + 1) * step);
-        if constexpr (Ledger) pair_range<true>(e0, e1, update, cache_valid, my_il);
+        if constexpr (Ledger) pair_range<true>(e0, e1, update, cache_valid);
         else scan_far_blocks(e0, e1, update, keep_contacts_, nullptr, far_flags_.data() + t * kPairChunk,
                              [](std::size_t, std::size_t, const PairResultArrays&) {});
         if (nt == threads) {
@@ -1679,7 +1696,6 @@ class EngineImpl final : public Engine {
 #pragma omp critical
       {
         if (my_worst > worst || (my_worst == worst && my_e < worst_e)) { worst = my_worst; worst_e = my_e; }
-        il += my_il;
       }
     }
     }
@@ -1687,7 +1703,13 @@ class EngineImpl final : public Engine {
       const std::size_t i = row_of(worst_e);
       note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
     }
-    if constexpr (Ledger) if (update) ledger_acc_.integration_loss += il;
+    if constexpr (Ledger) {
+      if (update) {
+        double il = 0;
+        for (double part : il_part_) il += part;
+        ledger_acc_.integration_loss += il;
+      }
+    }
     spring_cache_valid_ = Ledger;
 
     intruder_forces<Ledger>(update);
@@ -1896,19 +1918,20 @@ class EngineImpl final : public Engine {
   // (pending_dashpot_work).
   void account_damping() {
     const double dt = cfg_.dt;
-    double dn = 0, dtd = 0, ds = 0, sa = 0;
-#pragma omp parallel for schedule(static) reduction(+ : dn, dtd, ds, sa) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) {
+    // the grain-grain charges in a fixed order, so that the ledger's totals are bitwise the
+    // same on any number of threads: normal, tangential (sticking), sliding, spring
+    const auto sums = fixed_order_sum<4>(n_, n_ > kParallelMin, sum_scratch_, [&](std::size_t i, double* s) {
       for (std::size_t e : row_entries(i)) {
         if (!touching_[e]) { pair_damp_[e] = 0; continue; }
         double p[3];
         pair_dashpot_power(i, e, false, p);
-        dn -= dt * p[0];
-        (sliding_[e] ? ds : dtd) -= dt * p[1];
-        sa -= dt * p[2];
+        s[0] -= dt * p[0];
+        s[sliding_[e] ? 2 : 1] -= dt * p[1];
+        s[3] -= dt * p[2];
         pair_damp_[e] = -dt * (p[0] + p[1]);
       }
-    }
+    });
+    double dn = sums[0], dtd = sums[1], ds = sums[2], sa = sums[3];
     // pair_damp_ reaches the grains' dissipated_ in the next force evaluation's gather
     // (pending_pair_damping), which walks the same entries anyway
     // the serial rest: charges one contact's powers p, returns the energy (J)
@@ -2282,6 +2305,10 @@ class EngineImpl final : public Engine {
   std::vector<double> acc_;  // one thread: each grain's force and torque sums (Dim + R values)
   // one thread: the lane loop's results of one chunk of entries (f, t, overlap; kPairChunk each)
   std::vector<double> chunk_results_;
+  std::vector<double> sum_scratch_;  // fixed_order_sum's block sums
+  // with the ledger: each block of 8 entries' integration loss (il_block), summed in block
+  // order after the pair loop so that the total does not depend on the thread count
+  std::vector<double> il_part_;
   bool kick_pending_ = false;  // one_step: the last step's second half kick, still to do
   // threaded pair loop's balance (set_near_bounds): each thread's share of the near
   // segment, its run of it this step, and the last step's near and far seconds per thread

@@ -83,14 +83,19 @@ void check(int dim, ContactLaw law, bool ledger = true) {
   EXPECT_TRUE(same_bits(one.snap.omega, two.snap.omega));
   EXPECT_EQ(one.rebuilds, two.rebuilds);
   EXPECT_GT(one.rebuilds, 3);
-  // the ledger's dissipation totals are summed by an OpenMP reduction: not bitwise, but
-  // equal to round-off
+  // the ledger's totals are summed in a fixed order too (fixed_order_sum.hpp, il_part_):
+  // bitwise equal
   const double t1 = one.ledger.total(), t2 = two.ledger.total();
   std::printf("  %dD %s: %zu particles, %lld list builds, positions bitwise equal: %s; ledger total %.17g vs %.17g\n",
               dim, law == ContactLaw::hooke ? "hooke" : "hertz", one.snap.particle_count(),
               static_cast<long long>(one.rebuilds), same_bits(one.snap.position, two.snap.position) ? "yes" : "no", t1, t2);
   if (ledger) {
-    EXPECT_NEAR(t1, t2, 1e-12 * std::fabs(t1));
+    EXPECT_EQ(t1, t2);
+    EXPECT_EQ(one.ledger.dissipated_normal_damping, two.ledger.dissipated_normal_damping);
+    EXPECT_EQ(one.ledger.dissipated_tangential_damping, two.ledger.dissipated_tangential_damping);
+    EXPECT_EQ(one.ledger.dissipated_sliding, two.ledger.dissipated_sliding);
+    EXPECT_EQ(one.ledger.integration_loss, two.ledger.integration_loss);
+    EXPECT_GT(one.ledger.dissipated_sliding, 0.0);
   }
 }
 
@@ -132,6 +137,31 @@ void check_step_by_step(int dim, ContactLaw law, int threads) {
   EXPECT_TRUE(same_bits(whole.snap.omega, steps.snap.omega));
   EXPECT_EQ(whole.rebuilds, steps.rebuilds);
 }
+// FIRE relaxation (how `crater prepare` settles a bed) mixes the velocities by sums over
+// every grain (F.v, |F|^2, |v|^2): the settled bed must not depend on the thread count
+// either, nor, from three threads on, on the order in which the threads finish.
+std::vector<double> fire_positions(int threads, int dim) {
+  omp_set_num_threads(threads);
+  const int cols = dim == 2 ? 80 : 18, layers = dim == 2 ? 52 : 13;
+  EngineConfig cfg = column_config(dim, cols, layers);
+  cfg.ledger = false;
+  auto e = build(dim, ContactLaw::hooke, true, cfg, column(dim, cols, layers));
+  e->set_fire_relaxation(true);
+  e->advance(1500);
+  Snapshot s;
+  e->snapshot(SnapshotFields{}, s);
+  omp_set_num_threads(1);
+  EXPECT_GT(s.particle_count(), 4001u) << "too few grains for the threaded loops";
+  return s.position;
+}
+TEST(PhysicsThreads, FireRelaxationBitwiseIndependentOfThreadCount) {
+  for (int dim : {2, 3}) {
+    const std::vector<double> one = fire_positions(1, dim);
+    EXPECT_TRUE(same_bits(one, fire_positions(2, dim))) << dim << "D, 1 against 2 threads";
+    EXPECT_TRUE(same_bits(one, fire_positions(3, dim))) << dim << "D, 1 against 3 threads";
+  }
+}
+
 TEST(PhysicsThreads, LongAdvanceBitwiseEqualsOneStepAdvances) {
   check_step_by_step(2, ContactLaw::hooke, 1);
   check_step_by_step(3, ContactLaw::hertz, 2);
