@@ -9,12 +9,14 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 namespace crater {
 
-FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset)
+FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset,
+                                     int nice)
     : path_(path), width_(width), height_(height) {
   if (width % 2 || height % 2 || width <= 0 || height <= 0)
     throw std::runtime_error("video " + path + ": frame size must be even, got " + std::to_string(width) + "x" +
@@ -39,6 +41,8 @@ FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int hei
     throw std::runtime_error(std::string("video: fork: ") + std::strerror(errno));
   }
   if (pid == 0) {
+    // (a failure leaves the encoder at the caller's priority: slower, not wrong)
+    if (nice > 0) (void)setpriority(PRIO_PROCESS, 0, getpriority(PRIO_PROCESS, 0) + nice);
     dup2(fds[0], STDIN_FILENO);
     dup2(err_fd, STDERR_FILENO);
     const int null_fd = open("/dev/null", O_WRONLY);

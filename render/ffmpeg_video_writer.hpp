@@ -10,12 +10,20 @@
 
 namespace crater {
 
+// In-situ video (`crater run`): ffmpeg encodes while the simulation's threads run, and at
+// equal priority it takes a core from one of them, which the other then waits for at the
+// step's barriers; niced, it encodes in the time the simulation leaves (the 2D reference
+// impact with a 1080p frame every 100 steps, 1400 steps: 1.69 -> 1.60 s and 1.84 -> 1.77 s,
+// medians of 5 in two sets; docs/rendering.md).
+inline constexpr int kInSituEncoderNice = 19;
+
 class FfmpegVideoWriter {
  public:
   // width, height even (H.264 yuv420p); fps >= 1. Throws std::runtime_error if ffmpeg
   // cannot be started.
-  // preset: an x264 preset (is_x264_preset).
-  FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset);
+  // preset: an x264 preset (is_x264_preset). nice: the encoder's scheduling niceness
+  // (0-19, added to the caller's); in-situ video passes kInSituEncoderNice.
+  FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset, int nice = 0);
   ~FfmpegVideoWriter();  // closes without throwing (errors are lost: call close())
   FfmpegVideoWriter(const FfmpegVideoWriter&) = delete;
   FfmpegVideoWriter& operator=(const FfmpegVideoWriter&) = delete;

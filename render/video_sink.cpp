@@ -49,7 +49,8 @@ void VideoSink::begin(const RunInfo& info) {
   resolved_path_ = out.string();
   const std::string name = info.scene ? info.scene->name : std::string();
   renderer_ = std::make_unique<FrameRenderer>(options_, labels_from(name, info.derived));
-  writer_ = std::make_unique<FfmpegVideoWriter>(resolved_path_, options_.width, options_.height, options_.fps, options_.preset);
+  writer_ = std::make_unique<FfmpegVideoWriter>(resolved_path_, options_.width, options_.height, options_.fps, options_.preset,
+                                                kInSituEncoderNice);
 }
 
 void VideoSink::write(const Snapshot& frame) {
