@@ -35,7 +35,7 @@ void FrameRenderer::build(int dimension) {
   overlay_->InteractiveOff();
   overlay_->SetViewport(0, 0, 1, 1);
   overlay_->PreserveColorBufferOn();
-  overlay_->PreserveDepthBufferOff();
+  overlay_->PreserveDepthBufferOn();  // text only, drawn without the depth test: no 1080p depth clear
   const bool dark = options_.views.size() == 1 && options_.views[0] == ViewKind::photoelastic;
   const double c = dark ? 1.0 : 0.0;
   title_ = vtkSmartPointer<vtkTextActor>::New();

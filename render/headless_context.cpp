@@ -1,6 +1,5 @@
 #include "render/headless_context.hpp"
 
-#include <cstring>
 #include <stdexcept>
 
 #include <EGL/egl.h>
@@ -113,6 +112,10 @@ HeadlessContext::HeadlessContext(int width, int height) : width_(width), height_
   window_->SetIsCurrent(true);
   window_->SetReadyForRendering(true);
   window_->SetMultiSamples(0);
+  // No swap: VTK would then copy its render framebuffer into its display framebuffer at the
+  // end of every Render(), a 1080p blit that llvmpipe does as a full-screen draw (3 ms);
+  // read_rgb reads the render framebuffer itself.
+  window_->SwapBuffersOff();
   pixels_ = vtkSmartPointer<vtkUnsignedCharArray>::New();
 }
 
@@ -165,13 +168,18 @@ std::string HeadlessContext::capabilities() const {
 
 void HeadlessContext::read_rgb(std::vector<std::uint8_t>& rgb) {
   make_current();
-  window_->GetPixelData(0, 0, width_ - 1, height_ - 1, /*front=*/1, pixels_, /*right=*/0);
-  const std::size_t row = static_cast<std::size_t>(width_) * 3;
-  rgb.resize(row * static_cast<std::size_t>(height_));
+  // RGBA, the framebuffer's own format: Mesa then copies rows, where GL_RGB goes through
+  // its per-pixel conversion (1.5 ms more per 1080p frame); the alpha is dropped here, in
+  // the same pass that turns the image top row first
+  window_->GetRGBACharPixelData(0, 0, width_ - 1, height_ - 1, /*front=*/0, pixels_, /*right=*/0);
+  const std::size_t w = static_cast<std::size_t>(width_);
+  rgb.resize(w * 3 * static_cast<std::size_t>(height_));
   const std::uint8_t* src = pixels_->GetPointer(0);
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(rgb.data() + static_cast<std::size_t>(y) * row,
-                src + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* s = src + static_cast<std::size_t>(height_ - 1 - y) * w * 4;
+    std::uint8_t* d = rgb.data() + static_cast<std::size_t>(y) * w * 3;
+    for (std::size_t x = 0; x < w; ++x) { d[3 * x] = s[4 * x]; d[3 * x + 1] = s[4 * x + 1]; d[3 * x + 2] = s[4 * x + 2]; }
+  }
 }
 
 }  // namespace crater
