@@ -1469,6 +1469,14 @@ class EngineImpl final : public Engine {
     near_bound_[threads] = near_end;
   }
 
+  // Thread t's equal share [s0, s1) of the entries [a, b) among nt, on 8-entry boundaries
+  // from a (whole vectors, whole far blocks).
+  static void equal_share(std::size_t a, std::size_t b, std::size_t t, std::size_t nt, std::size_t& s0, std::size_t& s1) {
+    const std::size_t step = ((b - a) / nt + 7) / 8 * 8;
+    s0 = std::min(b, a + t * step);
+    s1 = t + 1 == nt ? b : std::min(b, a + (t + 1) * step);
+  }
+
   // Entries [e0, e1) open: what the lane loop stores for them (the flags only at a step
   // snapshot() reads).
   void clear_results(std::size_t e0, std::size_t e1, bool flags = true) {
@@ -1499,11 +1507,8 @@ class EngineImpl final : public Engine {
   template <bool Ledger>
   void pair_range(std::size_t e0, std::size_t e1, bool update, bool cache_valid) {
     if constexpr (Ledger) {
-      const std::size_t near_end = nbr_start_[n_];
       for (std::size_t e = e0; e < e1;) {
-        const std::size_t block = il_block(e);
-        const std::size_t seg = e < near_end ? 0 : near_end;
-        const std::size_t end = std::min({e1, seg + ((e - seg) / 8 + 1) * 8, e < near_end ? near_end : e1});
+        const std::size_t block = il_block(e), end = std::min(e1, il_block_end(e));
         double loss = 0;  // J (in a register: the entries' stores could alias il_part_)
         for (; e < end; ++e) {
           const std::size_t i = nbr_i_[e];
@@ -1520,6 +1525,11 @@ class EngineImpl final : public Engine {
   std::size_t il_block(std::size_t e) const {
     const std::size_t near_end = nbr_start_[n_];
     return e < near_end ? e / 8 : (near_end + 7) / 8 + (e - near_end) / 8;
+  }
+  // One past the last entry of e's block.
+  std::size_t il_block_end(std::size_t e) const {
+    const std::size_t near_end = nbr_start_[n_];
+    return e < near_end ? std::min(near_end, (e / 8 + 1) * 8) : near_end + ((e - near_end) / 8 + 1) * 8;
   }
 
   // Entry e's overlap ov as a fraction of the smaller diameter, if larger than `worst`.
@@ -1639,13 +1649,14 @@ class EngineImpl final : public Engine {
         const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
         const double t_start = omp_get_wtime();
-        std::size_t e0 = 0, e1 = near_end;
+        std::size_t e0, e1;
+        // (a team of another size than the balance's, e.g. one thread below kParallelMin:
+        // equal shares)
         if (nt == threads) { e0 = near_bound_[t]; e1 = near_bound_[t + 1]; }
+        else equal_share(0, near_end, t, nt, e0, e1);
         pair_range<Ledger>(e0, e1, update, cache_valid);
         const double t_near = omp_get_wtime();
-        const std::size_t step = ((m - near_end) / nt + 7) / 8 * 8;
-        e0 = std::min(m, near_end + t * step);
-        e1 = t + 1 == nt ? m : std::min(m, near_end + (t + 1) * step);
+        equal_share(near_end, m, t, nt, e0, e1);
         if constexpr (Ledger) pair_range<true>(e0, e1, update, cache_valid);
         else scan_far_blocks(e0, e1, update, keep_contacts_, nullptr, far_flags_.data() + t * kPairChunk,
                              [](std::size_t, std::size_t, const PairResultArrays&) {});

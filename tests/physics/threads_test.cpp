@@ -137,6 +137,11 @@ void check_step_by_step(int dim, ContactLaw law, int threads) {
   EXPECT_TRUE(same_bits(whole.snap.omega, steps.snap.omega));
   EXPECT_EQ(whole.rebuilds, steps.rebuilds);
 }
+TEST(PhysicsThreads, LongAdvanceBitwiseEqualsOneStepAdvances) {
+  check_step_by_step(2, ContactLaw::hooke, 1);
+  check_step_by_step(3, ContactLaw::hertz, 2);
+}
+
 // FIRE relaxation (how `crater prepare` settles a bed) mixes the velocities by sums over
 // every grain (F.v, |F|^2, |v|^2): the settled bed must not depend on the thread count
 // either, nor, from three threads on, on the order in which the threads finish.
@@ -160,11 +165,6 @@ TEST(PhysicsThreads, FireRelaxationBitwiseIndependentOfThreadCount) {
     EXPECT_TRUE(same_bits(one, fire_positions(2, dim))) << dim << "D, 1 against 2 threads";
     EXPECT_TRUE(same_bits(one, fire_positions(3, dim))) << dim << "D, 1 against 3 threads";
   }
-}
-
-TEST(PhysicsThreads, LongAdvanceBitwiseEqualsOneStepAdvances) {
-  check_step_by_step(2, ContactLaw::hooke, 1);
-  check_step_by_step(3, ContactLaw::hertz, 2);
 }
 
 }  // namespace
