@@ -18,7 +18,7 @@ inline constexpr std::size_t kFixedSumBlock = 256;
 template <int K, class AddTerms>
 std::array<double, K> fixed_order_sum(std::size_t n, bool parallel, std::vector<double>& scratch, AddTerms&& add_terms) {
   const std::size_t blocks = (n + kFixedSumBlock - 1) / kFixedSumBlock;
-  scratch.assign(blocks * K, 0.0);
+  scratch.resize(blocks * K);  // every block writes its own sums below
   double* partial = scratch.data();
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t b = 0; b < blocks; ++b) {
