@@ -169,7 +169,7 @@ std::string HeadlessContext::capabilities() const {
 void HeadlessContext::read_rgb(std::vector<std::uint8_t>& rgb) {
   make_current();
   // RGBA, the framebuffer's own format: Mesa then copies rows, where GL_RGB goes through
-  // its per-pixel conversion (1.5 ms more per 1080p frame); the alpha is dropped here, in
+  // its per-pixel conversion (1-2 ms more per 1080p frame); the alpha is dropped here, in
   // the same pass that turns the image top row first
   window_->GetRGBACharPixelData(0, 0, width_ - 1, height_ - 1, /*front=*/0, pixels_, /*right=*/0);
   const std::size_t w = static_cast<std::size_t>(width_);
