@@ -22,6 +22,8 @@
 
 #include "sim/engine.hpp"
 #include "sim/fixed_order_sum.hpp"
+#include "sim/four_lanes.hpp"
+#include "sim/granular_contact_lanes.hpp"
 #include "sim/granular_contact.hpp"
 #include "sim/pair_history_table.hpp"
 
@@ -885,10 +887,12 @@ class EngineImpl final : public Engine {
   // bytes per entry that the pair loop streamed from memory): a partner is within
   // radsum + skin, a few diameters, and the box is at least three cells wide, so u is
   // nowhere near half the box and the shift is the same for the list's whole life.
-  static double image_shift(double u, double half, double len) {
-    return u > half ? len : (u < -half ? -len : 0.0);
+  // T: double, or four lanes of them (pair_lanes4).
+  template <class T>
+  static T image_shift(T u, T half, T len) {
+    return u > half ? len : (u < -half ? -len : T{});
   }
-  double image_shift(int d, double u) const { return image_shift(u, image_half_[d], image_len_[d]); }
+  double image_shift(int d, double u) const { return image_shift<double>(u, image_half_[d], image_len_[d]); }
 
   // Writes the neighbours j > i of grain i within radsum + skin into buf_j from position
   // `count` on (growing it as needed); returns the new
@@ -1309,6 +1313,83 @@ class EngineImpl final : public Engine {
     }
   }
 
+  // pair_lanes<true, false> with friction and LAMMPS's dashpots (every step of a run but
+  // the set-up and the steps snapshot() reads), four entries at a time through
+  // evaluate_contact_lanes (granular_contact_lanes.hpp, written by hand: bitwise
+  // evaluate_contact, lane by lane, but with the Coulomb branch skipped when no lane needs
+  // it). The entries after the last whole four go through pair_lanes.
+  void pair_lanes4(std::size_t e0, std::size_t e1, const PairResultArrays& out) {
+    namespace fl = four_lanes;
+    using V = fl::V;
+    const std::size_t e4 = e0 + (e1 - e0) / 4 * 4;
+    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
+    const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
+    const double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
+    const double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    double *f0 = out.f0, *f1 = out.f1, *f2 = out.f2, *t0 = out.t0, *t1 = out.t1, *t2 = out.t2, *ovo = out.ov;
+    const std::size_t base = out.base;
+    const Index* ni = nbr_i_.data();
+    const Index* nj = nbr_j_.data();
+    double* shear = shear_.data();
+    const double* rad = radius_.data();
+    const double* pmeff = pair_meff_.data();
+    const V h0 = fl::splat(image_half_[0]), h1 = fl::splat(image_half_[D1]);
+    const V l0 = fl::splat(image_len_[0]), l1 = fl::splat(image_len_[D1]);
+    const V zero = fl::splat(0.0);
+    const double dt = cfg_.dt;
+    const Law law = law_;
+    for (std::size_t e = e0; e < e4; e += 4) {
+      const Index* i = ni + e;
+      const Index* j = nj + e;
+      ContactLanesInput<Dim> in;
+      {  // lane_del
+        const V xi = fl::gather(x0, i), xj = fl::gather(x0, j);
+        in.del[0] = xi - (xj + image_shift(xi - xj, h0, l0));
+      }
+      if constexpr (Dim == 3) {
+        const V xi = fl::gather(x1, i), xj = fl::gather(x1, j);
+        in.del[1] = xi - (xj + image_shift(xi - xj, h1, l1));
+        in.del[2] = fl::gather(x2, i) - fl::gather(x2, j);
+      } else {
+        in.del[1] = fl::gather(x1, i) - fl::gather(x1, j);
+      }
+      in.rsq = in.del[0] * in.del[0];  // (rsq_of's 0 + s: squares are never -0, so s)
+      for (int d = 1; d < Dim; ++d) in.rsq = in.rsq + in.del[d] * in.del[d];
+      in.radi = fl::gather(rad, i);
+      in.radj = fl::gather(rad, j);
+      const V radsum = in.radi + in.radj;
+      const fl::Mask touch = in.rsq < radsum * radsum;
+      in.live = touch;
+      in.vr[0] = fl::gather(v0, i) - fl::gather(v0, j);
+      in.vr[1] = fl::gather(v1, i) - fl::gather(v1, j);
+      if constexpr (Dim == 3) in.vr[2] = fl::gather(v2, i) - fl::gather(v2, j);
+      in.wi[0] = fl::gather(w0, i); in.wj[0] = fl::gather(w0, j);
+      if constexpr (R == 3) {
+        in.wi[1] = fl::gather(w1, i); in.wj[1] = fl::gather(w1, j);
+        in.wi[2] = fl::gather(w2, i); in.wj[2] = fl::gather(w2, j);
+      }
+      in.meff = fl::load(pmeff + e);
+      V sh[Dim];
+      fl::load_records<Dim>(shear + e * Dim, sh);
+      ContactLanesOutput<Dim> co;
+      evaluate_contact_lanes<Dim>(law, in, sh, dt, co);
+      const std::size_t k = e - base;
+      fl::store(f0 + k, touch ? co.f[0] : zero);
+      fl::store(f1 + k, touch ? co.f[1] : zero);
+      if constexpr (Dim == 3) fl::store(f2 + k, touch ? co.f[D2] : zero);
+      fl::store(t0 + k, touch ? co.tor[0] : zero);
+      if constexpr (R == 3) {
+        fl::store(t1 + k, touch ? co.tor[R1] : zero);
+        fl::store(t2 + k, touch ? co.tor[R2] : zero);
+      }
+      fl::store(ovo + k, touch ? co.overlap : zero);
+      for (int d = 0; d < Dim; ++d) sh[d] = touch ? sh[d] : zero;
+      fl::store_records<Dim>(shear + e * Dim, sh);
+    }
+    (void)f2; (void)t1; (void)t2;
+    if (e4 < e1) pair_lanes<true, false>(e4, e1, out);
+  }
+
   // Whether each far entry of [c0, c1) touches (flags[e - c0]; the lane loop's test on the
   // same numbers), in a loop vectorised like pair_lanes.
   void far_touch_flags(std::size_t c0, std::size_t c1, Index* flags) const {
@@ -1495,8 +1576,12 @@ class EngineImpl final : public Engine {
             pair_t_[R2].data(), pair_ov_.data(), 0};
   }
   // The lane loop's instantiation for this call; `keep`: also the sliding flags (the step's
-  // results are the ones snapshot() reads, keep_contacts_).
+  // results are the ones snapshot() reads, keep_contacts_). A step's update with friction
+  // and LAMMPS's dashpots goes through the hand-written kernel.
   void lane_loop(std::size_t e0, std::size_t e1, bool update, bool keep, const PairResultArrays& out) {
+    if constexpr (Friction && !Law::full_step_dashpot) {
+      if (update && !keep) { pair_lanes4(e0, e1, out); return; }
+    }
     if (update) keep ? pair_lanes<true, true>(e0, e1, out) : pair_lanes<true, false>(e0, e1, out);
     else keep ? pair_lanes<false, true>(e0, e1, out) : pair_lanes<false, false>(e0, e1, out);
   }

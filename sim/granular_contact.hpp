@@ -83,6 +83,10 @@ struct ContactOutput {
   bool sliding;
 };
 
+// |F_t|^2 > kCoulombNear (mu |F_n|)^2: the contact is within rounding of the Coulomb
+// limit or beyond, and |F_t| is worked out for LAMMPS's test |F_t| > mu |F_n|.
+inline constexpr double kCoulombNear = 1.0 - 1e-12;
+
 // Evaluates a touching contact (rsq < radsum^2 checked by the caller). `shear` points at
 // Dim history components (ignored when !Friction). `is_wall` selects the wall form of the
 // Hertz factor and radsum = radi. `update` is false during set-up (LAMMPS setupflag).
@@ -176,7 +180,7 @@ template <int Dim, class Law, bool Friction, bool IsWall, bool Ledger = true>
     // LAMMPS compares fs = |F_t| with fn; |F_t| is taken only where the squares say the two
     // may be within rounding of each other or beyond (then the test is LAMMPS's, exactly):
     // a sticking contact, the common case, needs no square root
-    const bool near_or_over = fs2 > fn * fn * (1.0 - 1e-12);
+    const bool near_or_over = fs2 > fn * fn * kCoulombNear;
     const double fsm = near_or_over ? std::sqrt(fs2) : 0.0;
 
     // the dashpot part of fs (computed as fs is, so the split is exact)

@@ -4,6 +4,8 @@
 // (against a wall sqrt(delta R_i)). Units: k in Pa (N/m^2), gamma in 1/(s m).
 #include <cmath>
 
+#include "sim/four_lanes.hpp"
+
 namespace crater {
 
 struct HertzContact {
@@ -12,9 +14,11 @@ struct HertzContact {
   double k_n = 0, k_t = 0, gamma_n = 0, gamma_t = 0, mu = 0;
   bool clip_normal = false;  // clip the damped normal force at zero ([contact] clip_normal_force)
 
-  // Same operation order as LAMMPS: sqrt((radsum - r) * radi * radj / radsum).
-  static double pair_scale(double overlap, double ri, double rj, double radsum) {
-    return std::sqrt(overlap * ri * rj / radsum);
+  // Same operation order as LAMMPS: sqrt((radsum - r) * radi * radj / radsum). T: double,
+  // or four lanes of them (four_lanes.hpp) for the hand-vectorised pair kernel.
+  template <class T>
+  static T pair_scale(T overlap, T ri, T rj, T radsum) {
+    return square_root(overlap * ri * rj / radsum);
   }
   static double wall_scale(double overlap, double r) { return std::sqrt(overlap * r); }
 

@@ -8,7 +8,7 @@ target_include_directories(crater_physics_support PUBLIC ${CMAKE_SOURCE_DIR})
 # OpenMP threads sleep:
 # with the default spin-waiting, the engine's short parallel regions per step run up to
 # 40x slower on an oversubscribed machine.
-foreach(name hooke_collision hertz_collision chung_ooi rolling conservation energy_ledger threads guards)
+foreach(name hooke_collision hertz_collision chung_ooi rolling conservation energy_ledger threads guards contact_lanes)
   add_executable(test_physics_${name} ${name}_test.cpp)
   target_link_libraries(test_physics_${name} PRIVATE crater_physics_support GTest::gtest_main)
   gtest_discover_tests(test_physics_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)

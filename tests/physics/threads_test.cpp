@@ -107,7 +107,8 @@ TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdenticalWithoutLedger) {
 }
 
 // The run without the ledger goes through the vectorised lane loop (engine_impl.hpp
-// pair_lanes), the run with it through the per-entry loop: the same evaluate_contact lane
+// pair_lanes, and its hand-written form pair_lanes4 unless the dashpots are full-step), the
+// run with it through the per-entry loop: the same evaluate_contact lane
 // by lane, so the trajectories must be bitwise equal (the ledger only observes).
 void check_lanes(int dim, ContactLaw law, bool full_step = false, bool clip = false) {
   const Result lanes = run(1, dim, law, false, full_step, clip), entries = run(1, dim, law, true, full_step, clip);
@@ -119,6 +120,10 @@ void check_lanes(int dim, ContactLaw law, bool full_step = false, bool clip = fa
 }
 TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoop2DHooke) { check_lanes(2, ContactLaw::hooke); }
 TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoop3DHertz) { check_lanes(3, ContactLaw::hertz); }
+TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoopClipped) {
+  check_lanes(2, ContactLaw::hertz, false, true);
+  check_lanes(3, ContactLaw::hooke, false, true);
+}
 TEST(PhysicsThreads, LaneLoopBitwiseEqualsPerEntryLoopFullStepClipped) {
   check_lanes(2, ContactLaw::hooke, true, true);
   check_lanes(3, ContactLaw::hertz, true, false);
