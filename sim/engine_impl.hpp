@@ -1627,6 +1627,77 @@ class EngineImpl final : public Engine {
   // The row of entry e.
   std::size_t row_of(std::size_t e) const { return static_cast<std::size_t>(nbr_i_[e]); }
 
+  // 3D, one thread (compute_forces_impl's direct additions): the whole fours of entries
+  // of chunk [c0, c1) added into acc_, entry by entry in entry order with the same
+  // operations on each component as the entry loop there, but each four's results loaded
+  // as vectors and transposed into one record per entry (force and the torque factor's
+  // first component in one register, its other two in a second), so that an entry's
+  // additions are a few vector operations instead of seven loads packed into registers
+  // (3D 400 steps 2.07 -> 1.95 s, docs/engine.md). Row i's sums (fi, ti, radi) come in and
+  // go out; returns the first entry left to the entry loop.
+  std::size_t add_near_records(std::size_t c0, std::size_t c1, std::size_t near_end, const PairResultArrays& out,
+                               double bound_d, std::size_t& i, double* fi, double* ti, double& radi, double& worst,
+                               std::size_t& worst_e) {
+    namespace fl = four_lanes;
+    using V = fl::V;
+    using V2 = fl::V2;
+    constexpr int S = 6;
+    double* acc = acc_.data();
+    const std::size_t* start = nbr_start_.data();
+    const Index* nj = nbr_j_.data();
+    const double* rad = radius_.data();
+    // the row's sums: fi and ti[0] in F, ti[1..2] in T; aj -= f is done as aj - f * 1 and
+    // ti -= radi t as ti + t * (-radi), which round the same (x * 1 is x, a + -b is a - b)
+    V F = V{fi[0], fi[1], fi[2], ti[0]};
+    V2 T = V2{ti[1], ti[2]};
+    V mi = V{1.0, 1.0, 1.0, -radi};
+    V2 mi2 = V2{-radi, -radi};
+    std::size_t row_end = start[i + 1];
+    const std::size_t e4 = c0 + (c1 - c0) / 4 * 4;
+    for (std::size_t e = c0; e < e4; e += 4) {
+      const std::size_t k = e - out.base;
+      V rec[4];
+      fl::transpose(fl::load(out.f0 + k), fl::load(out.f1 + k), fl::load(out.f2 + k), fl::load(out.t0 + k), rec);
+      const V t1 = fl::load(out.t1 + k), t2 = fl::load(out.t2 + k);
+      const V t12lo = __builtin_shuffle(t1, t2, fl::Mask{0, 4, 1, 5});
+      const V t12hi = __builtin_shuffle(t1, t2, fl::Mask{2, 6, 3, 7});
+      const V2 tt[4] = {V2{t12lo[0], t12lo[1]}, V2{t12lo[2], t12lo[3]}, V2{t12hi[0], t12hi[1]}, V2{t12hi[2], t12hi[3]}};
+      const V ov = fl::load(out.ov + k);
+#pragma GCC unroll 4
+      for (int l = 0; l < 4; ++l) {
+        const std::size_t ee = e + l;
+        while (ee >= row_end) {
+          double* ar = acc + i * S;
+          fl::store(ar, F);
+          fl::store2(ar + 4, T);
+          ++i;
+          row_end = start[i + 1];
+          ar = acc + i * S;
+          F = fl::load(ar);
+          T = fl::load2(ar + 4);
+          radi = rad[i];
+          mi = V{1.0, 1.0, 1.0, -radi};
+          mi2 = V2{-radi, -radi};
+        }
+        if (ee + kAccAhead < near_end) {
+          const double* ahead = acc + nj[ee + kAccAhead] * S;
+          __builtin_prefetch(ahead, 1);
+          __builtin_prefetch(ahead + S - 1, 1);
+        }
+        const Index j = nj[ee];
+        const double radj = rad[j];
+        double* aj = acc + j * S;
+        fl::store(aj, fl::load(aj) - rec[l] * V{1.0, 1.0, 1.0, radj});
+        fl::store2(aj + 4, fl::load2(aj + 4) - V2{radj, radj} * tt[l]);
+        F = F + rec[l] * mi;
+        T = T + tt[l] * mi2;
+        if (ov[l] > worst * bound_d) note_fraction(ov[l], ee, radi, radj, worst, worst_e);
+      }
+    }
+    fi[0] = F[0]; fi[1] = F[1]; fi[2] = F[2]; ti[0] = F[3]; ti[1] = T[0]; ti[2] = T[1];
+    return e4;
+  }
+
   static constexpr std::size_t kAccAhead = 32;
   template <bool Ledger>
   void compute_forces_impl(bool update, bool defer_gravity) {
@@ -1689,7 +1760,9 @@ class EngineImpl final : public Engine {
         out.base = c0;
         if (keep) out = list_results();
         lane_loop(c0, c1, update, keep, out);
-        for (std::size_t e = c0; e < c1; ++e) {
+        std::size_t e = c0;
+        if constexpr (Dim == 3) e = add_near_records(c0, c1, near_end, out, bound_d, i, fi, ti, radi, worst, worst_e);
+        for (; e < c1; ++e) {
           while (e >= nbr_start_[i + 1]) { leave_row(i); enter_row(++i); }
           const std::size_t k = e - out.base;
           const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};

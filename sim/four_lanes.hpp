@@ -15,6 +15,14 @@ typedef std::int64_t Mask __attribute__((vector_size(32)));
 
 inline V splat(double a) { return V{a, a, a, a}; }
 
+typedef double V2 __attribute__((vector_size(16)));  // two lanes
+inline V2 load2(const double* p) {
+  V2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, V2 v) { std::memcpy(p, &v, sizeof v); }
+
 inline V load(const double* p) {
   V v;
   std::memcpy(&v, p, sizeof v);
@@ -78,6 +86,16 @@ inline void load_transposed2(const double* p, V* c) {
 inline void store_transposed2(double* p, const V* c) {
   store(p, __builtin_shuffle(c[0], c[1], Mask{0, 4, 1, 5}));
   store(p + 4, __builtin_shuffle(c[0], c[1], Mask{2, 6, 3, 7}));
+}
+
+// r[l] = {a[l], b[l], c[l], d[l]}
+inline void transpose(V a, V b, V c, V d, V* r) {
+  const V ab02 = __builtin_shuffle(a, b, Mask{0, 4, 2, 6}), ab13 = __builtin_shuffle(a, b, Mask{1, 5, 3, 7});
+  const V cd02 = __builtin_shuffle(c, d, Mask{0, 4, 2, 6}), cd13 = __builtin_shuffle(c, d, Mask{1, 5, 3, 7});
+  r[0] = __builtin_shuffle(ab02, cd02, Mask{0, 1, 4, 5});
+  r[1] = __builtin_shuffle(ab13, cd13, Mask{0, 1, 4, 5});
+  r[2] = __builtin_shuffle(ab02, cd02, Mask{2, 3, 6, 7});
+  r[3] = __builtin_shuffle(ab13, cd13, Mask{2, 3, 6, 7});
 }
 
 // Four records of N doubles, p[0 .. 4N): c[d][l] = p[N l + d]; and back (N = 2, 3).

@@ -203,7 +203,7 @@ std::vector<Grain> column(int dim, int columns, int layers, unsigned seed) {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < columns; ++i) {
         Grain g;
-        g.radius = (out.size() % 2) ? 0.14 : 0.1;
+        g.radius = ((i + j + k) % 2) ? 0.14 : 0.1;  // a checkerboard: the stacked grains alternate too
         g.mass = sphere_mass(g.radius, kColumnDensity);
         g.x = {(i + 0.5) * a + 0.01 * u(rng), (j + 0.5) * a + 0.01 * u(rng), 0.0};
         g.x[V] = 0.15 + k * a + 0.01 * std::fabs(u(rng));

@@ -83,7 +83,8 @@ struct ImpactResult {
 };
 ImpactResult run_impact(const ImpactSpec& spec);
 
-// A loose column of bidisperse grains (radii 0.1 and 0.14 m, density 32: the small grain
+// A loose column of bidisperse grains (radii 0.1 and 0.14 m in a checkerboard, so that
+// grains of both sizes touch in every direction; density 32: the small grain
 // weighs 0.134 kg, the study's m_g) on a jittered
 // lattice of spacing 0.3 m above the bottom wall, small random velocities; 2D: `columns`
 // grains per row, 3D: columns x columns per layer. The matching box: periodic sides, width

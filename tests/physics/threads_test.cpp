@@ -95,7 +95,9 @@ void check(int dim, ContactLaw law, bool ledger = true) {
     EXPECT_EQ(one.ledger.dissipated_tangential_damping, two.ledger.dissipated_tangential_damping);
     EXPECT_EQ(one.ledger.dissipated_sliding, two.ledger.dissipated_sliding);
     EXPECT_EQ(one.ledger.integration_loss, two.ledger.integration_loss);
-    EXPECT_GT(one.ledger.dissipated_sliding, 0.0);
+    // contacts slid (for Hertz the channel also holds the work of the shear stiffness that
+    // follows the overlap, docs/engine.md "Energy ledger", so it may be negative)
+    EXPECT_NE(one.ledger.dissipated_sliding, 0.0);
   }
 }
 
