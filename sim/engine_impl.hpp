@@ -1679,11 +1679,7 @@ class EngineImpl final : public Engine {
           mi = V{1.0, 1.0, 1.0, -radi};
           mi2 = V2{-radi, -radi};
         }
-        if (ee + kAccAhead < near_end) {
-          const double* ahead = acc + nj[ee + kAccAhead] * S;
-          __builtin_prefetch(ahead, 1);
-          __builtin_prefetch(ahead + S - 1, 1);
-        }
+        prefetch_partner_record(ee, near_end);
         const Index j = nj[ee];
         const double radj = rad[j];
         double* aj = acc + j * S;
@@ -1699,6 +1695,16 @@ class EngineImpl final : public Engine {
   }
 
   static constexpr std::size_t kAccAhead = 32;
+  // The one-thread additions' partner record of entry e + kAccAhead (acc_), fetched for
+  // writing: it was last written about a layer of cells ago and is mostly out of L2 by now.
+  void prefetch_partner_record(std::size_t e, std::size_t near_end) const {
+    constexpr int S = Dim + R;
+    if (e + kAccAhead < near_end) {
+      const double* ahead = acc_.data() + nbr_j_[e + kAccAhead] * S;
+      __builtin_prefetch(ahead, 1);
+      __builtin_prefetch(ahead + S - 1, 1);
+    }
+  }
   template <bool Ledger>
   void compute_forces_impl(bool update, bool defer_gravity) {
     if constexpr (Law::full_step_dashpot) predict_dashpot_velocities(update);
@@ -1766,13 +1772,7 @@ class EngineImpl final : public Engine {
           while (e >= nbr_start_[i + 1]) { leave_row(i); enter_row(++i); }
           const std::size_t k = e - out.base;
           const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
-          // the partner's record was last written about a layer of cells ago and is
-          // mostly out of L2 by now: fetched a few entries ahead
-          if (e + kAccAhead < near_end) {
-            const double* ahead = acc + nbr_j_[e + kAccAhead] * S;
-            __builtin_prefetch(ahead, 1);
-            __builtin_prefetch(ahead + S - 1, 1);
-          }
+          prefetch_partner_record(e, near_end);
           const Index j = nbr_j_[e];
           const double radj = radius_[j];
           double* aj = acc + j * S;
