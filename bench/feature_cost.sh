@@ -10,9 +10,7 @@ cd "$(dirname "$0")/.."
 work=${1:-/tmp/crater_feature_cost}
 repeats=${2:-5}
 threads=${3:-2}
-crater=${CRATER:-$PWD/build/app/crater}   # CRATER: another build of crater
-mkdir -p "$work"
-unset DISPLAY
+source bench/crater_setup.sh
 if [ ! -f "$work/bed/bed.data" ]; then
   $crater prepare scenes/2d_reference_10000.toml -o "$work/bed" > "$work/prepare.log" 2>&1
 fi

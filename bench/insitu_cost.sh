@@ -10,9 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-/tmp/crater_insitu_cost}
 repeats=${2:-3}
-crater=${CRATER:-$PWD/build/app/crater}   # CRATER: another build of crater
-mkdir -p "$work"
-unset DISPLAY
+source bench/crater_setup.sh
 sed -e 's/^interval = 100$/interval = 100\nenergy_csv = false/' \
     -e 's/^v0_over_va = 0.03$/v0_over_va = 0.03\nmax_time = 0.05/' scenes/2d_reference_10000.toml > "$work/insitu_off.toml"
 cp "$work/insitu_off.toml" "$work/insitu_on.toml"

@@ -13,9 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 work=${1:-/tmp/crater_stability}
 drift_steps=${2:-1000000}
-crater=${CRATER:-$PWD/build/app/crater}   # CRATER: another build of crater
-mkdir -p "$work"
-unset DISPLAY
+source bench/crater_setup.sh
 if [ ! -f "$work/bed/bed.data" ]; then
   $crater prepare scenes/demo_2d_1000.toml -o "$work/bed" > "$work/prepare.log" 2>&1
 fi

@@ -1353,8 +1353,7 @@ class EngineImpl final : public Engine {
       } else {
         in.del[1] = fl::gather(x1, i) - fl::gather(x1, j);
       }
-      in.rsq = in.del[0] * in.del[0];  // (rsq_of's 0 + s: squares are never -0, so s)
-      for (int d = 1; d < Dim; ++d) in.rsq = in.rsq + in.del[d] * in.del[d];
+      in.rsq = rsq_of(in.del);
       in.radi = fl::gather(rad, i);
       in.radj = fl::gather(rad, j);
       const V radsum = in.radi + in.radj;
@@ -1912,9 +1911,12 @@ class EngineImpl final : public Engine {
     }
   }
 
-  static double rsq_of(const double* del) {
-    double s = 0;
-    for (int d = 0; d < Dim; ++d) s += del[d] * del[d];
+  // |del|^2, left to right; T: double or four lanes of them (pair_lanes4). (From the first
+  // square rather than from 0: squares are never -0, so 0 + s is s, bitwise.)
+  template <class T>
+  static T rsq_of(const T* del) {
+    T s = del[0] * del[0];
+    for (int d = 1; d < Dim; ++d) s = s + del[d] * del[d];
     return s;
   }
 

@@ -59,35 +59,6 @@ inline V abs(V x) {
   return reinterpret_cast<V>(reinterpret_cast<Mask>(x) & no_sign);
 }
 
-
-// Four records of three doubles (p[0..11]) as three values, one per component: c[d][l] =
-// p[3 l + d]; and back.
-inline void load_transposed3(const double* p, V* c) {
-  const V a = load(p), b = load(p + 4), d = load(p + 8);  // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
-  c[0] = __builtin_shuffle(__builtin_shuffle(a, b, Mask{0, 3, 6, 7}), d, Mask{0, 1, 2, 5});
-  c[1] = __builtin_shuffle(__builtin_shuffle(a, b, Mask{1, 4, 7, 7}), d, Mask{0, 1, 2, 6});
-  c[2] = __builtin_shuffle(__builtin_shuffle(a, b, Mask{2, 5, 5, 5}), d, Mask{0, 1, 4, 7});
-}
-inline void store_transposed3(double* p, const V* c) {
-  // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
-  const V xy = __builtin_shuffle(c[0], c[1], Mask{0, 4, 1, 5});  // x0 y0 x1 y1
-  const V zx = __builtin_shuffle(c[2], c[0], Mask{0, 1, 6, 7});  // z0 z1 x2 x3
-  const V yz = __builtin_shuffle(c[1], c[2], Mask{2, 6, 3, 7});  // y2 z2 y3 z3
-  store(p, __builtin_shuffle(xy, zx, Mask{0, 1, 4, 2}));
-  store(p + 4, __builtin_shuffle(__builtin_shuffle(xy, zx, Mask{3, 5, 6, 6}), yz, Mask{0, 1, 2, 4}));
-  store(p + 8, __builtin_shuffle(yz, zx, Mask{1, 7, 2, 3}));  // z2 x3 y3 z3
-}
-// Four records of two doubles (p[0..7]); c[d][l] = p[2 l + d].
-inline void load_transposed2(const double* p, V* c) {
-  const V a = load(p), b = load(p + 4);  // x0 y0 x1 y1 | x2 y2 x3 y3
-  c[0] = __builtin_shuffle(a, b, Mask{0, 2, 4, 6});
-  c[1] = __builtin_shuffle(a, b, Mask{1, 3, 5, 7});
-}
-inline void store_transposed2(double* p, const V* c) {
-  store(p, __builtin_shuffle(c[0], c[1], Mask{0, 4, 1, 5}));
-  store(p + 4, __builtin_shuffle(c[0], c[1], Mask{2, 6, 3, 7}));
-}
-
 // r[l] = {a[l], b[l], c[l], d[l]}
 inline void transpose(V a, V b, V c, V d, V* r) {
   const V ab02 = __builtin_shuffle(a, b, Mask{0, 4, 2, 6}), ab13 = __builtin_shuffle(a, b, Mask{1, 5, 3, 7});
@@ -98,18 +69,36 @@ inline void transpose(V a, V b, V c, V d, V* r) {
   r[3] = __builtin_shuffle(ab13, cd13, Mask{2, 3, 6, 7});
 }
 
-// Four records of N doubles, p[0 .. 4N): c[d][l] = p[N l + d]; and back (N = 2, 3).
+// Four records of N doubles, p[0 .. 4N), as N values, one per component: c[d][l] =
+// p[N l + d]; and back (N = 2, 3).
 template <int N>
 inline void load_records(const double* p, V* c) {
   static_assert(N == 2 || N == 3);
-  if constexpr (N == 3) load_transposed3(p, c);
-  else load_transposed2(p, c);
+  if constexpr (N == 3) {
+    const V a = load(p), b = load(p + 4), d = load(p + 8);  // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+    c[0] = __builtin_shuffle(__builtin_shuffle(a, b, Mask{0, 3, 6, 7}), d, Mask{0, 1, 2, 5});
+    c[1] = __builtin_shuffle(__builtin_shuffle(a, b, Mask{1, 4, 7, 7}), d, Mask{0, 1, 2, 6});
+    c[2] = __builtin_shuffle(__builtin_shuffle(a, b, Mask{2, 5, 5, 5}), d, Mask{0, 1, 4, 7});
+  } else {
+    const V a = load(p), b = load(p + 4);  // x0 y0 x1 y1 | x2 y2 x3 y3
+    c[0] = __builtin_shuffle(a, b, Mask{0, 2, 4, 6});
+    c[1] = __builtin_shuffle(a, b, Mask{1, 3, 5, 7});
+  }
 }
 template <int N>
 inline void store_records(double* p, const V* c) {
   static_assert(N == 2 || N == 3);
-  if constexpr (N == 3) store_transposed3(p, c);
-  else store_transposed2(p, c);
+  if constexpr (N == 3) {
+    const V xy = __builtin_shuffle(c[0], c[1], Mask{0, 4, 1, 5});  // x0 y0 x1 y1
+    const V zx = __builtin_shuffle(c[2], c[0], Mask{0, 1, 6, 7});  // z0 z1 x2 x3
+    const V yz = __builtin_shuffle(c[1], c[2], Mask{2, 6, 3, 7});  // y2 z2 y3 z3
+    store(p, __builtin_shuffle(xy, zx, Mask{0, 1, 4, 2}));                                          // x0 y0 z0 x1
+    store(p + 4, __builtin_shuffle(__builtin_shuffle(xy, zx, Mask{3, 5, 6, 6}), yz, Mask{0, 1, 2, 4}));  // y1 z1 x2 y2
+    store(p + 8, __builtin_shuffle(yz, zx, Mask{1, 7, 2, 3}));                                      // z2 x3 y3 z3
+  } else {
+    store(p, __builtin_shuffle(c[0], c[1], Mask{0, 4, 1, 5}));
+    store(p + 4, __builtin_shuffle(c[0], c[1], Mask{2, 6, 3, 7}));
+  }
 }
 
 }  // namespace crater::four_lanes

@@ -28,20 +28,20 @@ struct ContactInput {
 };
 
 // Tangential velocity at the contact, v_t - (radi w_i + radj w_j) x n (m/s), from the
-// relative velocity vr and its normal rate vnnr = vr.del; LAMMPS's arithmetic.
-template <int Dim, bool IsWall>
-[[gnu::always_inline]] inline void contact_tangential_velocity(const ContactInput<Dim>& in, const double* vr,
-                                                               const double* wi, const double* wj, double vnnr,
-                                                               double rinv, double rsqinv, double* vtr) {
-  double vt[Dim];
+// relative velocity vr and its normal rate vnnr = vr.del; LAMMPS's arithmetic. T: double
+// (In: ContactInput), or four lanes of them (ContactLanesInput, granular_contact_lanes.hpp).
+template <int Dim, bool IsWall, class In, class T>
+[[gnu::always_inline]] inline void contact_tangential_velocity(const In& in, const T* vr, const T* wi, const T* wj,
+                                                               T vnnr, T rinv, T rsqinv, T* vtr) {
+  T vt[Dim];
   for (int d = 0; d < Dim; ++d) vt[d] = vr[d] - in.del[d] * vnnr * rsqinv;
   if constexpr (Dim == 2) {
     // only wr3 is non-zero: vtr1 = vt1 - (delz*wr2 - dely*wr3) = vt1 - (0 - dely*wr3)
-    const double wr3 = IsWall ? in.radi * wi[0] * rinv : (in.radi * wi[0] + in.radj * wj[0]) * rinv;
+    const T wr3 = IsWall ? in.radi * wi[0] * rinv : (in.radi * wi[0] + in.radj * wj[0]) * rinv;
     vtr[0] = vt[0] - (0.0 - in.del[1] * wr3);
     vtr[1] = vt[1] - (in.del[0] * wr3 - 0.0);
   } else {
-    double wr[3];
+    T wr[3];
     for (int d = 0; d < 3; ++d) wr[d] = IsWall ? in.radi * wi[d] * rinv : (in.radi * wi[d] + in.radj * wj[d]) * rinv;
     vtr[0] = vt[0] - (in.del[2] * wr[1] - in.del[1] * wr[2]);
     vtr[1] = vt[1] - (in.del[0] * wr[2] - in.del[2] * wr[0]);

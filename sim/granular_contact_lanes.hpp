@@ -66,23 +66,8 @@ template <int Dim, class Law>
   }
   if (law.clip_normal) ccel = ccel < zero ? zero : ccel;
 
-  // contact_tangential_velocity
   V vtr[Dim];
-  {
-    V vt[Dim];
-    for (int d = 0; d < Dim; ++d) vt[d] = in.vr[d] - del[d] * vnnr * rsqinv;
-    if constexpr (Dim == 2) {
-      const V wr3 = (in.radi * in.wi[0] + in.radj * in.wj[0]) * rinv;
-      vtr[0] = vt[0] - (zero - del[1] * wr3);
-      vtr[1] = vt[1] - (del[0] * wr3 - zero);
-    } else {
-      V wr[3];
-      for (int d = 0; d < 3; ++d) wr[d] = (in.radi * in.wi[d] + in.radj * in.wj[d]) * rinv;
-      vtr[0] = vt[0] - (del[2] * wr[1] - del[1] * wr[2]);
-      vtr[1] = vt[1] - (del[0] * wr[2] - del[2] * wr[0]);
-      vtr[2] = vt[2] - (del[1] * wr[0] - del[0] * wr[1]);
-    }
-  }
+  contact_tangential_velocity<Dim, false>(in, in.vr, in.wi, in.wj, vnnr, rinv, rsqinv, vtr);
   V* sh = shear;
   for (int d = 0; d < Dim; ++d) sh[d] = sh[d] + vtr[d] * dt;
   V shrmag2 = sh[0] * sh[0];  // (evaluate_contact's 0 + s: squares are never -0, so s)
