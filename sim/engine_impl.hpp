@@ -22,7 +22,7 @@
 
 #include "sim/engine.hpp"
 #include "sim/fixed_order_sum.hpp"
-#include "sim/four_lanes.hpp"
+#include "sim/double_lanes.hpp"
 #include "sim/granular_contact_lanes.hpp"
 #include "sim/granular_contact.hpp"
 #include "sim/pair_history_table.hpp"
@@ -887,7 +887,7 @@ class EngineImpl final : public Engine {
   // bytes per entry that the pair loop streamed from memory): a partner is within
   // radsum + skin, a few diameters, and the box is at least three cells wide, so u is
   // nowhere near half the box and the shift is the same for the list's whole life.
-  // T: double, or four lanes of them (pair_lanes4).
+  // T: double, or lanes of them (pair_kernel).
   template <class T>
   static T image_shift(T u, T half, T len) {
     return u > half ? len : (u < -half ? -len : T{});
@@ -1314,14 +1314,15 @@ class EngineImpl final : public Engine {
   }
 
   // pair_lanes<true, false> with friction and LAMMPS's dashpots (every step of a run but
-  // the set-up and the steps snapshot() reads), four entries at a time through
-  // evaluate_contact_lanes (granular_contact_lanes.hpp, written by hand: bitwise
-  // evaluate_contact, lane by lane, but with the Coulomb branch skipped when no lane needs
-  // it). The entries after the last whole four go through pair_lanes.
-  void pair_lanes4(std::size_t e0, std::size_t e1, const PairResultArrays& out) {
-    namespace fl = four_lanes;
+  // the set-up and the steps snapshot() reads), kKernelLanes entries at a time (8 with
+  // AVX-512, else 4) through evaluate_contact_lanes (granular_contact_lanes.hpp, written by
+  // hand: bitwise evaluate_contact, lane by lane, but with the Coulomb branch skipped when
+  // no lane needs it). The entries after the last whole group go through pair_lanes.
+  void pair_kernel(std::size_t e0, std::size_t e1, const PairResultArrays& out) {
+    using fl = lanes::Lanes<lanes::kKernelLanes>;
     using V = fl::V;
-    const std::size_t e4 = e0 + (e1 - e0) / 4 * 4;
+    constexpr std::size_t W = fl::width;
+    const std::size_t ew = e0 + (e1 - e0) / W * W;
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
     const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
     const double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
@@ -1338,10 +1339,10 @@ class EngineImpl final : public Engine {
     const V zero = fl::splat(0.0);
     const double dt = cfg_.dt;
     const Law law = law_;
-    for (std::size_t e = e0; e < e4; e += 4) {
+    for (std::size_t e = e0; e < ew; e += W) {
       const Index* i = ni + e;
       const Index* j = nj + e;
-      ContactLanesInput<Dim> in;
+      ContactLanesInput<Dim, fl> in;
       {  // lane_del
         const V xi = fl::gather(x0, i), xj = fl::gather(x0, j);
         in.del[0] = xi - (xj + image_shift(xi - xj, h0, l0));
@@ -1370,8 +1371,8 @@ class EngineImpl final : public Engine {
       in.meff = fl::load(pmeff + e);
       V sh[Dim];
       fl::load_records<Dim>(shear + e * Dim, sh);
-      ContactLanesOutput<Dim> co;
-      evaluate_contact_lanes<Dim>(law, in, sh, dt, co);
+      ContactLanesOutput<Dim, fl> co;
+      evaluate_contact_lanes<Dim, fl>(law, in, sh, dt, co);
       const std::size_t k = e - base;
       fl::store(f0 + k, touch ? co.f[0] : zero);
       fl::store(f1 + k, touch ? co.f[1] : zero);
@@ -1386,7 +1387,7 @@ class EngineImpl final : public Engine {
       fl::store_records<Dim>(shear + e * Dim, sh);
     }
     (void)f2; (void)t1; (void)t2;
-    if (e4 < e1) pair_lanes<true, false>(e4, e1, out);
+    if (ew < e1) pair_lanes<true, false>(ew, e1, out);
   }
 
   // Whether each far entry of [c0, c1) touches (flags[e - c0]; the lane loop's test on the
@@ -1579,7 +1580,7 @@ class EngineImpl final : public Engine {
   // and LAMMPS's dashpots goes through the hand-written kernel.
   void lane_loop(std::size_t e0, std::size_t e1, bool update, bool keep, const PairResultArrays& out) {
     if constexpr (Friction && !Law::full_step_dashpot) {
-      if (update && !keep) { pair_lanes4(e0, e1, out); return; }
+      if (update && !keep) { pair_kernel(e0, e1, out); return; }
     }
     if (update) keep ? pair_lanes<true, true>(e0, e1, out) : pair_lanes<true, false>(e0, e1, out);
     else keep ? pair_lanes<false, true>(e0, e1, out) : pair_lanes<false, false>(e0, e1, out);
@@ -1637,9 +1638,9 @@ class EngineImpl final : public Engine {
   std::size_t add_near_records(std::size_t c0, std::size_t c1, std::size_t near_end, const PairResultArrays& out,
                                double bound_d, std::size_t& i, double* fi, double* ti, double& radi, double& worst,
                                std::size_t& worst_e) {
-    namespace fl = four_lanes;
-    using V = fl::V;
-    using V2 = fl::V2;
+    using fl = lanes::Lanes<4>;
+    using V = lanes::V4;
+    using V2 = lanes::V2;
     constexpr int S = 6;
     double* acc = acc_.data();
     const std::size_t* start = nbr_start_.data();
@@ -1656,10 +1657,10 @@ class EngineImpl final : public Engine {
     for (std::size_t e = c0; e < e4; e += 4) {
       const std::size_t k = e - out.base;
       V rec[4];
-      fl::transpose(fl::load(out.f0 + k), fl::load(out.f1 + k), fl::load(out.f2 + k), fl::load(out.t0 + k), rec);
+      lanes::transpose(fl::load(out.f0 + k), fl::load(out.f1 + k), fl::load(out.f2 + k), fl::load(out.t0 + k), rec);
       const V t1 = fl::load(out.t1 + k), t2 = fl::load(out.t2 + k);
-      const V t12lo = __builtin_shuffle(t1, t2, fl::Mask{0, 4, 1, 5});
-      const V t12hi = __builtin_shuffle(t1, t2, fl::Mask{2, 6, 3, 7});
+      const V t12lo = lanes::shuffle(t1, t2, lanes::Mask4{0, 4, 1, 5});
+      const V t12hi = lanes::shuffle(t1, t2, lanes::Mask4{2, 6, 3, 7});
       const V2 tt[4] = {V2{t12lo[0], t12lo[1]}, V2{t12lo[2], t12lo[3]}, V2{t12hi[0], t12hi[1]}, V2{t12hi[2], t12hi[3]}};
       const V ov = fl::load(out.ov + k);
 #pragma GCC unroll 4
@@ -1668,12 +1669,12 @@ class EngineImpl final : public Engine {
         while (ee >= row_end) {
           double* ar = acc + i * S;
           fl::store(ar, F);
-          fl::store2(ar + 4, T);
+          lanes::store2(ar + 4, T);
           ++i;
           row_end = start[i + 1];
           ar = acc + i * S;
           F = fl::load(ar);
-          T = fl::load2(ar + 4);
+          T = lanes::load2(ar + 4);
           radi = rad[i];
           mi = V{1.0, 1.0, 1.0, -radi};
           mi2 = V2{-radi, -radi};
@@ -1683,7 +1684,7 @@ class EngineImpl final : public Engine {
         const double radj = rad[j];
         double* aj = acc + j * S;
         fl::store(aj, fl::load(aj) - rec[l] * V{1.0, 1.0, 1.0, radj});
-        fl::store2(aj + 4, fl::load2(aj + 4) - V2{radj, radj} * tt[l]);
+        lanes::store2(aj + 4, lanes::load2(aj + 4) - V2{radj, radj} * tt[l]);
         F = F + rec[l] * mi;
         T = T + tt[l] * mi2;
         if (ov[l] > worst * bound_d) note_fraction(ov[l], ee, radi, radj, worst, worst_e);
@@ -1911,7 +1912,7 @@ class EngineImpl final : public Engine {
     }
   }
 
-  // |del|^2, left to right; T: double or four lanes of them (pair_lanes4). (From the first
+  // |del|^2, left to right; T: double or lanes of them (pair_kernel). (From the first
   // square rather than from 0: squares are never -0, so 0 + s is s, bitwise.)
   template <class T>
   static T rsq_of(const T* del) {

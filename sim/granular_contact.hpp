@@ -29,7 +29,7 @@ struct ContactInput {
 
 // Tangential velocity at the contact, v_t - (radi w_i + radj w_j) x n (m/s), from the
 // relative velocity vr and its normal rate vnnr = vr.del; LAMMPS's arithmetic. T: double
-// (In: ContactInput), or four lanes of them (ContactLanesInput, granular_contact_lanes.hpp).
+// (In: ContactInput), or lanes of them (ContactLanesInput, granular_contact_lanes.hpp).
 template <int Dim, bool IsWall, class In, class T>
 [[gnu::always_inline]] inline void contact_tangential_velocity(const In& in, const T* vr, const T* wi, const T* wj,
                                                                T vnnr, T rinv, T rsqinv, T* vtr) {

@@ -1,10 +1,11 @@
 #pragma once
-// evaluate_contact (granular_contact.hpp) for four grain-grain contacts at once, written
-// with four_lanes.hpp: the same expressions in the same order, lane by lane, so each lane's
-// result is bitwise that of evaluate_contact<Dim, Law, true, false, false> with update =
-// true (`GranularContactLanes.*` compare them). The case of every step of a run with
-// friction and LAMMPS's dashpots (EngineImpl::pair_lanes4); set-up steps, full-step
-// dashpots and frictionless laws stay with evaluate_contact.
+// evaluate_contact (granular_contact.hpp) for W grain-grain contacts at once (L =
+// lanes::Lanes<W>, W = 4 or 8), written with double_lanes.hpp: the same expressions in the
+// same order, lane by lane, so each lane's result is bitwise that of
+// evaluate_contact<Dim, Law, true, false, false> with update = true
+// (`GranularContactLanes.*` compare them). The case of every step of a run with friction
+// and LAMMPS's dashpots (EngineImpl::pair_kernel); set-up steps, full-step dashpots and
+// frictionless laws stay with evaluate_contact.
 //
 // What this form does that the compiler's vectorisation of evaluate_contact cannot: the
 // square root of |F_t|^2 and the Coulomb rewind (with its four divisions) are skipped when
@@ -12,40 +13,40 @@
 // about 400 instructions, more than the core's reorder window, so the latency of its
 // dependency chain is most of its time, and this shortens the chain by a square root and
 // a division (docs/engine.md, "The pair loop").
-#include "sim/four_lanes.hpp"
+#include "sim/double_lanes.hpp"
 #include "sim/granular_contact.hpp"
 
 namespace crater {
 
-template <int Dim>
+template <int Dim, class L>
 struct ContactLanesInput {
-  using V = four_lanes::V;
+  using V = typename L::V;
   V del[Dim];  // r_i - r_j (m)
   V rsq;       // |del|^2 (m^2)
   V radi, radj;
   V vr[Dim];   // v_i - v_j (m/s)
   V wi[kSpinComponents<Dim>], wj[kSpinComponents<Dim>];  // spins (rad/s)
   V meff;      // kg
-  four_lanes::Mask live;  // the lanes whose results are used (touching); the others' are any
+  typename L::Mask live;  // the lanes whose results are used (touching); the others' are any
 };
 
-template <int Dim>
+template <int Dim, class L>
 struct ContactLanesOutput {
-  using V = four_lanes::V;
+  using V = typename L::V;
   V f[Dim];                        // N, on i
   V tor[kSpinComponents<Dim>];     // torque factor (as ContactOutput::tor)
   V overlap;                       // m
 };
 
-// `shear`: the four contacts' Dim history components (m), updated in place.
-template <int Dim, class Law>
-[[gnu::always_inline]] inline void evaluate_contact_lanes(const Law& law, const ContactLanesInput<Dim>& in,
-                                                          four_lanes::V* shear, double dt_s,
-                                                          ContactLanesOutput<Dim>& out) {
+// `shear`: the W contacts' Dim history components (m), updated in place.
+template <int Dim, class L, class Law>
+[[gnu::always_inline]] inline void evaluate_contact_lanes(const Law& law, const ContactLanesInput<Dim, L>& in,
+                                                          typename L::V* shear, double dt_s,
+                                                          ContactLanesOutput<Dim, L>& out) {
   static_assert(!Law::full_step_dashpot, "full-step dashpots go through evaluate_contact");
-  namespace fl = four_lanes;
-  using V = fl::V;
-  using M = fl::Mask;
+  using fl = L;
+  using V = typename L::V;
+  using M = typename L::Mask;
   const V zero = fl::splat(0.0), one = fl::splat(1.0), dt = fl::splat(dt_s);
   const V k_n = fl::splat(law.k_n), k_t = fl::splat(law.k_t), gamma_n = fl::splat(law.gamma_n),
           gamma_t = fl::splat(law.gamma_t), mu = fl::splat(law.mu);

@@ -4,7 +4,7 @@
 // (against a wall sqrt(delta R_i)). Units: k in Pa (N/m^2), gamma in 1/(s m).
 #include <cmath>
 
-#include "sim/four_lanes.hpp"
+#include "sim/double_lanes.hpp"
 
 namespace crater {
 
@@ -15,7 +15,7 @@ struct HertzContact {
   bool clip_normal = false;  // clip the damped normal force at zero ([contact] clip_normal_force)
 
   // Same operation order as LAMMPS: sqrt((radsum - r) * radi * radj / radsum). T: double,
-  // or four lanes of them (four_lanes.hpp) for the hand-vectorised pair kernel.
+  // or lanes of them (double_lanes.hpp) for the hand-vectorised pair kernel.
   template <class T>
   static T pair_scale(T overlap, T ri, T rj, T radsum) {
     return square_root(overlap * ri * rj / radsum);

@@ -2,7 +2,8 @@
 // lane: forces, torque factors, overlaps and updated shear histories bitwise equal, for
 // sticking contacts, contacts sliding with a history (the Coulomb rewind), contacts sliding
 // with an all-zero history (the tangential force cleared), clipped normal forces, and
-// quadruples that mix them with open (not live) lanes, which the pair loop selects away.
+// groups of 4 and of 8 lanes (with AVX-512) that mix them with open (not live) lanes, which
+// the pair loop selects away.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,22 +57,23 @@ void random_lane(std::mt19937_64& rng, double dt, bool zero_history, double spee
   for (int d = 0; d < Dim; ++d) sh[d] = zero_history ? -(in.vr[d] * dt) : 1e-5 * u(rng);
 }
 
-template <int Dim, class Law>
+template <int Dim, class L, class Law>
 void compare(const Law& law, Paths& paths) {
-  using V = four_lanes::V;
+  using V = typename L::V;
+  constexpr int W = L::width;
   std::mt19937_64 rng(12345 + Dim);
   const double dt = 1e-6;  // s
-  for (int quad = 0; quad < 4000; ++quad) {
-    ContactInput<Dim> one[4];
-    double sh[4][Dim];
-    for (int l = 0; l < 4; ++l) {
-      const int kind = (quad + l) % 4;  // slow, fast, very fast with a zero history, very fast
+  for (int group = 0; group < 16000 / W; ++group) {
+    ContactInput<Dim> one[W];
+    double sh[W][Dim];
+    for (int l = 0; l < W; ++l) {
+      const int kind = (group + l) % 4;  // slow, fast, very fast with a zero history, very fast
       const double speed = kind == 0 ? 1e-3 : (kind == 1 ? 0.5 : (kind == 2 ? 20.0 : 10.0));
       random_lane<Dim>(rng, dt, kind == 2, speed, one[l], sh[l]);
     }
-    ContactLanesInput<Dim> in;
+    ContactLanesInput<Dim, L> in;
     V shv[Dim];
-    for (int l = 0; l < 4; ++l) {
+    for (int l = 0; l < W; ++l) {
       for (int d = 0; d < Dim; ++d) {
         in.del[d][l] = one[l].del[d];
         in.vr[d][l] = one[l].vr[d];
@@ -85,19 +87,19 @@ void compare(const Law& law, Paths& paths) {
     }
     const V radsum = in.radi + in.radj;
     in.live = in.rsq < radsum * radsum;
-    ContactLanesOutput<Dim> out;
-    evaluate_contact_lanes<Dim>(law, in, shv, dt, out);
-    for (int l = 0; l < 4; ++l) {
+    ContactLanesOutput<Dim, L> out;
+    evaluate_contact_lanes<Dim, L>(law, in, shv, dt, out);
+    for (int l = 0; l < W; ++l) {
       if (!in.live[l]) continue;
       ContactOutput<Dim> co;
       evaluate_contact<Dim, Law, true, false, false>(law, one[l], sh[l], dt, true, co);
       for (int d = 0; d < Dim; ++d) {
-        ASSERT_TRUE(same(out.f[d][l], co.f[d])) << "quadruple " << quad << " lane " << l << " f" << d;
-        ASSERT_TRUE(same(shv[d][l], sh[l][d])) << "quadruple " << quad << " lane " << l << " shear" << d;
+        ASSERT_TRUE(same(out.f[d][l], co.f[d])) << "group " << group << " lane " << l << " f" << d;
+        ASSERT_TRUE(same(shv[d][l], sh[l][d])) << "group " << group << " lane " << l << " shear" << d;
       }
       for (int d = 0; d < kR<Dim>; ++d)
-        ASSERT_TRUE(same(out.tor[d][l], co.tor[d])) << "quadruple " << quad << " lane " << l << " torque" << d;
-      ASSERT_TRUE(same(out.overlap[l], co.overlap)) << "quadruple " << quad << " lane " << l;
+        ASSERT_TRUE(same(out.tor[d][l], co.tor[d])) << "group " << group << " lane " << l << " torque" << d;
+      ASSERT_TRUE(same(out.overlap[l], co.overlap)) << "group " << group << " lane " << l;
       double s2 = 0;
       for (int d = 0; d < Dim; ++d) s2 += sh[l][d] * sh[l][d];
       if (!co.sliding) ++paths.sticking;
@@ -122,12 +124,12 @@ Law make_law(bool clip) {
   return law;
 }
 
-template <int Dim, class Law>
-void check() {
+template <int Dim, class Law, int W>
+void check_width() {
   for (bool clip : {false, true}) {
     Paths paths;
-    compare<Dim>(make_law<Law>(clip), paths);
-    std::printf("  %dD %s%s: %d sticking, %d sliding with a history, %d sliding with none\n", Dim,
+    compare<Dim, lanes::Lanes<W>>(make_law<Law>(clip), paths);
+    std::printf("  %d lanes, %dD %s%s: %d sticking, %d sliding with a history, %d sliding with none\n", W, Dim,
                 std::is_same_v<Law, HertzContact> ? "Hertz" : "Hooke", clip ? ", clipped" : "", paths.sticking,
                 paths.rewound, paths.cleared);
     // every path of the kernel taken, so that the comparison covers it
@@ -135,6 +137,15 @@ void check() {
     EXPECT_GT(paths.rewound, 100);
     EXPECT_GT(paths.cleared, 100);
   }
+}
+
+// both widths this build has (8 lanes only with AVX-512; the engine runs kKernelLanes)
+template <int Dim, class Law>
+void check() {
+  check_width<Dim, Law, 4>();
+#ifdef __AVX512F__
+  check_width<Dim, Law, 8>();
+#endif
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ TEST(PhysicsThreads, OneAndTwoThreadsBitwiseIdenticalWithoutLedger) {
 }
 
 // The run without the ledger goes through the vectorised lane loop (engine_impl.hpp
-// pair_lanes, and its hand-written form pair_lanes4 unless the dashpots are full-step), the
+// pair_lanes, and its hand-written form pair_kernel unless the dashpots are full-step), the
 // run with it through the per-entry loop: the same evaluate_contact lane
 // by lane, so the trajectories must be bitwise equal (the ledger only observes).
 void check_lanes(int dim, ContactLaw law, bool full_step = false, bool clip = false) {
