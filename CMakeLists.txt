@@ -28,6 +28,11 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -
 option(CRATER_NATIVE "Tune for this CPU (-march=native)" ON)
 if(CRATER_NATIVE)
   add_compile_options(-march=native)
+else()
+  # the lane kernels' vector types (sim/double_lanes.hpp) passed between inlined functions
+  # make GCC note that they have another ABI without AVX; no such call crosses a library
+  # boundary, so the note concerns nothing
+  add_compile_options(-Wno-psabi)
 endif()
 # The vectorised pair and list loops read the grains' data per entry: with GCC's
 # -mtune-ctrl=^use_gather they load it element by element instead of with AVX-512 gather
