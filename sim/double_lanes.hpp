@@ -35,6 +35,18 @@ inline constexpr int kKernelLanes = 4;
 [[gnu::always_inline]] inline V8 shuffle(V8 a, V8 b, Mask8 m) { return __builtin_shuffle(a, b, m); }
 #endif
 
+// a vector of any of these types from p[0 ..), and back (no alignment asked)
+template <class Vec>
+inline Vec load_as(const double* p) {
+  Vec v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class Vec>
+inline void store_as(double* p, Vec v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
 template <int W>
 struct Types;
 template <>
@@ -69,12 +81,8 @@ struct Lanes {
   static V splat(double a) {
     return make([a](int) { return a; });
   }
-  static V load(const double* p) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  static void store(double* p, V v) { std::memcpy(p, &v, sizeof v); }
+  static V load(const double* p) { return load_as<V>(p); }
+  static void store(double* p, V v) { store_as(p, v); }
 
   // a[idx[0]], ..., a[idx[W-1]]
   template <class Index>
@@ -157,13 +165,6 @@ struct Lanes {
     }
   }
 };
-
-inline V2 load2(const double* p) {
-  V2 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store2(double* p, V2 v) { std::memcpy(p, &v, sizeof v); }
 
 // r[l] = {a[l], b[l], c[l], d[l]}
 inline void transpose(V4 a, V4 b, V4 c, V4 d, V4* r) {

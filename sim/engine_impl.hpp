@@ -1639,7 +1639,7 @@ class EngineImpl final : public Engine {
                                double bound_d, std::size_t& i, double* fi, double* ti, double& radi, double& worst,
                                std::size_t& worst_e) {
     using fl = lanes::Lanes<4>;
-    using V = lanes::V4;
+    using V = fl::V;
     using V2 = lanes::V2;
     constexpr int S = 6;
     double* acc = acc_.data();
@@ -1669,12 +1669,12 @@ class EngineImpl final : public Engine {
         while (ee >= row_end) {
           double* ar = acc + i * S;
           fl::store(ar, F);
-          lanes::store2(ar + 4, T);
+          lanes::store_as(ar + 4, T);
           ++i;
           row_end = start[i + 1];
           ar = acc + i * S;
           F = fl::load(ar);
-          T = lanes::load2(ar + 4);
+          T = lanes::load_as<V2>(ar + 4);
           radi = rad[i];
           mi = V{1.0, 1.0, 1.0, -radi};
           mi2 = V2{-radi, -radi};
@@ -1684,7 +1684,7 @@ class EngineImpl final : public Engine {
         const double radj = rad[j];
         double* aj = acc + j * S;
         fl::store(aj, fl::load(aj) - rec[l] * V{1.0, 1.0, 1.0, radj});
-        lanes::store2(aj + 4, lanes::load2(aj + 4) - V2{radj, radj} * tt[l]);
+        lanes::store_as(aj + 4, lanes::load_as<V2>(aj + 4) - V2{radj, radj} * tt[l]);
         F = F + rec[l] * mi;
         T = T + tt[l] * mi2;
         if (ov[l] > worst * bound_d) note_fraction(ov[l], ee, radi, radj, worst, worst_e);
