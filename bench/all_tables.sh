@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Every table of BENCHMARKS.md, one after the other, each into OUT_DIR/tableN.txt (and
-# OUT_DIR/insitu.txt): the commands BENCHMARKS.md lists above its tables, with fresh work
-# directories, so that the beds tables 3-5 use are prepared by this build. Table 1 needs
-# the reference beds in BEDS_DIR (BEDS_DIR/2d/bed.data, BEDS_DIR/3d/bed.data); missing
+# OUT_DIR/insitu.txt, OUT_DIR/insitu_bound.txt): the commands BENCHMARKS.md lists above
+# its tables, with fresh work directories, so that the beds tables 3-5 use are prepared
+# by this build. Table 1 needs the reference beds in BEDS_DIR (BEDS_DIR/2d/bed.data, BEDS_DIR/3d/bed.data); missing
 # ones are prepared first (2D about 1 minute, 3D about 20 on 2 cores). About 17 minutes
 # with the beds on an idle 2-core machine. Run it on a machine with nothing else to do:
 # every table is a timing.
@@ -35,5 +35,6 @@ for v in force-chains displacement velocity quantity photoelastic; do
 done > "$out/table6.txt" 2>&1
 env -u DISPLAY build/bench/render_bench --runs 5 --view force-chains --view displacement --view velocity >> "$out/table6.txt" 2>&1
 step "in-situ"; bash bench/insitu_cost.sh "$work/insitu" 3 > "$out/insitu.txt" 2>&1
+step "in-situ bound"; bash bench/insitu_bound.sh "$work/insitu_bound" 3 > "$out/insitu_bound.txt" 2>&1
 step "done: $out"
 rm -rf "$work"
