@@ -17,7 +17,8 @@ int cmd_keys(const std::vector<std::string>& args) {
       section = k.section;
       if (md) {
         std::printf("\n## %s\n\n| key | type | units | default | allowed | meaning |\n|---|---|---|---|---|---|\n",
-                    section == "video" ? "[[video]] (any number of blocks)" : ("[" + std::string(section) + "]").c_str());
+                    section == "video" ? "[[video]] (any number of blocks)"
+                                       : std::string("[").append(section).append("]").c_str());
       } else {
         std::printf("\n[%.*s]\n", static_cast<int>(section.size()), section.data());
       }

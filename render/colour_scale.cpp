@@ -63,7 +63,7 @@ vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const 
   bar->SetLookupTable(table);
   // "name (unit)" on two lines: narrow viewports would clip one long line.
   std::string two_lines = title;
-  if (const auto paren = two_lines.find(" ("); paren != std::string::npos) two_lines.replace(paren, 1, "\n");
+  if (const auto paren = two_lines.find(" ("); paren != std::string::npos) two_lines[paren] = '\n';
   bar->SetTitle(two_lines.c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat("%.3g");

@@ -51,6 +51,16 @@ class Reader {
     for (auto&& [name, node] : root_) {
       std::string sec(name.str());
       bool known = std::find(sections.begin(), sections.end(), sec) != sections.end();
+      if (!known && !node.is_table() && !node.is_array_of_tables()) {
+        // A key = value before any [section] header: say where it belongs.
+        std::string home;
+        for (const auto& k : scene_keys())
+          if (k.key == sec)
+            home.append(home.empty() ? "" : " or ").append(k.section == "video" ? "[[video]]" : "[" + std::string(k.section) + "]");
+        fail(at_line(name.source()), "'" + sec + "' is outside any section; " +
+                                         (home.empty() ? "every key belongs to a [section] (crater keys lists them)"
+                                                       : "it belongs in " + home));
+      }
       if (!known) {
         auto c = closest(sec, sections);
         fail(at_line(name.source()), "unknown section [" + sec + "]" +
@@ -111,7 +121,7 @@ class Reader {
     const auto* n = t->get(key);
     if (!n) return std::nullopt;
     double v = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
-    if (!std::isfinite(v)) fail(scene_.where(sec, key), "[" + std::string(sec) + "] " + key + " must be finite");
+    if (!std::isfinite(v)) fail(scene_.where(sec, key), std::string("[").append(sec).append("] ").append(key).append(" must be finite"));
     return v;
   }
   std::optional<std::int64_t> integer(const toml::table* t, const char* key) const {
@@ -373,8 +383,13 @@ void read_scene(Reader& r, Scene& s) {
 std::string Scene::where(const std::string& section, const std::string& key) const {
   auto it = lines.find(section + "." + key);
   std::string out = path;
-  if (it != lines.end()) out += ":" + std::to_string(it->second);
-  if (!key.empty()) out += ": [" + section + "] " + key;
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive, GCC bug 105329)
+  // on "literal" + std::string&& here.
+  if (it != lines.end()) {
+    out += ':';
+    out += std::to_string(it->second);
+  }
+  if (!key.empty()) out.append(": [").append(section).append("] ").append(key);
   return out;
 }
 

@@ -121,6 +121,8 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"disc in 3D", edit("dimension = 2", "dimension = 3").replace(std::string(kGood).find("[box]"), 0, "mass_model = \"disc\"\n"), R"(disc is for 2D scenes only)"},
       {"missing bed file", edit("", "[bed]\nsource = \"lammps_data\"\nfile = \"nope.data\""), R"(\[bed\] file = ".*nope\.data": no such file)"},
       {"mass model", edit("mass_smallest = 0.133", "mass_smallest = 0.133\nmass_model = \"cube\""), R"(mass_model = "cube": must be "sphere" or "disc")"},
+      {"key before any section", "dimension = 2\n" + std::string(kGood), R"(bad\.toml:1: 'dimension' is outside any section; it belongs in \[scene\])"},
+      {"key of two sections", "interval = 100\n" + std::string(kGood), R"('interval' is outside any section; it belongs in \[output\] or \[\[video\]\])"},
       {"v0 and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nv0 = 3.0"), R"(give v0 or v0_over_va, not both)"},
   };
   EXPECT_GE(cases.size(), 15u);
@@ -155,8 +157,9 @@ TEST(Scene, DocsDescribeEveryKey) {
   ss << in.rdbuf();
   std::string doc = ss.str();
   for (const auto& k : scene_keys()) {
-    std::string row = "| `" + std::string(k.key) + "` |";
-    std::string head = "[" + std::string(k.section) + "]";
+    // Built by append: "literal" + std::string&& trips GCC 12's -Wrestrict false positive.
+    const std::string row = std::string("| `").append(k.key).append("` |");
+    const std::string head = std::string("[").append(k.section).append("]");
     EXPECT_NE(doc.find(head), std::string::npos) << head;
     EXPECT_NE(doc.find(row), std::string::npos) << k.section << "." << k.key << " is not in docs/scenes.md";
   }
