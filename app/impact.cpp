@@ -40,7 +40,9 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   RunSummary sum;
   try {
     sum = run_to_end(scene, p, engine, plan, log);
-  } catch (const RunError& e) {
+  } catch (const std::exception& e) {
+    // A guard (RunError), or an output failing mid-run (ffmpeg, a full disk): either way the
+    // directory must not look like a finished run.
     log.printf("run stopped: %s", e.what());
     log_overlap(log, engine);
     write_text_file(dir + "/FAILED", std::string(e.what()) + "\n");

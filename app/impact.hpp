@@ -1,7 +1,8 @@
 #pragma once
 // One impact into its run directory, from an engine holding the bed: place and launch the
 // intruder, save the pre-impact reference, run to the end, write summary.csv. Shared by
-// `crater run` and `crater sweep`. A guard stopping the run writes DIR/FAILED and rethrows.
+// `crater run` and `crater sweep`. A guard stopping the run, or an output failing, writes
+// DIR/FAILED and the reason into the log, and rethrows.
 #include <memory>
 #include <string>
 #include <vector>

@@ -39,8 +39,9 @@ const char* const kRenderHelp =
     "  --still FRAME      write frame number FRAME (0-based) as a PNG instead of a video\n"
     "  -o OUT             output file (.mp4, or .png with --still); with several inputs a\n"
     "                     directory that receives NAME.mp4 per run\n"
-    "  --supplemental DIR the study's set into DIR/videos: pulse-propagation (speed, log\n"
-    "                     scale), force-chains, displacement-bottom-x40, velocity-field\n"
+    "  --supplemental DIR the study's set into DIR/videos/supplemental: pulse-propagation\n"
+    "                     (speed, log scale), force-chains, displacement-bottom-x40,\n"
+    "                     velocity-field (apart from a run's in-situ videos/VIEW.mp4)\n"
     "  --local-dump FILE  LAMMPS `dump local` with the contacts of a dump INPUT\n"
     "  --jobs N           renders at once with several outputs (default 2)\n\n"
     "Exit status 2 on bad options (before any work), 1 if a render failed. docs/rendering.md\n";
@@ -195,7 +196,9 @@ RenderCommand parse_render_arguments(const std::vector<std::string>& args) {
   const std::string extension = still >= 0 ? ".png" : ".mp4";
   if (!supplemental.empty()) {
     if (still >= 0) throw InputError("--still: not with --supplemental (it makes videos)");
-    const fs::path videos = fs::path(supplemental) / "videos";
+    // A directory of its own: the in-situ videos of a run are videos/VIEW.mp4, and the set's
+    // force-chains.mp4 would otherwise replace the run's own.
+    const fs::path videos = fs::path(supplemental) / "videos" / "supplemental";
     require_writable_dir(videos, "--supplemental", videos.string());
     for (const auto& run : runs) {
       const std::string name = label_of(run);

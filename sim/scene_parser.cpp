@@ -56,10 +56,12 @@ class Reader {
         std::string home;
         for (const auto& k : scene_keys())
           if (k.key == sec)
-            home.append(home.empty() ? "" : " or ").append(k.section == "video" ? "[[video]]" : "[" + std::string(k.section) + "]");
-        fail(at_line(name.source()), "'" + sec + "' is outside any section; " +
-                                         (home.empty() ? "every key belongs to a [section] (crater keys lists them)"
-                                                       : "it belongs in " + home));
+            home.append(home.empty() ? "it belongs in " : " or ")
+                .append(k.section == "video" ? "[[" : "[")
+                .append(k.section)
+                .append(k.section == "video" ? "]]" : "]");
+        fail(at_line(name.source()), std::string("'").append(sec).append("' is outside any section; ").append(
+                                         home.empty() ? "every key belongs to a [section] (crater keys lists them)" : home));
       }
       if (!known) {
         auto c = closest(sec, sections);
@@ -442,6 +444,13 @@ Scene parse_scene(const std::string& text, const std::string& path) {
       }
       v.view = *view;
       v.file = str("file").value_or(v.view + ".mp4");
+      // A name, not a path: every video of a run goes under RUN_DIR/videos/ (so a sweep's
+      // runs write their own), and two tables writing one file would overwrite each other.
+      if (v.file.find('/') != std::string::npos || v.file.size() <= 4 || v.file.compare(v.file.size() - 4, 4, ".mp4") != 0)
+        throw InputError(line("file") + " = \"" + v.file + "\": must be a file name ending in .mp4 (written under RUN_DIR/videos/)");
+      for (const VideoSpec& other : s.videos)
+        if (other.file == v.file)
+          throw InputError(line("file") + " = \"" + v.file + "\": another [[video]] already writes this file; give each its own file = \"NAME.mp4\"");
       if (auto i = integer("interval")) { if (*i < 1) throw InputError(line("interval") + " = " + std::to_string(*i) + ": must be >= 1"); v.interval = *i; }
       if (auto i = integer("fps")) { if (*i < 1 || *i > 240) throw InputError(line("fps") + " = " + std::to_string(*i) + ": must be in 1 to 240"); v.fps = static_cast<int>(*i); }
       if (auto i = integer("width")) { if (*i < 16 || *i > 7680 || *i % 2) throw InputError(line("width") + " = " + std::to_string(*i) + ": must be even, 16 to 7680 (H.264 yuv420p needs even sizes)"); v.width = static_cast<int>(*i); }

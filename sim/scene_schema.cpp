@@ -74,7 +74,7 @@ constexpr SceneKey kKeys[] = {
   {"guards", "max_overlap", K::number, "", "0.5", "(0, 1]", "Stop when an overlap exceeds this fraction of the smaller diameter."},
 
   {"video", "view", K::string, "", "(required)", "force-chains, displacement, velocity, quantity, photoelastic", "View rendered into this video."},
-  {"video", "file", K::string, "", "VIEW.mp4", "a file name", "Output file under DIR/videos/."},
+  {"video", "file", K::string, "", "VIEW.mp4", "a file name ending in .mp4, no directory; one per [[video]]", "Output file under DIR/videos/."},
   {"video", "interval", K::integer, "steps", "100", ">= 1", "Steps between frames."},
   {"video", "fps", K::integer, "frames/s", "30", "1 to 240", "Frame rate of the video."},
   {"video", "width", K::integer, "pixels", "1920", "even, 16 to 7680", "Frame width."},

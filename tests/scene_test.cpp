@@ -123,6 +123,9 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"mass model", edit("mass_smallest = 0.133", "mass_smallest = 0.133\nmass_model = \"cube\""), R"(mass_model = "cube": must be "sphere" or "disc")"},
       {"key before any section", "dimension = 2\n" + std::string(kGood), R"(bad\.toml:1: 'dimension' is outside any section; it belongs in \[scene\])"},
       {"key of two sections", "interval = 100\n" + std::string(kGood), R"('interval' is outside any section; it belongs in \[output\] or \[\[video\]\])"},
+      {"video file with a directory", edit("", "[[video]]\nview = \"force-chains\"\nfile = \"/proc/x/a.mp4\""), R"(\[\[video\]\] file = "/proc/x/a\.mp4": must be a file name ending in \.mp4)"},
+      {"video file not mp4", edit("", "[[video]]\nview = \"force-chains\"\nfile = \"a.avi\""), R"(\[\[video\]\] file = "a\.avi": must be a file name ending in \.mp4)"},
+      {"two videos one file", edit("", "[[video]]\nview = \"force-chains\"\n[[video]]\nview = \"force-chains\"\nwidth = 640"), R"(bad\.toml:\d+: \[\[video\]\] file = "force-chains\.mp4": another \[\[video\]\] already writes this file)"},
       {"v0 and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nv0 = 3.0"), R"(give v0 or v0_over_va, not both)"},
   };
   EXPECT_GE(cases.size(), 15u);

@@ -20,7 +20,7 @@
 #   hertz-3d       5 speeds on a 3D Hertzian bed of 20000 spheres: the law check of Fig. 2(d);
 #                  OUT/3d_hertz_20000/
 #   videos         crater render --supplemental of the 2D runs at V0/V_a = 0.03 and 0.12
-#                  (the study's supplemental videos); OUT/2d_10000/v0va_*/videos/
+#                  (the study's supplemental videos); OUT/2d_10000/v0va_*/videos/supplemental/
 #   videos-3d      the 3D reference impact at V0/V_a = 0.03 with frames, its supplemental
 #                  videos (whole bed) and a force-chain still of a 4 D slab through the
 #                  intruder's axis; OUT/3d_50000_frames/

@@ -61,4 +61,12 @@ TEST(DemoVideos, InSituAndOfflineMp4sAreH264WithEveryFrame) {
                              (dir / "render.txt").string() + "' 2>&1";
   ASSERT_EQ(WEXITSTATUS(std::system(render.c_str())), 0) << crater::test::read_text(dir / "render.txt");
   expect_video(dir / "offline.mp4", 640, 360, steps / 250 + 1);
+  // the study's set beside the in-situ videos, which it must leave as they are
+  const std::string supplemental = std::string(CRATER_BINARY) + " render '" + (dir / "run").string() +
+                                   "' --supplemental '" + (dir / "run").string() + "' --size 256x144 > '" +
+                                   (dir / "supplemental.txt").string() + "' 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(supplemental.c_str())), 0) << crater::test::read_text(dir / "supplemental.txt");
+  for (const char* name : {"pulse-propagation", "force-chains", "displacement-bottom-x40", "velocity-field"})
+    expect_video(dir / "run" / "videos" / "supplemental" / (std::string(name) + ".mp4"), 256, 144, steps / 250 + 1);
+  expect_video(dir / "run" / "videos" / "force-chains.mp4", 320, 180, steps / 25 + 1);
 }

@@ -107,7 +107,7 @@ TEST_F(RenderArguments, SweepExpandsToEveryRunIntoTheOutputDirectory) {
 TEST_F(RenderArguments, SupplementalMakesTheStudySet) {
   const auto c = parse_render_arguments({run_, "--supplemental", (root_ / "paper").string()});
   ASSERT_EQ(c.jobs.size(), 4u);
-  EXPECT_EQ(c.jobs[0].output, (root_ / "paper/videos/pulse-propagation.mp4").string());
+  EXPECT_EQ(c.jobs[0].output, (root_ / "paper/videos/supplemental/pulse-propagation.mp4").string());
   EXPECT_EQ(c.jobs[1].options.views.at(0), ViewKind::force_chains);
   EXPECT_EQ(c.jobs[2].options.magnify, 40.0);
   EXPECT_GT(c.jobs[2].options.bottom_fraction, 0.0);
