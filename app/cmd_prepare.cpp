@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "sim/interrupt.hpp"
 #include "app/command.hpp"
 #include <filesystem>
 
@@ -17,6 +18,7 @@
 namespace crater {
 
 int cmd_prepare(const std::vector<std::string>& args) {
+  install_interrupt_handlers();  // Ctrl-C / SIGTERM stop between steps, outputs closed
   std::string scene_path, dir;
   int threads = 0;
   bool quiet = false;
@@ -43,7 +45,14 @@ int cmd_prepare(const std::vector<std::string>& args) {
   RunLog log(dir + "/log.txt", quiet);
   log.line(describe(scene, p));
   BedReport rep;
-  auto engine = prepare_bed(scene, p, log, rep);
+  std::unique_ptr<Engine> engine;
+  try {
+    engine = prepare_bed(scene, p, log, rep);
+  } catch (const RunError& e) {  // a guard, or Ctrl-C / SIGTERM: no bed file that could pass for one
+    log.printf("prepare stopped: %s; no bed written", e.what());
+    write_text_file(dir + "/FAILED", std::string(e.what()) + "\n");
+    throw;
+  }
   log.line(describe(rep));
   Snapshot snap;
   SnapshotFields f;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "sim/interrupt.hpp"
 #include "app/command.hpp"
 #include "app/bed_source.hpp"
 #include "app/impact.hpp"
@@ -52,6 +53,7 @@ RunArgs parse_run_args(const std::vector<std::string>& a) {
 }  // namespace
 
 int cmd_run(const std::vector<std::string>& args) {
+  install_interrupt_handlers();  // Ctrl-C / SIGTERM stop between steps, outputs closed
   RunArgs a = parse_run_args(args);
   Scene scene = load_scene(a.scene);
   DerivedParameters p = derive_parameters(scene);

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/interrupt.hpp"
 #include "app/bed_source.hpp"
 #include "app/command.hpp"
 #include "app/impact.hpp"
@@ -86,6 +87,7 @@ std::string run_name(double v, bool ratio) {
 }  // namespace
 
 int cmd_sweep(const std::vector<std::string>& args) {
+  install_interrupt_handlers();  // Ctrl-C / SIGTERM stop between steps, outputs closed
   std::string scene_path, dir, list_opt;
   std::vector<double> speeds;
   int jobs = 0;
@@ -173,6 +175,13 @@ int cmd_sweep(const std::vector<std::string>& args) {
       const std::size_t k = next++;
       if (k >= speeds.size()) return;
       const std::string sub = dir + "/" + run_name(speeds[k], ratio);
+      if (interrupt_signal()) {  // not started: no directory that could pass for a run
+        errors[k] = "not run: the sweep was interrupted";
+        std::lock_guard<std::mutex> lock(log_mutex);
+        ++done;
+        log.printf("[%d/%zu] %s: %s", done.load(), speeds.size(), run_name(speeds[k], ratio).c_str(), errors[k].c_str());
+        continue;
+      }
       try {
         prepare_run_directory(sub);
         write_text_file(sub + "/scene.toml", run_text[k]);

@@ -8,6 +8,7 @@
 #include "app/command.hpp"
 #include "app/render_arguments.hpp"
 #include "crater_version.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/scene.hpp"
 
 namespace crater {
@@ -42,7 +43,8 @@ const std::vector<Command>& commands() {
        "  --threads N   OpenMP threads (default: OMP_NUM_THREADS or all cores); results are\n"
        "                bitwise the same for any N\n"
        "  --quiet       nothing on the terminal (log.txt still written)\n\n"
-       "Exit status 0 done, 1 a guard stopped the run (DIR/FAILED says why), 2 bad input.\n",
+       "Exit status 0 done, 1 a guard stopped the run (DIR/FAILED says why), 2 bad input,\n"
+       "130 / 143 stopped by Ctrl-C / SIGTERM between two steps (outputs closed, DIR/FAILED).\n",
        cmd_run},
       {"sweep", "impacts at several speeds from one bed, with sweep.csv",
        "usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR [--jobs N]\n"
@@ -105,15 +107,19 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 2, argv + argc);
     for (const auto& a : args)
       if (a == "--help" || a == "-h") { std::fputs(c.help, stdout); return 0; }
+    int status;
     try {
-      return c.run(args);
+      status = c.run(args);
     } catch (const crater::InputError& e) {
       std::fprintf(stderr, "crater %s: error: %s\n", c.name, e.what());
-      return crater::kExitBadInput;
+      status = crater::kExitBadInput;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "crater %s: error: %s\n", c.name, e.what());
-      return crater::kExitRunFailed;
+      status = crater::kExitRunFailed;
     }
+    // Stopped by Ctrl-C or SIGTERM (sim/interrupt.hpp): the shell's convention.
+    if (const int sig = crater::interrupt_signal()) return 128 + sig;
+    return status;
   }
   std::fprintf(stderr, "crater: unknown command '%s'; run `crater --help` for the list\n", first.c_str());
   return crater::kExitBadInput;

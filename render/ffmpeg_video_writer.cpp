@@ -43,6 +43,9 @@ FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int hei
   if (pid == 0) {
     // (a failure leaves the encoder at the caller's priority: slower, not wrong)
     if (nice > 0) (void)setpriority(PRIO_PROCESS, 0, getpriority(PRIO_PROCESS, 0) + nice);
+    // Out of the terminal's process group: Ctrl-C reaches crater alone, which stops between
+    // steps and closes this pipe, and ffmpeg then finishes the file with every frame sent.
+    (void)setpgid(0, 0);
     dup2(fds[0], STDIN_FILENO);
     dup2(err_fd, STDERR_FILENO);
     const int null_fd = open("/dev/null", O_WRONLY);

@@ -12,5 +12,6 @@ add_library(crater_sim
   impact_run.cpp
   bed_preparation.cpp
   bed_hash.cpp
+  interrupt.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

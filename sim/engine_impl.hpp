@@ -25,6 +25,7 @@
 #include "sim/double_lanes.hpp"
 #include "sim/granular_contact_lanes.hpp"
 #include "sim/granular_contact.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/pair_history_table.hpp"
 
 namespace crater {
@@ -104,6 +105,7 @@ class EngineImpl final : public Engine {
       ~KeepAfter() { keep = true; }
     } reset{keep_contacts_};
     for (std::int64_t k = 0; k < n; ++k) {
+      if (interrupt_signal()) throw RunError(interrupted_message(step_, time_));
       keep_contacts_ = k + 1 == n;
       one_step(k + 1 < n);
     }

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "sim/csv_series.hpp"
+#include "sim/interrupt.hpp"
 
 namespace crater {
 
@@ -121,7 +122,16 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
     }
   } catch (...) {
     log.end_progress();
-    for (auto& sink : plan.sinks) sink->end();
+    // Every output closed, whatever the others do: the first error is the one to report.
+    for (auto& sink : plan.sinks) {
+      try {
+        sink->end();
+      } catch (...) {
+      }
+    }
+    // An output failing because the signal reached its helper too (ffmpeg in a terminal's
+    // process group) is still the interruption.
+    if (interrupt_signal()) throw RunError(interrupted_message(e.step(), e.time()));
     throw;
   }
   log.end_progress();
