@@ -40,10 +40,11 @@ int cmd_prepare(const std::vector<std::string>& args) {
   Scene scene = load_scene(scene_path);
   DerivedParameters p = derive_parameters(scene);
   if (threads > 0) omp_set_num_threads(threads);
-  prepare_run_directory(dir);
+  const std::size_t cleared = prepare_run_directory(dir);
   write_text_file(dir + "/scene.toml", scene.source_text);
   RunLog log(dir + "/log.txt", quiet);
   log.line(describe(scene, p));
+  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, dir.c_str());
   BedReport rep;
   std::unique_ptr<Engine> engine;
   try {

@@ -61,10 +61,11 @@ int cmd_run(const std::vector<std::string>& args) {
   // sinks are built (and their options checked) before anything is written
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
 
-  prepare_run_directory(a.dir);
+  const std::size_t cleared = prepare_run_directory(a.dir);
   write_text_file(a.dir + "/scene.toml", scene.source_text);
   RunLog log(a.dir + "/log.txt", a.quiet);
   log.line(describe(scene, p));
+  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, a.dir.c_str());
   log.printf("threads          %d", omp_get_max_threads());
 
   std::unique_ptr<Engine> engine;

@@ -143,10 +143,11 @@ int cmd_sweep(const std::vector<std::string>& args) {
     run_text.push_back(text);
   }
 
-  prepare_run_directory(dir);
+  const std::size_t cleared = prepare_run_directory(dir);
   write_text_file(dir + "/scene.toml", base.source_text);
   RunLog log(dir + "/log.txt");
   log.line(describe(scenes.front(), params.front()));
+  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, dir.c_str());
   std::unique_ptr<Engine> bed_engine;
   try {
     bed_engine = obtain_bed(scenes.front(), params.front(), log);

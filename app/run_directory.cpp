@@ -2,11 +2,70 @@
 
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace crater {
 
-void prepare_run_directory(const std::string& dir, const char* option) {
-  namespace fs = std::filesystem;
+namespace {
+namespace fs = std::filesystem;
+
+bool has_extension(const fs::path& p, const char* ext) { return p.extension() == ext; }
+
+// Removes the regular files of sub for which keep_out(path) holds, then sub if now empty.
+template <class Pred>
+void clear_files(const fs::path& sub, Pred matches, std::size_t& removed) {
+  std::error_code ec;
+  if (!fs::is_directory(sub, ec)) return;
+  std::vector<fs::path> doomed;
+  for (const auto& e : fs::directory_iterator(sub, ec))
+    if (e.is_regular_file(ec) && matches(e.path())) doomed.push_back(e.path());
+  for (const auto& p : doomed)
+    if (fs::remove(p, ec)) ++removed;
+  fs::remove(sub, ec);  // fails, as it should, unless empty
+}
+
+bool holds_crater_run(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "scene.toml", ec) && fs::is_regular_file(dir / "log.txt", ec);
+}
+}  // namespace
+
+std::size_t clear_previous_outputs(const std::string& dir_name) {
+  const fs::path dir(dir_name);
+  if (!holds_crater_run(dir)) return 0;
+  std::size_t removed = 0;
+  static const char* kFiles[] = {"intruder.csv", "wall.csv",     "energy.csv", "summary.csv", "FAILED",
+                                 "run.h5",       "reference.h5", "sweep.csv"};
+  std::error_code ec;
+  for (const char* f : kFiles)
+    if (fs::is_regular_file(dir / f, ec) && fs::remove(dir / f, ec)) ++removed;
+  clear_files(dir / "vtu", [](const fs::path& p) {
+    const std::string n = p.filename().string();
+    return (n.rfind("frame_", 0) == 0 && (has_extension(p, ".vtu") || has_extension(p, ".part"))) || n == "run.pvd" ||
+           n == "run.pvd.part" || n == "crater_state.py";
+  }, removed);
+  clear_files(dir / "videos" / "supplemental", [](const fs::path& p) { return has_extension(p, ".mp4"); }, removed);
+  clear_files(dir / "videos", [](const fs::path& p) { return has_extension(p, ".mp4"); }, removed);
+  clear_files(dir / "plots", [](const fs::path& p) {
+    return has_extension(p, ".png") || has_extension(p, ".csv") || p.filename() == "report.txt";
+  }, removed);
+  // a sweep's runs (v0va_0.0300/, v0_12/): whole, with their scene and log, then the directory
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (e.is_directory(ec) && (n.rfind("v0va_", 0) == 0 || n.rfind("v0_", 0) == 0) && holds_crater_run(e.path()))
+      runs.push_back(e.path());
+  }
+  for (const auto& r : runs) {
+    removed += clear_previous_outputs(r.string());
+    for (const char* f : {"scene.toml", "log.txt"})
+      if (fs::remove(r / f, ec)) ++removed;
+    fs::remove(r, ec);
+  }
+  return removed;
+}
+
+std::size_t prepare_run_directory(const std::string& dir, const char* option) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
@@ -17,8 +76,7 @@ void prepare_run_directory(const std::string& dir, const char* option) {
     if (!f) throw InputError(std::string(option) + " " + dir + ": the run directory is not writable");
   }
   fs::remove(probe, ec);
-  fs::remove(fs::path(dir) / "FAILED", ec);
-  fs::remove(fs::path(dir) / "summary.csv", ec);
+  return clear_previous_outputs(dir);
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
