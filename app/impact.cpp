@@ -12,7 +12,7 @@ void log_overlap(RunLog& log, const Engine& e) {
   auto ov = e.largest_overlap();
   log.printf("largest overlap %.4g of the smaller diameter (grains %lld and %lld, step %lld)%s", ov.fraction,
              static_cast<long long>(ov.id_i), static_cast<long long>(ov.id_j), static_cast<long long>(ov.step),
-             ov.fraction > 0.1 ? " - overlaps are no longer small: consider a stiffer k_n" : "");
+             ov.fraction > 0.1 ? " - overlaps are no longer small: a stiffer k_n or a lower V0/V_a makes them smaller" : "");
 }
 }  // namespace
 
