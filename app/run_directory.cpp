@@ -44,8 +44,12 @@ std::size_t clear_previous_outputs(const std::string& dir_name) {
     return (n.rfind("frame_", 0) == 0 && (has_extension(p, ".vtu") || has_extension(p, ".part"))) || n == "run.pvd" ||
            n == "run.pvd.part" || n == "crater_state.py";
   }, removed);
-  clear_files(dir / "videos" / "supplemental", [](const fs::path& p) { return has_extension(p, ".mp4"); }, removed);
-  clear_files(dir / "videos", [](const fs::path& p) { return has_extension(p, ".mp4"); }, removed);
+  // (NAME.mp4.part: a video whose writer was killed before it finished)
+  const auto video = [](const fs::path& p) {
+    return has_extension(p, ".mp4") || (has_extension(p, ".part") && p.stem().extension() == ".mp4");
+  };
+  clear_files(dir / "videos" / "supplemental", video, removed);
+  clear_files(dir / "videos", video, removed);
   clear_files(dir / "plots", [](const fs::path& p) {
     return has_extension(p, ".png") || has_extension(p, ".csv") || p.filename() == "report.txt";
   }, removed);

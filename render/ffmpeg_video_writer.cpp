@@ -1,6 +1,7 @@
 #include "render/ffmpeg_video_writer.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -17,7 +18,7 @@ namespace crater {
 
 FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset,
                                      int nice)
-    : path_(path), width_(width), height_(height) {
+    : path_(path), part_path_(path + ".part"), width_(width), height_(height) {
   if (width % 2 || height % 2 || width <= 0 || height <= 0)
     throw std::runtime_error("video " + path + ": frame size must be even, got " + std::to_string(width) + "x" +
                              std::to_string(height));
@@ -53,7 +54,8 @@ FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int hei
     // -nostdin is not used: stdin is the video. yuv420p and even sizes: what players accept.
     execlp("ffmpeg", "ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
            "-s", size.c_str(), "-r", rate.c_str(), "-i", "-", "-an", "-c:v", "libx264", "-preset", preset.c_str(),
-           "-crf", "18", "-pix_fmt", "yuv420p", "-movflags", "+faststart", path.c_str(), static_cast<char*>(nullptr));
+           "-crf", "18", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", part_path_.c_str(),
+           static_cast<char*>(nullptr));
     const char* msg = "crater: cannot run ffmpeg (is it installed? scripts/install-deps.sh)\n";
     if (::write(STDERR_FILENO, msg, std::strlen(msg)) < 0) {}
     _exit(127);
@@ -65,9 +67,15 @@ FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int hei
 }
 
 FfmpegVideoWriter::~FfmpegVideoWriter() {
-  try {
-    close();
-  } catch (...) {
+  // Not closed: an exception is on its way (or the caller gave up), so the video is not
+  // finished, and no file may pass for one that is.
+  if (pid_ >= 0) {
+    if (stdin_fd_ >= 0) ::close(stdin_fd_);
+    stdin_fd_ = -1;
+    int status = 0;
+    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
+    pid_ = -1;
+    std::remove(part_path_.c_str());
   }
   if (!stderr_path_.empty()) std::remove(stderr_path_.c_str());
 }
@@ -99,6 +107,7 @@ void FfmpegVideoWriter::write(const std::vector<std::uint8_t>& rgb) {
       int status = 0;
       waitpid(pid_, &status, 0);
       pid_ = -1;
+      std::remove(part_path_.c_str());
       throw std::runtime_error("video " + path_ + ": ffmpeg stopped reading (" + std::strerror(e) + "): " + stderr_tail());
     }
     done += static_cast<std::size_t>(n);
@@ -116,8 +125,12 @@ void FfmpegVideoWriter::close() {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WTERMSIG(status));
+    std::remove(part_path_.c_str());
     throw std::runtime_error("video " + path_ + ": ffmpeg failed (" + how + "): " + stderr_tail());
   }
+  // Only a finished file gets the name: a reader never sees a video still being written.
+  if (std::rename(part_path_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("video " + path_ + ": cannot rename " + part_path_ + " to it: " + std::strerror(errno));
 }
 
 }  // namespace crater

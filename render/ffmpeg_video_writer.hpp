@@ -24,7 +24,9 @@ class FfmpegVideoWriter {
   // preset: an x264 preset (is_x264_preset). nice: the encoder's scheduling niceness
   // (0-19, added to the caller's); in-situ video passes kInSituEncoderNice.
   FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset, int nice = 0);
-  ~FfmpegVideoWriter();  // closes without throwing (errors are lost: call close())
+  // ffmpeg writes PATH.part; close() renames it to PATH once ffmpeg has finished it. The
+  // destructor of a writer not closed (an exception on the way) removes PATH.part.
+  ~FfmpegVideoWriter();
   FfmpegVideoWriter(const FfmpegVideoWriter&) = delete;
   FfmpegVideoWriter& operator=(const FfmpegVideoWriter&) = delete;
 
@@ -37,7 +39,7 @@ class FfmpegVideoWriter {
 
  private:
   std::string stderr_tail() const;
-  std::string path_;
+  std::string path_, part_path_;
   int width_, height_;
   int stdin_fd_ = -1;
   int pid_ = -1;

@@ -70,6 +70,31 @@ TEST(FfmpegVideoWriter, ReportsFfmpegFailureWithItsMessage) {
   }
 }
 
+TEST(FfmpegVideoWriter, OnlyAFinishedVideoGetsItsName) {
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-video-part-test-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::vector<std::uint8_t> frame(64 * 64 * 3, 128);
+  const auto done = dir / "done.mp4", abandoned = dir / "abandoned.mp4";
+  {
+    FfmpegVideoWriter writer(done.string(), 64, 64, 10, "ultrafast");
+    for (int k = 0; k < 3; ++k) writer.write(frame);
+    EXPECT_FALSE(std::filesystem::exists(done)) << "named before it was finished";
+    writer.close();
+  }
+  EXPECT_TRUE(std::filesystem::exists(done));
+  EXPECT_EQ(ffprobe(done.string()).at("nb_read_frames"), "3");
+  {
+    // an exception on its way: the writer is destroyed without close()
+    FfmpegVideoWriter writer(abandoned.string(), 64, 64, 10, "ultrafast");
+    for (int k = 0; k < 3; ++k) writer.write(frame);
+  }
+  EXPECT_FALSE(std::filesystem::exists(abandoned));
+  EXPECT_FALSE(std::filesystem::exists(abandoned.string() + ".part"));
+  EXPECT_FALSE(std::filesystem::exists(done.string() + ".part"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(VideoSink, FromASceneVideoTable) {
   std::ifstream in(CRATER_SOURCE_DIR "/scenes/demo_2d_1000.toml");
   std::stringstream text;
