@@ -143,7 +143,7 @@ AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& optio
   out.directory = (std::filesystem::path(run.path) / "plots").string();
   std::filesystem::create_directories(out.directory);
   // a run a guard stopped is analysed as far as it got, and says so first
-  if (!run.failed.empty()) out.note("run stopped early by a guard (FAILED): " + run.failed);
+  if (!run.failed.empty()) out.note("run stopped early (FAILED: a guard, a failed output or an interruption): " + run.failed);
   const double impact = impact_time(run.intruder, run.parameters, run.path + "/intruder.csv");
   intruder_outputs(run, impact, out);
   wall_outputs(run, impact, options.arrival, out);

@@ -240,7 +240,7 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
   fs::create_directories(out.directory);
   const CsvTable sweep = read_csv((fs::path(dir) / "sweep.csv").string());
   out.note(format("sweep: %zu rows in sweep.csv, %zu run directories", sweep.rows(), runs.size() + stopped.size()));
-  for (const auto& name : stopped) out.note("left out of the sweep's curves: " + name + " (stopped by a guard, see its FAILED)");
+  for (const auto& name : stopped) out.note("left out of the sweep's curves: " + name + " (stopped early, see its FAILED)");
   peak_force_outputs(sweep, options, out);
   overlap_outputs(sweep, out);
   if (runs.empty()) {

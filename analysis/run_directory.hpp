@@ -34,7 +34,7 @@ struct RunDirectory {
   RunParameters parameters;
   IntruderTrack intruder;
   std::optional<CsvTable> wall, energy, summary;
-  std::string failed;  // first line of FAILED when a guard stopped the run, else empty
+  std::string failed;  // first line of FAILED when the run stopped early (guard, output, signal), else empty
 };
 
 // Throws InputError naming the file when scene.toml or intruder.csv is missing or bad.

@@ -8,6 +8,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -177,8 +180,26 @@ int run_in_children(const RenderCommand& command) {
 
 }  // namespace
 
+// A run that stopped early (its FAILED: a guard, a failed output, Ctrl-C) renders fine up
+// to where it stopped; say so, lest its video be taken for the whole impact.
+void note_stopped_runs(const RenderCommand& command) {
+  namespace fs = std::filesystem;
+  std::set<std::string> seen;
+  for (const auto& job : command.jobs) {
+    fs::path dir(job.input);
+    if (!fs::is_directory(dir)) dir = dir.parent_path();
+    if (!seen.insert(dir.string()).second) continue;
+    std::ifstream failed(dir / "FAILED");
+    std::string why;
+    if (failed && std::getline(failed, why))
+      std::fprintf(stderr, "crater render: note: %s stopped early (FAILED: %s); its frames end there\n",
+                   dir.string().c_str(), why.c_str());
+  }
+}
+
 int cmd_render(const std::vector<std::string>& args) {
   const RenderCommand command = parse_render_arguments(args);  // InputError -> exit 2, before any work
+  note_stopped_runs(command);
   if (command.jobs.size() == 1) return run_here(command);
   return run_in_children(command);
 }
