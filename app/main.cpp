@@ -30,8 +30,8 @@ const std::vector<Command>& commands() {
        "undisturbed steps with the real law in which no grain may move more than 1e-6 D_p.\n"
        "Reports the bed height (D_p), packing fraction, mean force and torque per grain\n"
        "relative to its weight, kinetic energy and the preparation time. Writes DIR/log.txt,\n"
-       "DIR/scene.toml, DIR/bed.data.\n"
-       "Exit status 1 if the check fails.\n",
+       "DIR/scene.toml, DIR/bed.data (LAMMPS data file), DIR/bed.h5 (checkpoint, also cached).\n"
+       "Exit status 1 if the check fails; 130 / 143 on Ctrl-C / SIGTERM (DIR/FAILED, no bed).\n",
        cmd_prepare},
       {"run", "run a scene into a run directory",
        "usage: crater run SCENE.toml -o DIR [--threads N] [--quiet]\n\n"
@@ -55,7 +55,9 @@ const std::vector<Command>& commands() {
        "(v0_over_va, v0 (m/s), b_study, b_measured, f_max (N), f_max_over_knd, time_to_peak (s),\n"
        "penetration_depth (m), stop_time (s), max_overlap_over_d, run_time (s)). Both cores are\n"
        "used: small beds run one impact per core, large ones one at a time on all cores\n"
-       "(--jobs N overrides). For Hertz, t_col and dt are taken at the fastest speed.\n",
+       "(--jobs N overrides). For Hertz, t_col and dt are taken at the fastest speed.\n"
+       "Exit status 0 all done, 1 a run failed (its FAILED says why), 2 bad input; Ctrl-C or\n"
+       "SIGTERM stops the runs between two steps, starts no new one and exits 130 / 143.\n",
        cmd_sweep},
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
