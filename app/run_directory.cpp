@@ -11,7 +11,7 @@ namespace fs = std::filesystem;
 
 bool has_extension(const fs::path& p, const char* ext) { return p.extension() == ext; }
 
-// Removes the regular files of sub for which keep_out(path) holds, then sub if now empty.
+// Removes the regular files of sub for which matches(path) holds, then sub if now empty.
 template <class Pred>
 void clear_files(const fs::path& sub, Pred matches, std::size_t& removed) {
   std::error_code ec;
