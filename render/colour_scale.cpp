@@ -58,7 +58,7 @@ vtkSmartPointer<vtkLookupTable> make_solid_table(double r, double g, double b) {
 }
 
 vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const std::string& title,
-                                                   bool dark_background) {
+                                                   bool dark_background, int font_px) {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
   bar->SetLookupTable(table);
   // "name (unit)" on two lines: narrow viewports would clip one long line.
@@ -79,7 +79,7 @@ vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const 
   const double c = dark_background ? 1.0 : 0.0;
   for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
     p->SetColor(c, c, c);
-    p->SetFontSize(18);
+    p->SetFontSize(font_px);
     p->ShadowOff();
     p->BoldOff();
     p->ItalicOff();

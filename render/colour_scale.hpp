@@ -15,8 +15,9 @@ enum class ColourMap { inferno, viridis, grey, coolwarm };
 vtkSmartPointer<vtkLookupTable> make_lookup_table(ColourMap map);
 // One-colour table (all scalars map to rgb), for faint grains and solid sticks.
 vtkSmartPointer<vtkLookupTable> make_solid_table(double r, double g, double b);
-// Vertical bar at the right edge of its viewport; title carries the units, e.g. "|f| (N)".
+// Vertical bar at the right edge of its viewport; title carries the units, e.g. "|f| (N)";
+// font_px: its labels' size in pixels.
 vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const std::string& title,
-                                                   bool dark_background);
+                                                   bool dark_background, int font_px);
 
 }  // namespace crater

@@ -44,14 +44,14 @@ void FrameRenderer::build(int dimension) {
   title_->GetPositionCoordinate()->SetValue(0.5, 0.965);
   title_->GetTextProperty()->SetJustificationToCentered();
   title_->GetTextProperty()->SetVerticalJustificationToCentered();
-  title_->GetTextProperty()->SetFontSize(28);
+  title_->GetTextProperty()->SetFontSize(options_.font_px(28));
   title_->GetTextProperty()->BoldOn();
   title_->GetTextProperty()->SetColor(c, c, c);
   clock_ = vtkSmartPointer<vtkTextActor>::New();
   clock_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   clock_->GetPositionCoordinate()->SetValue(0.5, 0.02);
   clock_->GetTextProperty()->SetJustificationToCentered();
-  clock_->GetTextProperty()->SetFontSize(24);
+  clock_->GetTextProperty()->SetFontSize(options_.font_px(24));
   clock_->GetTextProperty()->SetColor(c, c, c);
   // Views may differ in background (photoelastic is black): a translucent box behind the
   // overlay text keeps it readable on either.

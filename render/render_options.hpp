@@ -2,6 +2,8 @@
 // What `crater render` and VideoSink draw and how: views, frame size, scales. Every
 // field is validated by validate() before any work starts (InputError, exit 2).
 // Lengths in metres, times in seconds, unless a field says otherwise.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,10 @@ struct RenderOptions {
   std::string preset = kDefaultX264Preset;  // x264 preset (kX264Presets in sim/scene.hpp)
 
   bool has_region() const { return region_h1 > region_h0 && region_v1 > region_v0; }
+  // Text in proportion to the frame: px is the size in a 720-pixel-high frame (the stills'
+  // size), scaled with the height, 11 pixels at least (legible), so that a 360-pixel
+  // frame's title does not run into the view's label and a 1080p frame's is not small.
+  int font_px(int px) const { return std::max(11, static_cast<int>(std::lround(px * height / 720.0))); }
   // Throws InputError naming the option (as `crater render` spells it) and what is allowed.
   void validate() const;
 };

@@ -11,7 +11,7 @@
 
 namespace crater {
 
-ScaleBar::ScaleBar(vtkRenderer* renderer, bool dark_background) {
+ScaleBar::ScaleBar(vtkRenderer* renderer, bool dark_background, int font_px) {
   line_ = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(2);
@@ -31,7 +31,7 @@ ScaleBar::ScaleBar(vtkRenderer* renderer, bool dark_background) {
   label_ = vtkSmartPointer<vtkTextActor>::New();
   label_->GetPositionCoordinate()->SetCoordinateSystemToWorld();
   label_->GetTextProperty()->SetColor(c, c, c);
-  label_->GetTextProperty()->SetFontSize(18);
+  label_->GetTextProperty()->SetFontSize(font_px);
   label_->GetTextProperty()->SetVerticalJustificationToBottom();
   renderer->AddActor(actor_);
   renderer->AddActor2D(label_);

@@ -15,7 +15,7 @@ namespace crater {
 
 class ScaleBar {
  public:
-  ScaleBar(vtkRenderer* renderer, bool dark_background);
+  ScaleBar(vtkRenderer* renderer, bool dark_background, int font_px);  // label size, pixels
   void place(const VisibleRect& shown, const FrameGeometry& g);
   // The round length for a visible width (m): 1, 2 or 5 x 10^k, at most width / 4.
   static double round_length(double visible_width);

@@ -16,12 +16,12 @@ View::View(const RenderOptions& options, int dimension, bool dark_background, co
   // Layers are point clouds without cells, whose bounds VTK does not compute: the
   // frustum culler would drop them. The camera frames the bed itself.
   renderer_->GetCullers()->RemoveAllItems();
-  scale_bar_ = std::make_unique<ScaleBar>(renderer_, dark_background);
+  scale_bar_ = std::make_unique<ScaleBar>(renderer_, dark_background, options_.font_px(18));
   label_ = vtkSmartPointer<vtkTextActor>::New();
   label_->SetInput(label.c_str());
   label_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
   label_->GetPositionCoordinate()->SetValue(0.02, 0.9);
-  label_->GetTextProperty()->SetFontSize(24);
+  label_->GetTextProperty()->SetFontSize(options_.font_px(24));
   label_->GetTextProperty()->SetColor(1 - bg, 1 - bg, 1 - bg);
   renderer_->AddActor2D(label_);
   // The intruder: one mid-grey sphere, whatever the view colours grains by.
@@ -32,7 +32,7 @@ View::View(const RenderOptions& options, int dimension, bool dark_background, co
 
 void View::add_colour_bar(vtkLookupTable* table, const std::string& title) {
   const double* bg = renderer_->GetBackground();
-  colour_bar_ = make_colour_bar(table, title, bg[0] < 0.5);
+  colour_bar_ = make_colour_bar(table, title, bg[0] < 0.5, options_.font_px(18));
   renderer_->AddActor2D(colour_bar_);
 }
 

@@ -41,9 +41,19 @@ VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const Fr
     focal[h] = 0.5 * (r.h0 + r.h1);
     focal[d] = o.camera == CameraMode::follow ? g.axis_point[d] : 0.5 * (s.box_lo[d] + s.box_hi[d]);
     focal[v] = 0.5 * (r.v0 + r.v1);
-    const double size = std::max({r.h1 - r.h0, r.v1 - r.v0, o.camera == CameraMode::follow ? 0.0 : bed_depth_});
     const double view_angle = 30.0;
-    const double distance = 1.6 * size / (2 * std::tan(view_angle * M_PI / 360.0));
+    const double tan_half = std::tan(view_angle * M_PI / 360.0);
+    double distance;
+    if (o.camera == CameraMode::follow) {
+      // The follow window (follow_height D_p high, the picture's aspect) fills the picture
+      // area at the focal plane, as the orthographic views' does.
+      const double band = kTopBand - kBottomBand;
+      distance = 1.02 * std::max((r.v1 - r.v0) / band, (r.h1 - r.h0) / ((1 - kColourBarMargin) * aspect)) / (2 * tan_half);
+    } else {
+      // The whole bed seen from the side and above: its largest extent with room for the
+      // perspective of its depth.
+      distance = 1.6 * std::max({r.h1 - r.h0, r.v1 - r.v0, bed_depth_}) / (2 * tan_half);
+    }
     double dir[3];
     dir[h] = 0.45;
     dir[d] = -0.8;

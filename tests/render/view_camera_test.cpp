@@ -35,6 +35,34 @@ TEST(ViewCamera, FollowKeepsTheIntruderCentred) {
   }
 }
 
+TEST(ViewCamera, FollowIn3dShowsFollowHeightGrainDiameters) {
+  // The whole 3D bed, follow camera: follow_height D_p around the intruder fill the
+  // picture area's height (they filled a third of it, the window framed by its width).
+  Snapshot s;
+  s.dimension = 3;
+  s.box_lo = {0, 0, 0};
+  s.box_hi = {20, 20, 200};
+  for (int z = 0; z < 100; ++z) {
+    const auto i = add_grain(s, 10, 10, 0.5);
+    s.position[3 * i + 2] = 0.5 + z;
+  }
+  const auto intruder = add_grain(s, 10, 10, 2.5, ParticleKind::intruder);
+  s.position[3 * intruder + 2] = 80;
+  RenderOptions o;
+  o.views = {ViewKind::quantity};
+  o.width = 640;
+  o.height = 360;
+  o.camera = CameraMode::follow;
+  FrameRenderer r(o, FrameLabels{});
+  r.render(s);
+  const double d_p = 1.0, half = 0.5 * o.follow_height * d_p;
+  const auto above = pixel_of(r, 0, 10, 10, 80 + half), below = pixel_of(r, 0, 10, 10, 80 - half);
+  const double picture = (ViewCamera::kTopBand - ViewCamera::kBottomBand) * o.height;
+  const double seen = std::abs(above[1] - below[1]);
+  EXPECT_GT(seen, 0.8 * picture) << "follow_height D_p span " << seen << " px of a " << picture << " px picture";
+  EXPECT_LT(seen, 1.2 * picture) << "follow_height D_p span " << seen << " px of a " << picture << " px picture";
+}
+
 TEST(ViewCamera, BedCameraFramesTheBoxWidthAboveTheBottomBand) {
   RenderOptions o;
   o.views = {ViewKind::quantity};
