@@ -15,13 +15,26 @@ Snapshot bed_with_intruder(double intruder_y) {
   add_grain(s, 20, intruder_y, 5, ParticleKind::intruder);
   return s;
 }
+// The quantity view (grains only) in a frame of this size.
+RenderOptions quantity_frame(int width, int height) {
+  RenderOptions o;
+  o.views = {ViewKind::quantity};
+  o.width = width;
+  o.height = height;
+  return o;
+}
+
+Snapshot empty_3d(double x, double y, double z) {
+  Snapshot s;
+  s.dimension = 3;
+  s.box_lo = {0, 0, 0};
+  s.box_hi = {x, y, z};
+  return s;
+}
 }  // namespace
 
 TEST(ViewCamera, FollowKeepsTheIntruderCentred) {
-  RenderOptions o;
-  o.views = {ViewKind::quantity};
-  o.width = 640;
-  o.height = 480;
+  RenderOptions o = quantity_frame(640, 480);
   o.camera = CameraMode::follow;
   FrameRenderer r(o, FrameLabels{});
   const double picture_x = 0.5 * (1 - ViewCamera::kColourBarMargin) * o.width;
@@ -38,20 +51,14 @@ TEST(ViewCamera, FollowKeepsTheIntruderCentred) {
 TEST(ViewCamera, FollowIn3dShowsFollowHeightGrainDiameters) {
   // The whole 3D bed, follow camera: follow_height D_p around the intruder fill the
   // picture area's height (they filled a third of it, the window framed by its width).
-  Snapshot s;
-  s.dimension = 3;
-  s.box_lo = {0, 0, 0};
-  s.box_hi = {20, 20, 200};
+  Snapshot s = empty_3d(20, 20, 200);
   for (int z = 0; z < 100; ++z) {
     const auto i = add_grain(s, 10, 10, 0.5);
     s.position[3 * i + 2] = 0.5 + z;
   }
   const auto intruder = add_grain(s, 10, 10, 2.5, ParticleKind::intruder);
   s.position[3 * intruder + 2] = 80;
-  RenderOptions o;
-  o.views = {ViewKind::quantity};
-  o.width = 640;
-  o.height = 360;
+  RenderOptions o = quantity_frame(640, 360);
   o.camera = CameraMode::follow;
   FrameRenderer r(o, FrameLabels{});
   r.render(s);
@@ -64,10 +71,7 @@ TEST(ViewCamera, FollowIn3dShowsFollowHeightGrainDiameters) {
 }
 
 TEST(ViewCamera, BedCameraFramesTheBoxWidthAboveTheBottomBand) {
-  RenderOptions o;
-  o.views = {ViewKind::quantity};
-  o.width = 640;
-  o.height = 480;
+  RenderOptions o = quantity_frame(640, 480);
   FrameRenderer r(o, FrameLabels{});
   r.render(bed_with_intruder(8));
   const auto left = pixel_of(r, 0, 0, 0), right = pixel_of(r, 0, 40, 0);
@@ -81,10 +85,7 @@ TEST(ViewCamera, BedCameraFramesTheBoxWidthAboveTheBottomBand) {
 TEST(ViewCamera, PerspectiveBedIsNotClipped) {
   // 3D whole bed: 10 x 10 x 20 grains and the intruder above; the near/far planes must
   // keep the corners of the bed and the intruder (layers carry no bounds for VTK to use).
-  Snapshot s;
-  s.dimension = 3;
-  s.box_lo = {0, 0, 0};
-  s.box_hi = {2, 2, 20};
+  Snapshot s = empty_3d(2, 2, 20);
   for (int z = 0; z < 20; ++z)
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 10; ++x) {
@@ -93,10 +94,7 @@ TEST(ViewCamera, PerspectiveBedIsNotClipped) {
       }
   const auto intruder = add_grain(s, 1, 1, 0.5, ParticleKind::intruder);
   s.position[3 * intruder + 2] = 4.5;
-  RenderOptions o;
-  o.views = {ViewKind::quantity};
-  o.width = 640;
-  o.height = 480;
+  RenderOptions o = quantity_frame(640, 480);
   FrameRenderer r(o, FrameLabels{});
   r.render(s);
   const Rgb white{255, 255, 255};
