@@ -25,12 +25,34 @@ constexpr double kIntruderRadiusRatio = 4.0;
 }  // namespace
 
 LammpsSnapshotSource::LammpsSnapshotSource(const std::string& custom_dump, const std::string& local_dump) : custom_(custom_dump) {
+  if (custom_.frame_count() == 0) throw InputError(custom_dump + ": no frames (no ITEM: TIMESTEP)");
   // Check the columns now, so a bad dump fails at open, naming the column.
   for (const char* name : {"id", "type", "x", "y", "z", "vx", "vy", "vz", "radius"}) custom_.column(0, name, kCustomColumns);
   if (local_dump.empty()) {
     for (std::size_t f = 0; f < custom_.frame_count(); ++f) frames_.push_back({f, -1});
-    return;
+  } else {
+    pair_with_local_dump(local_dump);
   }
+  // The reference of the displacements: the first frame rendered.
+  const Snapshot first = read_frame(frames_.front().custom, -1);
+  first_position_.reserve(first.id.size());
+  for (std::size_t i = 0; i < first.id.size(); ++i)
+    first_position_.emplace(first.id[i], std::array<double, 3>{first.position[3 * i], first.position[3 * i + 1],
+                                                               first.position[3 * i + 2]});
+}
+
+std::string LammpsSnapshotSource::missing(const SnapshotFields& needed) const {
+  if (needed.contacts && !local_)
+    return "the contacts, which a dump custom does not hold: dump them too (compute pp all property/local patom1 "
+           "patom2, compute pl all pair/local dist fx fy fz, dump local ... c_pp[1] c_pp[2] c_pl[1] c_pl[2] c_pl[3] "
+           "c_pl[4]) and give that file with --local-dump FILE";
+  if (needed.dissipation)
+    return "each grain's dissipated energy, which LAMMPS does not dump: render it from a crater run (run.h5)";
+  return {};
+}
+
+void LammpsSnapshotSource::pair_with_local_dump(const std::string& local_dump) {
+  const std::string custom_dump = custom_.path();
   local_ = std::make_unique<LammpsDumpFile>(local_dump);
   for (const char* name : {"c_pp[1]", "c_pp[2]", "c_pl[1]", "c_pl[2]", "c_pl[3]", "c_pl[4]"}) local_->column(0, name, kLocalColumns);
   std::unordered_map<std::int64_t, std::size_t> local_by_step;
@@ -45,7 +67,23 @@ LammpsSnapshotSource::LammpsSnapshotSource(const std::string& custom_dump, const
 Snapshot LammpsSnapshotSource::read(std::size_t frame) const {
   if (frame >= frames_.size())
     throw InputError(custom_.path() + ": frame " + std::to_string(frame) + " requested, the dumps have " + std::to_string(frames_.size()));
-  const std::size_t f = frames_[frame].custom;
+  Snapshot s = read_frame(frames_[frame].custom, frames_[frame].local);
+  const std::size_t n = s.particle_count();
+  s.displacement.assign(3 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = first_position_.find(s.id[i]);
+    if (it == first_position_.end()) continue;  // an atom the first frame did not have: no displacement
+    for (int a = 0; a < 3; ++a) {
+      double u = s.position[3 * i + a] - it->second[a];
+      const double length = s.box_hi[a] - s.box_lo[a];
+      if (s.periodic[a] && length > 0) u -= length * std::round(u / length);  // across a periodic side
+      s.displacement[3 * i + a] = u;
+    }
+  }
+  return s;
+}
+
+Snapshot LammpsSnapshotSource::read_frame(std::size_t f, std::ptrdiff_t local) const {
   const LammpsDumpFrameHeader& h = custom_.header(f);
   auto col = [&](const char* name) { return custom_.column(f, name, kCustomColumns); };
   const std::size_t c_id = col("id"), c_x = col("x"), c_y = col("y"), c_z = col("z"), c_vx = col("vx"), c_vy = col("vy"),
@@ -93,7 +131,7 @@ Snapshot LammpsSnapshotSource::read(std::size_t frame) const {
   s.kind.assign(n, ParticleKind::grain);
   for (std::size_t i = 0; i < n; ++i)
     if (s.radius[i] >= kIntruderRadiusRatio * smallest) s.kind[i] = ParticleKind::intruder;
-  if (frames_[frame].local >= 0) read_contacts(static_cast<std::size_t>(frames_[frame].local), s);
+  if (local >= 0) read_contacts(static_cast<std::size_t>(local), s);
   return s;
 }
 

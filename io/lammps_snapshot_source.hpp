@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <array>
+#include <unordered_map>
+
 #include "io/lammps_dump_file.hpp"
 #include "io/snapshot_source.hpp"
 
@@ -21,15 +24,21 @@ class LammpsSnapshotSource : public SnapshotSource {
   explicit LammpsSnapshotSource(const std::string& custom_dump, const std::string& local_dump = "");
 
   std::size_t frame_count() const override { return frames_.size(); }
+  // Displacements are from the dump's first frame (by atom id, nearest periodic image).
   Snapshot read(std::size_t frame) const override;
+  // Contacts only with a dump local; no per-grain dissipated energy.
+  std::string missing(const SnapshotFields& needed) const override;
 
  private:
   struct FramePair { std::size_t custom = 0; std::ptrdiff_t local = -1; };
+  void pair_with_local_dump(const std::string& local_dump);
+  Snapshot read_frame(std::size_t custom_frame, std::ptrdiff_t local_frame) const;  // local -1: none
   void read_contacts(std::size_t local_frame, Snapshot& s) const;
 
   LammpsDumpFile custom_;
   std::unique_ptr<LammpsDumpFile> local_;
   std::vector<FramePair> frames_;
+  std::unordered_map<std::int64_t, std::array<double, 3>> first_position_;  // by atom id, frame 0
 };
 
 }  // namespace crater

@@ -17,6 +17,9 @@ class SnapshotSource {
   // Run attributes as text (scene TOML, derived parameters), empty if unknown
   // (LAMMPS dumps).
   virtual std::string scene_text() const { return {}; }
+  // What of `needed` the frames do not hold, and how to get it; empty when they hold it
+  // all (a crater run archive holds every field a view draws).
+  virtual std::string missing(const SnapshotFields& /*needed*/) const { return {}; }
 };
 
 // path: a run directory (reads DIR/run.h5), a .h5 file, or a LAMMPS `dump custom` file

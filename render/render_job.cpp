@@ -26,6 +26,10 @@ FrameLabels labels_for_source(const SnapshotSource& source, const std::string& f
 
 std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, const FrameProgress& progress) {
   const std::size_t total = source.frame_count();
+  // A view whose field the input lacks would draw an empty picture: say so, before any frame.
+  for (ViewKind v : job.options.views)
+    if (const std::string why = source.missing(view_fields(v, job.options.quantity)); !why.empty())
+      throw InputError(job.input + ": --view " + view_kind_name(v) + " needs " + why);
   // The command line checked that this directory can be made and written.
   const std::filesystem::path parent = std::filesystem::path(job.output).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);

@@ -164,6 +164,41 @@ TEST(LammpsDump, GrainsWithoutContactsAndWithoutOptionalColumns) {
   EXPECT_EQ(s.contact_count(), 0u);
 }
 
+TEST(LammpsDump, DisplacementsFromTheFirstFrameAcrossThePeriodicSide) {
+  ScratchDir dir;
+  // atom 1 crosses x = 1 (periodic) between the frames, atom 2 falls by 0.25 (wall axis y)
+  const std::string second = "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n-0.5 0.5\n";
+  write_text(dir / "m.dump", std::string(kCustomHeader) + "ITEM: ATOMS id type x y z vx vy vz radius\n"
+                                                          "1 1 0.95 0.5 0 0 0 0 0.01\n2 1 0.5 0.75 0 0 0 0 0.01\n" +
+                                 second + "ITEM: ATOMS id type x y z vx vy vz radius\n"
+                                          "2 1 0.5 0.5 0 0 0 0 0.01\n1 1 0.05 0.5 0 0 0 0 0.01\n");
+  LammpsSnapshotSource source((dir / "m.dump").string());
+  const Snapshot first = source.read(0), later = source.read(1);
+  ASSERT_EQ(first.displacement.size(), 6u);
+  for (double u : first.displacement) EXPECT_EQ(u, 0.0);
+  ASSERT_EQ(later.displacement.size(), 6u);
+  // rows come in the dump's order: atom 2 first in the second frame
+  EXPECT_EQ(later.id[0], 2);
+  EXPECT_NEAR(later.displacement[0], 0.0, 1e-15);
+  EXPECT_NEAR(later.displacement[1], -0.25, 1e-15);
+  EXPECT_NEAR(later.displacement[3], 0.1, 1e-15) << "through the periodic side, not -0.9";
+  EXPECT_NEAR(later.displacement[4], 0.0, 1e-15);
+}
+
+TEST(LammpsDump, SaysWhatAViewNeedsThatTheDumpsLack) {
+  ScratchDir dir;
+  write_text(dir / "g.dump", std::string(kCustomHeader) + "ITEM: ATOMS id type x y z vx vy vz radius\n"
+                                                          "1 1 0.1 0.2 0.3 1 2 3 0.1\n2 1 0.5 0.6 0.7 4 5 6 0.1\n");
+  LammpsSnapshotSource source((dir / "g.dump").string());
+  SnapshotFields contacts, dissipation, velocities;
+  contacts.contacts = true;
+  dissipation.dissipation = true;
+  velocities.velocities = velocities.displacements = true;
+  EXPECT_NE(source.missing(contacts).find("--local-dump"), std::string::npos) << source.missing(contacts);
+  EXPECT_NE(source.missing(dissipation).find("run.h5"), std::string::npos) << source.missing(dissipation);
+  EXPECT_EQ(source.missing(velocities), "");
+}
+
 TEST(LammpsDump, MissingColumnIsNamed) {
   ScratchDir dir;
   const fs::path custom = dir / "no_radius.dump";
@@ -185,8 +220,8 @@ TEST(LammpsDump, CutShortAndMalformedDumpsAreRefused) {
   expect_input_error([&] { open_snapshots(cut.string()); }, {cut.string(), "cut short"});
   const fs::path bad = dir / "bad.dump";
   write_text(bad, std::string(kCustomHeader) + "ITEM: ATOMS id type x y z vx vy vz radius\n1 1 0 0 0 0 0 0 0.1\n2 1 0 zero 0 0 0 0 0.1\n");
-  auto source = open_snapshots(bad.string());
-  expect_input_error([&] { source->read(0); }, {bad.string(), "line 11"});
+  // (the first frame is read at open: it is the displacements' reference)
+  expect_input_error([&] { open_snapshots(bad.string()); }, {bad.string(), "line 11"});
   const fs::path unmatched = dir / "other_steps.dump";
   write_text(unmatched, "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ENTRIES\n0\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n-0.5 0.5\n"
                         "ITEM: ENTRIES c_pp[1] c_pp[2] c_pl[1] c_pl[2] c_pl[3] c_pl[4]\n");

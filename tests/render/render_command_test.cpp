@@ -51,3 +51,22 @@ TEST(RenderCommand, BadOptionsExitWithStatus2AndOneLine) {
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST(RenderCommand, AViewTheInputCannotFeedStopsBeforeAnyFrame) {
+  // A LAMMPS dump custom without --local-dump has no contacts: force chains would be an
+  // empty picture. Exit 2, one line naming the view and the fix, no video.
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-render-fields-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "atoms.dump") << "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n"
+                                       "-0.5 0.5\nITEM: ATOMS id type x y z vx vy vz radius\n"
+                                       "1 1 0.3 0.1 0 0 0 0 0.1\n2 1 0.5 0.1 0 0 0 0 0.1\n";
+  const std::string out = (dir / "chains.mp4").string();
+  const Result r = run((dir / "atoms.dump").string() + " --view force-chains -o " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1) << r.output;
+  EXPECT_NE(r.output.find("--view force-chains needs the contacts"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--local-dump"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out + ".part"));
+  std::filesystem::remove_all(dir);
+}
