@@ -113,6 +113,12 @@ int cmd_sweep(const std::vector<std::string>& args) {
     throw InputError("usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR");
   Scene base = load_scene(scene_path);
   if (!base.intruder.present) throw InputError(scene_path + ": a sweep needs an [intruder] section");
+  // In-situ video renders through one off-screen OpenGL context per run, and VTK's OpenGL
+  // layer is not safe to drive from two threads of one process (two at once crashed).
+  if (!base.videos.empty() && jobs > 1)
+    throw InputError("--jobs " + std::to_string(jobs) + ": " + scene_path +
+                     " renders [[video]] in situ, which a sweep does one run at a time; use --jobs 1 (the default "
+                     "then), or render the runs afterwards with crater render DIR, which renders them in parallel");
   const bool ratio = list_opt == "--v0-over-va";
   // One bed and one time step for every run: Hertz takes t_col at the fastest speed.
   auto scene_at = [&](double v) {
@@ -160,7 +166,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
 
   // Small beds: one run per core, one thread each; large beds: one run at a time on all cores.
   const int cores = std::max(1, omp_get_max_threads());
-  if (jobs == 0) jobs = base.grains.count < 4000 ? cores : 1;
+  if (jobs == 0) jobs = base.grains.count < 4000 && base.videos.empty() ? cores : 1;
   jobs = std::min<int>(jobs, static_cast<int>(speeds.size()));
   const int threads_per_run = std::max(1, cores / jobs);
   log.printf("sweep: %zu speeds, %d at a time, %d thread(s) each", speeds.size(), jobs, threads_per_run);

@@ -55,7 +55,8 @@ const std::vector<Command>& commands() {
        "(v0_over_va, v0 (m/s), b_study, b_measured, f_max (N), f_max_over_knd, time_to_peak (s),\n"
        "penetration_depth (m), stop_time (s), max_overlap_over_d, run_time (s)). Both cores are\n"
        "used: small beds run one impact per core, large ones one at a time on all cores\n"
-       "(--jobs N overrides). For Hertz, t_col and dt are taken at the fastest speed.\n"
+       "(--jobs N overrides; a scene with [[video]] runs one impact at a time, its renderer\n"
+       "using both cores). For Hertz, t_col and dt are taken at the fastest speed.\n"
        "Exit status 0 all done, 1 a run failed (its FAILED says why), 2 bad input; Ctrl-C or\n"
        "SIGTERM stops the runs between two steps, starts no new one and exits 130 / 143.\n",
        cmd_sweep},

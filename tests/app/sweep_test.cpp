@@ -90,3 +90,23 @@ TEST(Sweep, FiveSpeedsFromOneBed) {
   for (auto& e : fs::directory_iterator(dir / "cache")) cached += e.path().extension() == ".h5";
   EXPECT_EQ(cached, 1);
 }
+
+TEST(Sweep, WithInSituVideoRunsOneImpactAtATime) {
+  // Two runs rendering at once in one process crashed (VTK's OpenGL layer from two
+  // threads); a scene with [[video]] now runs its impacts one after the other.
+  const fs::path dir = fs::temp_directory_path() / "crater_sweep_video_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "video.toml") << crater::test::read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml")
+                                    << "\n[[video]]\nview = \"force-chains\"\ninterval = 200\nwidth = 160\nheight = 90\n";
+  const std::string base = "CRATER_BED_CACHE='" + (dir / "cache").string() + "' " + CRATER_BINARY + " sweep '" +
+                           (dir / "video.toml").string() + "' --v0-over-va 0.01,0.03 -o '" + (dir / "sweep").string() + "'";
+  ASSERT_EQ(run(base + " > '" + (dir / "out.txt").string() + "' 2>&1"), 0) << crater::test::read_text(dir / "out.txt");
+  EXPECT_NE(crater::test::read_text(dir / "out.txt").find("1 at a time"), std::string::npos);
+  for (const char* r : {"v0va_0.0100", "v0va_0.0300"})
+    EXPECT_GT(fs::file_size(dir / "sweep" / r / "videos" / "force-chains.mp4"), 0u) << r;
+  // asking for two at once is refused before any work, naming the option
+  EXPECT_EQ(run(base + " --jobs 2 > '" + (dir / "jobs.txt").string() + "' 2>&1"), 2);
+  EXPECT_NE(crater::test::read_text(dir / "jobs.txt").find("--jobs 2:"), std::string::npos)
+      << crater::test::read_text(dir / "jobs.txt");
+}
