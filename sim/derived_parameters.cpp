@@ -243,7 +243,32 @@ std::string describe(const Scene& s, const DerivedParameters& p) {
     put("B (measured)     %.6g = t_col(V0) V0 / D_p, t_col(V0) = %.6g s", p.b_measured, p.t_col_at_v0);
   }
   if (p.steps > 0) put("run              %lld steps, %.6g s", static_cast<long long>(p.steps), p.duration);
-  else if (p.has_intruder) put("run              until the intruder rests%s", s.intruder.max_time ? " or max_time" : "");
+  else if (p.has_intruder && s.intruder.max_time)
+    put("run              until the intruder rests or max_time = %.6g s (%lld steps)", *s.intruder.max_time,
+        static_cast<long long>(std::ceil(*s.intruder.max_time / p.dt)));
+  else if (p.has_intruder) put("run              until the intruder rests");
+  // What the run writes and how often, in simulated time too (the longest run's counts
+  // when it is known: a fixed number of steps, or max_time).
+  const double longest = p.steps > 0 ? p.duration : (p.has_intruder && s.intruder.max_time ? *s.intruder.max_time : 0);
+  auto every = [&](std::int64_t steps) {
+    char b[96];
+    std::snprintf(b, sizeof b, "every %lld steps (%.4g ms)", static_cast<long long>(steps), 1e3 * steps * p.dt);
+    return std::string(b);
+  };
+  std::string series = std::string(s.output.intruder_csv && p.has_intruder ? "intruder.csv, " : "") + "wall.csv" +
+                       (s.output.energy_csv ? ", energy.csv" : "");
+  put("series           %s %s", series.c_str(), every(s.output.interval).c_str());
+  if (s.output.hdf5_interval > 0) put("frames           run.h5 %s", every(s.output.hdf5_interval).c_str());
+  if (s.output.vtu_interval > 0) put("frames           vtu/ %s", every(s.output.vtu_interval).c_str());
+  for (const VideoSpec& v : s.videos) {
+    const double per_frame = v.interval * p.dt;  // s simulated per frame
+    char length[160] = "";
+    if (longest > 0)
+      std::snprintf(length, sizeof length, "; up to %lld frames, %.3g s of video", static_cast<long long>(longest / per_frame) + 1,
+                    (std::floor(longest / per_frame) + 1) / v.fps);
+    put("video            videos/%s: %s, %dx%d, a frame %s, %d fps = %.4g ms simulated per s of video%s", v.file.c_str(),
+        v.view.c_str(), v.width, v.height, every(v.interval).c_str(), v.fps, 1e3 * per_frame * v.fps, length);
+  }
   put("memory estimate  %.4g MiB", static_cast<double>(p.memory_bytes) / (1024.0 * 1024.0));
   return o.str();
 }

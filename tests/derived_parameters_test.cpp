@@ -56,6 +56,23 @@ TEST(Derived, InfoPrintsTheStudyNumbers) {
   EXPECT_NE(out.find("e                0.9 (given)"), std::string::npos) << out;
 }
 
+TEST(Derived, InfoPrintsWhatTheRunWritesAndHowOften) {
+  // The demo scene: dt = t_col/50 = 3.6251e-5 s; series every 50 steps, run.h5 every 250,
+  // VTU every 500, two 1280x720 videos a frame every 25 steps at 30 fps, max_time 0.5 s.
+  int status = 0;
+  std::string out = run_capture(std::string(CRATER_BINARY) + " info " + CRATER_SOURCE_DIR + "/scenes/demo_2d_1000.toml", &status);
+  EXPECT_EQ(status, 0) << out;
+  EXPECT_NE(out.find("or max_time = 0.5 s (13793 steps)"), std::string::npos) << out;  // ceil(0.5 / 3.6251e-5)
+  EXPECT_NE(out.find("series           intruder.csv, wall.csv, energy.csv every 50 steps (1.813 ms)"), std::string::npos) << out;
+  EXPECT_NE(out.find("frames           run.h5 every 250 steps (9.063 ms)"), std::string::npos) << out;
+  EXPECT_NE(out.find("frames           vtu/ every 500 steps (18.13 ms)"), std::string::npos) << out;
+  // 30 frames of 0.90627 ms per second of video; 0.5 s / 0.90627 ms = 551.7 -> 552 frames
+  EXPECT_NE(out.find("video            videos/force-chains.mp4: force-chains, 1280x720, a frame every 25 steps "
+                     "(0.9063 ms), 30 fps = 27.19 ms simulated per s of video; up to 552 frames, 18.4 s of video"),
+            std::string::npos)
+      << out;
+}
+
 TEST(Derived, RestitutionRoundTrip) {
   for (double e : {0.1, 0.5, 0.9, 0.99, 1.0}) {
     double m = 0.05, k = 3e5;
