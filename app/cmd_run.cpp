@@ -57,6 +57,9 @@ int cmd_run(const std::vector<std::string>& args) {
   RunArgs a = parse_run_args(args);
   Scene scene = load_scene(a.scene);
   DerivedParameters p = derive_parameters(scene);
+  if (!p.has_intruder && p.steps == 0)  // nothing would end the run: refuse it before the bed is made
+    throw InputError(scene.where("time", "steps") +
+                     ": a scene without an [intruder] needs [time] steps or duration (crater prepare makes its bed)");
   if (a.threads > 0) omp_set_num_threads(a.threads);
   // sinks are built (and their options checked) before anything is written
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);

@@ -71,8 +71,11 @@ struct IntruderSpec {
   double gap_over_dp = 0.05;          // gap above the highest grain under it, in D_p
   double rest_speed = 0.0;            // m/s; 0 = 0.02 V0
   double rest_time = 0.0;             // s; 0 = 50 t_col
-  std::optional<double> max_time;     // s
+  std::optional<double> max_time;     // s after the launch; unset = kDefaultMaxTime
 };
+
+// An impact stops at this time after the launch when [intruder] max_time is not given (s).
+inline constexpr double kDefaultMaxTime = 2.0;
 
 struct BedSpec {
   BedSource source = BedSource::pour;

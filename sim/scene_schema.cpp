@@ -57,7 +57,7 @@ constexpr SceneKey kKeys[] = {
   {"intruder", "gap_over_dp", K::number, "", "0.05", ">= 0", "Gap between the intruder and the highest grain under it at launch, in D_p."},
   {"intruder", "rest_speed", K::number, "m/s", "0.02 V0", "> 0", "The intruder is at rest when slower than this ... (the bed rings after the impact: with e = 0.9 the intruder keeps jiggling at about 1% of V0 long after it has stopped penetrating)"},
   {"intruder", "rest_time", K::number, "s", "50 t_col", "> 0", "... for this long."},
-  {"intruder", "max_time", K::number, "s", "-", "> 0", "Stop the impact at this time even if the intruder moves."},
+  {"intruder", "max_time", K::number, "s", "2", "> 0", "Stop the impact at this time after the launch even if the intruder moves."},
 
   {"bed", "source", K::string, "", "\"pour\"", "\"pour\", \"lammps_data\" or \"checkpoint\"", "Where the initial grains come from."},
   {"bed", "file", K::string, "", "-", "a path, relative to the scene file", "LAMMPS data file (atom_style sphere) or crater checkpoint."},

@@ -43,3 +43,23 @@ TEST(RunGuards, TooFastAnImpactStopsOnTheOverlapGuard) {
   }
   EXPECT_NE(crater::test::read_text(dir / "run" / "log.txt").find("largest overlap"), std::string::npos);
 }
+
+TEST(RunGuards, ASceneWithNothingToEndItIsRefusedBeforeTheBed) {
+  // No intruder (nothing to come to rest) and no [time] steps: crater run refused it only
+  // after preparing the bed, into a run directory with FAILED. Now: exit 2, nothing made.
+  const fs::path dir = fs::temp_directory_path() / "crater_endless_scene_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string scene = crater::test::read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
+  scene = scene.substr(0, scene.find("[intruder]")) + scene.substr(scene.find("[output]"));
+  std::ofstream(dir / "endless.toml") << scene;
+  const std::string cmd = "CRATER_BED_CACHE='" + (dir / "cache").string() + "' " + CRATER_BINARY + " run '" +
+                          (dir / "endless.toml").string() + "' -o '" + (dir / "run").string() + "' -q 2> '" +
+                          (dir / "err.txt").string() + "'";
+  const int status = WEXITSTATUS(std::system(cmd.c_str()));
+  const std::string err = crater::test::read_text(dir / "err.txt");
+  EXPECT_EQ(status, 2) << err;
+  EXPECT_NE(err.find("[time] steps: a scene without an [intruder] needs [time] steps or duration"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  EXPECT_FALSE(fs::exists(dir / "cache")) << "no bed prepared";
+}
