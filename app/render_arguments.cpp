@@ -37,6 +37,8 @@ const char* const kRenderHelp =
     "  --fringe X         photoelastic: fringe stress in units of <sigma1-sigma2> (default 2)\n"
     "  --title TEXT       title on every frame (default: the scene name)\n"
     "  --still FRAME      write frame number FRAME (0-based) as a PNG instead of a video\n"
+    "  --every K          video of every K-th frame of the input, from the first (default 1):\n"
+    "                     K times the simulated time per frame, K times shorter\n"
     "  -o OUT             output file (.mp4, or .png with --still); with several inputs a\n"
     "                     directory that receives NAME.mp4 per run\n"
     "  --supplemental DIR the study's set into DIR/videos/supplemental: pulse-propagation\n"
@@ -120,7 +122,7 @@ RenderCommand parse_render_arguments(const std::vector<std::string>& args) {
   std::vector<ViewKind> views;
   std::vector<std::string> inputs;
   std::string out, supplemental;
-  std::int64_t still = -1;
+  std::int64_t still = -1, every = 1;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -158,7 +160,10 @@ RenderCommand parse_render_arguments(const std::vector<std::string>& args) {
     } else if (a == "--bottom") o.bottom_fraction = number(a, value());
     else if (a == "--fringe") o.fringe = number(a, value());
     else if (a == "--title") o.title = value();
-    else if (a == "--still") {
+    else if (a == "--every") {
+      every = integer(a, value());
+      if (every < 1) throw InputError("--every: must be >= 1 (every K-th frame of the input)");
+    } else if (a == "--still") {
       still = integer(a, value());
       if (still < 0) throw InputError("--still: frame must be >= 0");
     } else if (a == "-o" || a == "--output") out = value();
@@ -190,9 +195,11 @@ RenderCommand parse_render_arguments(const std::vector<std::string>& args) {
     job.output = output;
     job.label = label;
     job.still = still;
+    job.every = every;
     command.jobs.push_back(std::move(job));
   };
 
+  if (still >= 0 && every != 1) throw InputError("--every: not with --still (a still is one frame)");
   const std::string extension = still >= 0 ? ".png" : ".mp4";
   if (!supplemental.empty()) {
     if (still >= 0) throw InputError("--still: not with --supplemental (it makes videos)");

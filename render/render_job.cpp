@@ -1,5 +1,6 @@
 #include "render/render_job.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "render/ffmpeg_video_writer.hpp"
@@ -47,14 +48,16 @@ std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, c
     return 1;
   }
   if (total == 0) throw InputError(job.input + ": has no frames to render");
+  const auto every = static_cast<std::size_t>(std::max<std::int64_t>(1, job.every));
+  const std::size_t frames = (total + every - 1) / every;
   FfmpegVideoWriter writer(job.output, job.options.width, job.options.height, job.options.fps, job.options.preset);
-  for (std::size_t k = 0; k < total; ++k) {
-    renderer.render(source.read(k));
+  for (std::size_t k = 0; k < frames; ++k) {
+    renderer.render(source.read(k * every));
     writer.write(renderer.rgb());
-    if (progress) progress(k + 1, total);
+    if (progress) progress(k + 1, frames);
   }
   writer.close();
-  return total;
+  return frames;
 }
 
 }  // namespace crater

@@ -18,6 +18,7 @@ struct RenderJob {
   std::string label;        // short name for progress lines, e.g. the run directory name
   RenderOptions options;
   std::int64_t still = -1;  // frame index for a PNG still, -1 = video of every frame
+  std::int64_t every = 1;   // video: every this-many-th frame of the input, from the first (>= 1)
 };
 
 // Called after each frame with (frames done, frames in total).

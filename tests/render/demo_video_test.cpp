@@ -61,6 +61,12 @@ TEST(DemoVideos, InSituAndOfflineMp4sAreH264WithEveryFrame) {
                              (dir / "render.txt").string() + "' 2>&1";
   ASSERT_EQ(WEXITSTATUS(std::system(render.c_str())), 0) << crater::test::read_text(dir / "render.txt");
   expect_video(dir / "offline.mp4", 640, 360, steps / 250 + 1);
+  // every second archived frame: half the frames (the first one kept)
+  const std::string every = std::string(CRATER_BINARY) + " render '" + (dir / "run").string() +
+                            "' --view velocity --size 320x180 --every 2 -o '" + (dir / "every2.mp4").string() + "' > '" +
+                            (dir / "every.txt").string() + "' 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(every.c_str())), 0) << crater::test::read_text(dir / "every.txt");
+  expect_video(dir / "every2.mp4", 320, 180, (steps / 250 + 1 + 1) / 2);
   // the study's set beside the in-situ videos, which it must leave as they are
   const std::string supplemental = std::string(CRATER_BINARY) + " render '" + (dir / "run").string() +
                                    "' --supplemental '" + (dir / "run").string() + "' --size 256x144 > '" +

@@ -55,6 +55,14 @@ TEST_F(RenderArguments, OddFrameSizeIsRefused) {
   EXPECT_NE(m.find("even"), std::string::npos) << m;
 }
 
+TEST_F(RenderArguments, EveryKthFrameIsAPositiveCountForVideosOnly) {
+  EXPECT_EQ(parse_render_arguments({run_, "--every", "3", "-o", (root_ / "a.mp4").string()}).jobs.at(0).every, 3);
+  EXPECT_EQ(parse_render_arguments({run_, "-o", (root_ / "a.mp4").string()}).jobs.at(0).every, 1);
+  EXPECT_NE(error_of({run_, "--every", "0", "-o", (root_ / "a.mp4").string()}).find("--every: must be >= 1"), std::string::npos);
+  EXPECT_NE(error_of({run_, "--every", "2", "--still", "1", "-o", (root_ / "a.png").string()}).find("--every: not with --still"),
+            std::string::npos);
+}
+
 TEST_F(RenderArguments, UnknownPresetNamesOptionAndAllowedPresets) {
   const auto m = error_of({run_, "--preset", "quick", "-o", (root_ / "a.mp4").string()});
   EXPECT_NE(m.find("--preset"), std::string::npos) << m;
