@@ -115,6 +115,8 @@ int cmd_analyze(const std::vector<std::string>& args) {
   if (dir.empty()) throw InputError("expected a run or sweep directory: crater analyze DIR");
   if (!(options.confidence > 0 && options.confidence < 1)) throw InputError("--confidence must be in (0, 1)");
   if (!(options.arrival.noise_sigmas > 0)) throw InputError("--sigmas must be > 0");
+  if (!(options.fit_lo < options.fit_hi))
+    throw InputError("--fit-min must be below --fit-max (a V0/V_a range for the peak-force fit)");
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": not a directory");
 
   std::vector<analysis::AnalysisOutput> outputs;

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "analysis/analyze_directory.hpp"
 #include "analysis/csv_table.hpp"
@@ -240,4 +243,18 @@ TEST(Analyze, BadDirectoryIsAnInputError) {
   std::string output;
   EXPECT_EQ(run_command(std::string(CRATER_BINARY) + " analyze " + CRATER_TEST_OUTPUT_DIR, &output), 2) << output;
   EXPECT_NE(output.find("neither a run directory"), std::string::npos);
+}
+
+TEST(Analyze, BadOptionsNameTheOption) {
+  // Checked before the directory is read: exit 2, one line naming the option.
+  const std::string cmd = std::string(CRATER_BINARY) + " analyze " + CRATER_TEST_OUTPUT_DIR;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {" --fit-min 0.5 --fit-max 0.1", "--fit-min must be below --fit-max"},
+      {" --confidence 1.5", "--confidence must be in (0, 1)"},
+      {" --bins 2", "--bins"}};
+  for (const auto& [args, message] : cases) {
+    std::string output;
+    EXPECT_EQ(run_command(cmd + args, &output), 2) << args << ": " << output;
+    EXPECT_NE(output.find(message), std::string::npos) << args << ": " << output;
+  }
 }
