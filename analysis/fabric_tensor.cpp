@@ -103,11 +103,7 @@ std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame) {
         (frame.kind[i] == ParticleKind::intruder || frame.kind[j] == ParticleKind::intruder))
       continue;
     std::array<double, 3> d{};
-    for (int k = 0; k < 3; ++k) {
-      d[k] = frame.position[3 * i + k] - frame.position[3 * j + k];
-      const double length = frame.box_hi[k] - frame.box_lo[k];
-      if (frame.periodic[k] && length > 0) d[k] -= length * std::round(d[k] / length);  // minimum image
-    }
+    for (int k = 0; k < 3; ++k) d[k] = frame.nearest_image(k, frame.position[3 * i + k] - frame.position[3 * j + k]);
     const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     if (!(r > 0)) continue;
     ContactNormalForce cf{{d[0] / r, d[1] / r, d[2] / r}, 0.0};

@@ -48,10 +48,7 @@ RunDirectory load_run_directory(const std::string& dir) {
   run.wall = read_if_present(fs::path(dir) / "wall.csv");
   run.energy = read_if_present(fs::path(dir) / "energy.csv");
   run.summary = read_if_present(fs::path(dir) / "summary.csv");
-  if (std::ifstream failed(fs::path(dir) / "FAILED"); failed) {
-    std::getline(failed, run.failed);
-    if (run.failed.empty()) run.failed = "(no reason given)";
-  }
+  run.failed = stop_reason(dir);
   if (run.summary && run.summary->rows() == 1 && run.summary->has("v0_over_va"))
     p.v0_over_va = run.summary->column("v0_over_va")[0];  // as the run measured it
   return run;
@@ -59,6 +56,14 @@ RunDirectory load_run_directory(const std::string& dir) {
 
 bool is_sweep_directory(const std::string& dir) { return fs::exists(fs::path(dir) / "sweep.csv"); }
 bool is_run_directory(const std::string& dir) { return fs::exists(fs::path(dir) / "intruder.csv"); }
+
+std::string stop_reason(const std::string& dir) {
+  std::ifstream failed(fs::path(dir) / "FAILED");
+  if (!failed) return {};
+  std::string why;
+  std::getline(failed, why);
+  return why.empty() ? "(no reason given)" : why;
+}
 
 std::vector<std::string> sweep_runs(const std::string& dir) {
   std::vector<std::string> out;

@@ -42,6 +42,9 @@ RunDirectory load_run_directory(const std::string& dir);
 
 bool is_sweep_directory(const std::string& dir);  // has sweep.csv
 bool is_run_directory(const std::string& dir);    // has intruder.csv
+// The first line of DIR/FAILED (a run that stopped early: a guard, a failed output, a
+// signal), "(no reason given)" for an empty one, "" when there is none.
+std::string stop_reason(const std::string& dir);
 
 // Run sub-directories of a sweep, sorted by name.
 std::vector<std::string> sweep_runs(const std::string& dir);

@@ -44,14 +44,13 @@ int cmd_prepare(const std::vector<std::string>& args) {
   write_text_file(dir + "/scene.toml", scene.source_text);
   RunLog log(dir + "/log.txt", quiet);
   log.line(describe(scene, p));
-  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, dir.c_str());
+  log_cleared(log, cleared, dir);
   BedReport rep;
   std::unique_ptr<Engine> engine;
   try {
     engine = prepare_bed(scene, p, log, rep);
   } catch (const RunError& e) {  // a guard, or Ctrl-C / SIGTERM: no bed file that could pass for one
-    log.printf("prepare stopped: %s; no bed written", e.what());
-    write_text_file(dir + "/FAILED", std::string(e.what()) + "\n");
+    record_stop(log, dir, "prepare", e.what(), "; no bed written");
     throw;
   }
   log.line(describe(rep));

@@ -9,11 +9,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "analysis/run_directory.hpp"
 #include "app/command.hpp"
 #include "app/render_arguments.hpp"
 #include "io/snapshot_source.hpp"
@@ -189,9 +189,7 @@ void note_stopped_runs(const RenderCommand& command) {
     fs::path dir(job.input);
     if (!fs::is_directory(dir)) dir = dir.parent_path();
     if (!seen.insert(dir.string()).second) continue;
-    std::ifstream failed(dir / "FAILED");
-    std::string why;
-    if (failed && std::getline(failed, why))
+    if (const std::string why = analysis::stop_reason(dir.string()); !why.empty())
       std::fprintf(stderr, "crater render: note: %s stopped early (FAILED: %s); its frames end there\n",
                    dir.string().c_str(), why.c_str());
   }

@@ -68,15 +68,14 @@ int cmd_run(const std::vector<std::string>& args) {
   write_text_file(a.dir + "/scene.toml", scene.source_text);
   RunLog log(a.dir + "/log.txt", a.quiet);
   log.line(describe(scene, p));
-  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, a.dir.c_str());
+  log_cleared(log, cleared, a.dir);
   log.printf("threads          %d", omp_get_max_threads());
 
   std::unique_ptr<Engine> engine;
   try {
     engine = obtain_bed(scene, p, log);
   } catch (const RunError& e) {
-    log.printf("run stopped: %s", e.what());
-    write_text_file(a.dir + "/FAILED", std::string(e.what()) + "\n");
+    record_stop(log, a.dir, "run", e.what());
     std::fprintf(stderr, "crater run: %s\n", e.what());
     return kExitRunFailed;
   }

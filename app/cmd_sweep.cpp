@@ -78,12 +78,6 @@ std::vector<double> parse_list(const std::string& opt, const std::string& text) 
   return out;
 }
 
-std::string run_name(double v, bool ratio) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, ratio ? "v0va_%.4f" : "v0_%.4g", v);
-  return buf;
-}
-
 }  // namespace
 
 int cmd_sweep(const std::vector<std::string>& args) {
@@ -153,7 +147,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
   write_text_file(dir + "/scene.toml", base.source_text);
   RunLog log(dir + "/log.txt");
   log.line(describe(scenes.front(), params.front()));
-  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, dir.c_str());
+  log_cleared(log, cleared, dir);
   std::unique_ptr<Engine> bed_engine;
   try {
     bed_engine = obtain_bed(scenes.front(), params.front(), log);
@@ -181,12 +175,12 @@ int cmd_sweep(const std::vector<std::string>& args) {
     for (;;) {
       const std::size_t k = next++;
       if (k >= speeds.size()) return;
-      const std::string sub = dir + "/" + run_name(speeds[k], ratio);
+      const std::string sub = dir + "/" + sweep_run_name(speeds[k], ratio);
       if (interrupt_signal()) {  // not started: no directory that could pass for a run
         errors[k] = "not run: the sweep was interrupted";
         std::lock_guard<std::mutex> lock(log_mutex);
         ++done;
-        log.printf("[%d/%zu] %s: %s", done.load(), speeds.size(), run_name(speeds[k], ratio).c_str(), errors[k].c_str());
+        log.printf("[%d/%zu] %s: %s", done.load(), speeds.size(), sweep_run_name(speeds[k], ratio).c_str(), errors[k].c_str());
         continue;
       }
       try {
@@ -202,10 +196,10 @@ int cmd_sweep(const std::vector<std::string>& args) {
       std::lock_guard<std::mutex> lock(log_mutex);
       ++done;
       if (errors[k].empty())
-        log.printf("[%d/%zu] %s: F_max = %.6g N, penetration %.4g m, %s, %.1f s", done.load(), speeds.size(), run_name(speeds[k], ratio).c_str(),
+        log.printf("[%d/%zu] %s: F_max = %.6g N, penetration %.4g m, %s, %.1f s", done.load(), speeds.size(), sweep_run_name(speeds[k], ratio).c_str(),
                    results[k].f_max, results[k].penetration_depth, results[k].rested ? "at rest" : "limit", results[k].wall_seconds);
       else
-        log.printf("[%d/%zu] %s: FAILED: %s", done.load(), speeds.size(), run_name(speeds[k], ratio).c_str(), errors[k].c_str());
+        log.printf("[%d/%zu] %s: FAILED: %s", done.load(), speeds.size(), sweep_run_name(speeds[k], ratio).c_str(), errors[k].c_str());
     }
   };
   std::vector<std::thread> pool;

@@ -43,9 +43,8 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   } catch (const std::exception& e) {
     // A guard (RunError), or an output failing mid-run (ffmpeg, a full disk): either way the
     // directory must not look like a finished run.
-    log.printf("run stopped: %s", e.what());
+    record_stop(log, dir, "run", e.what());
     log_overlap(log, engine);
-    write_text_file(dir + "/FAILED", std::string(e.what()) + "\n");
     throw;
   }
   log.line(summary_line(sum));

@@ -1,5 +1,6 @@
 #include "app/run_directory.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -56,8 +57,7 @@ std::size_t clear_previous_outputs(const std::string& dir_name) {
   // a sweep's runs (v0va_0.0300/, v0_12/): whole, with their scene and log, then the directory
   std::vector<fs::path> runs;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string n = e.path().filename().string();
-    if (e.is_directory(ec) && (n.rfind("v0va_", 0) == 0 || n.rfind("v0_", 0) == 0) && holds_crater_run(e.path()))
+    if (e.is_directory(ec) && is_sweep_run_name(e.path().filename().string()) && holds_crater_run(e.path()))
       runs.push_back(e.path());
   }
   for (const auto& r : runs) {
@@ -87,6 +87,23 @@ void write_text_file(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   if (!f) throw InputError(path + ": cannot write");
   f << text;
+}
+
+std::string sweep_run_name(double v, bool ratio) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ratio ? "v0va_%.4f" : "v0_%.4g", v);
+  return buf;
+}
+
+bool is_sweep_run_name(const std::string& name) { return name.rfind("v0va_", 0) == 0 || name.rfind("v0_", 0) == 0; }
+
+void log_cleared(RunLog& log, std::size_t cleared, const std::string& dir) {
+  if (cleared) log.printf("run directory: removed %zu files of an earlier run in %s", cleared, dir.c_str());
+}
+
+void record_stop(RunLog& log, const std::string& dir, const char* what, const std::string& why, const char* note) {
+  log.printf("%s stopped: %s%s", what, why.c_str(), note);
+  write_text_file(dir + "/FAILED", why + "\n");
 }
 
 }  // namespace crater

@@ -3,6 +3,7 @@
 // checked writable, and given the resolved scene.
 #include <string>
 
+#include "sim/run_log.hpp"
 #include "sim/scene.hpp"
 
 namespace crater {
@@ -20,5 +21,16 @@ std::size_t prepare_run_directory(const std::string& dir, const char* option = "
 // DIR/log.txt show an earlier crater command. Returns the number of files removed.
 std::size_t clear_previous_outputs(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);
+
+// A sweep's run directory for impact speed v: v0va_0.0300 (v = V0/V_a) or v0_12 (m/s);
+// and whether a name is one (clear_previous_outputs removes a sweep's earlier runs).
+std::string sweep_run_name(double v, bool ratio);
+bool is_sweep_run_name(const std::string& name);
+
+// The log's line for what prepare_run_directory cleared (nothing when it cleared nothing).
+void log_cleared(RunLog& log, std::size_t cleared, const std::string& dir);
+// A run or a bed preparation that stopped early: "WHAT stopped: WHY[NOTE]" in the log, and
+// WHY in DIR/FAILED, so that the directory cannot pass for a finished one.
+void record_stop(RunLog& log, const std::string& dir, const char* what, const std::string& why, const char* note = "");
 
 }  // namespace crater

@@ -73,12 +73,7 @@ Snapshot LammpsSnapshotSource::read(std::size_t frame) const {
   for (std::size_t i = 0; i < n; ++i) {
     const auto it = first_position_.find(s.id[i]);
     if (it == first_position_.end()) continue;  // an atom the first frame did not have: no displacement
-    for (int a = 0; a < 3; ++a) {
-      double u = s.position[3 * i + a] - it->second[a];
-      const double length = s.box_hi[a] - s.box_lo[a];
-      if (s.periodic[a] && length > 0) u -= length * std::round(u / length);  // across a periodic side
-      s.displacement[3 * i + a] = u;
-    }
+    for (int a = 0; a < 3; ++a) s.displacement[3 * i + a] = s.nearest_image(a, s.position[3 * i + a] - it->second[a]);
   }
   return s;
 }
@@ -169,9 +164,7 @@ void LammpsSnapshotSource::read_contacts(std::size_t lf, Snapshot& s) const {
     if (overlap <= 0) continue;  // a neighbour pair within the cutoff, not touching
     double d[3], f[3];
     for (int a = 0; a < 3; ++a) {
-      d[a] = s.position[3 * i + a] - s.position[3 * j + a];
-      const double length = s.box_hi[a] - s.box_lo[a];
-      if (s.periodic[a] && length > 0) d[a] -= length * std::round(d[a] / length);
+      d[a] = s.nearest_image(a, s.position[3 * i + a] - s.position[3 * j + a]);
       f[a] = row[c_f[a]] + (has_tangential ? row[c_t[a]] : 0.0);
     }
     const double r_ij = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);

@@ -70,14 +70,19 @@ FfmpegVideoWriter::~FfmpegVideoWriter() {
   // Not closed: an exception is on its way (or the caller gave up), so the video is not
   // finished, and no file may pass for one that is.
   if (pid_ >= 0) {
-    if (stdin_fd_ >= 0) ::close(stdin_fd_);
-    stdin_fd_ = -1;
-    int status = 0;
-    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
-    pid_ = -1;
+    (void)end_input_and_wait();
     std::remove(part_path_.c_str());
   }
   if (!stderr_path_.empty()) std::remove(stderr_path_.c_str());
+}
+
+int FfmpegVideoWriter::end_input_and_wait() {
+  if (stdin_fd_ >= 0) ::close(stdin_fd_);
+  stdin_fd_ = -1;
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
+  pid_ = -1;
+  return status;
 }
 
 std::string FfmpegVideoWriter::stderr_tail() const {
@@ -102,11 +107,7 @@ void FfmpegVideoWriter::write(const std::vector<std::uint8_t>& rgb) {
     if (n < 0) {
       if (errno == EINTR) continue;
       const int e = errno;
-      ::close(stdin_fd_);
-      stdin_fd_ = -1;
-      int status = 0;
-      waitpid(pid_, &status, 0);
-      pid_ = -1;
+      (void)end_input_and_wait();
       std::remove(part_path_.c_str());
       throw std::runtime_error("video " + path_ + ": ffmpeg stopped reading (" + std::strerror(e) + "): " + stderr_tail());
     }
@@ -117,11 +118,7 @@ void FfmpegVideoWriter::write(const std::vector<std::uint8_t>& rgb) {
 
 void FfmpegVideoWriter::close() {
   if (pid_ < 0) return;
-  if (stdin_fd_ >= 0) ::close(stdin_fd_);
-  stdin_fd_ = -1;
-  int status = 0;
-  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
-  pid_ = -1;
+  const int status = end_input_and_wait();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     const std::string how = WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WTERMSIG(status));

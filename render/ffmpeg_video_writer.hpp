@@ -39,6 +39,7 @@ class FfmpegVideoWriter {
 
  private:
   std::string stderr_tail() const;
+  int end_input_and_wait();  // closes ffmpeg's stdin, waits for it to exit; its wait status
   std::string path_, part_path_;
   int width_, height_;
   int stdin_fd_ = -1;

@@ -7,12 +7,7 @@
 namespace crater {
 
 void FrameGeometry::minimum_image(const Snapshot& s, const double* a, const double* b, double out[3]) const {
-  for (int k = 0; k < 3; ++k) {
-    double d = b[k] - a[k];
-    const double length = s.box_hi[k] - s.box_lo[k];
-    if (s.periodic[k] && length > 0) d -= length * std::round(d / length);
-    out[k] = d;
-  }
+  for (int k = 0; k < 3; ++k) out[k] = s.nearest_image(k, b[k] - a[k]);
 }
 
 void compute_frame_geometry(const Snapshot& s, double slab, FrameGeometry& g) {
@@ -46,10 +41,7 @@ void compute_frame_geometry(const Snapshot& s, double slab, FrameGeometry& g) {
     const double half = 0.5 * slab * g.d_p;
     for (std::size_t i = 0; i < n; ++i) {
       if (static_cast<std::int64_t>(i) == g.intruder) continue;
-      double d = s.position[3 * i + g.depth] - g.axis_point[g.depth];
-      const double length = s.box_hi[g.depth] - s.box_lo[g.depth];
-      if (s.periodic[g.depth] && length > 0) d -= length * std::round(d / length);
-      g.visible[i] = std::abs(d) <= half;
+      g.visible[i] = std::abs(s.nearest_image(g.depth, s.position[3 * i + g.depth] - g.axis_point[g.depth])) <= half;
     }
   }
 }

@@ -7,6 +7,15 @@
 
 namespace crater {
 
+namespace {
+// The height (m) a view must show for the rectangle r to fill the picture area: between
+// the text bands, left of the colour bar, with 2% to spare.
+double fitting_height(const VisibleRect& r, double aspect) {
+  const double band = ViewCamera::kTopBand - ViewCamera::kBottomBand;
+  return 1.02 * std::max((r.v1 - r.v0) / band, (r.h1 - r.h0) / ((1 - ViewCamera::kColourBarMargin) * aspect));
+}
+}  // namespace
+
 VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const FrameGeometry& g,
                               const RenderOptions& o, double aspect) {
   const int h = g.horizontal, v = g.vertical, d = g.depth;
@@ -47,8 +56,7 @@ VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const Fr
     if (o.camera == CameraMode::follow) {
       // The follow window (follow_height D_p high, the picture's aspect) fills the picture
       // area at the focal plane, as the orthographic views' does.
-      const double band = kTopBand - kBottomBand;
-      distance = 1.02 * std::max((r.v1 - r.v0) / band, (r.h1 - r.h0) / ((1 - kColourBarMargin) * aspect)) / (2 * tan_half);
+      distance = fitting_height(r, aspect) / (2 * tan_half);
     } else {
       // The whole bed seen from the side and above: its largest extent with room for the
       // perspective of its depth.
@@ -82,8 +90,7 @@ VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const Fr
   // Orthographic: fit the rectangle in the picture area of the viewport, left of the
   // colour bar and between the bottom and top bands kept for text.
   const double width = r.h1 - r.h0, height = r.v1 - r.v0;
-  const double band = kTopBand - kBottomBand;
-  const double visible_height = 1.02 * std::max(height / band, width / ((1 - kColourBarMargin) * aspect));
+  const double visible_height = fitting_height(r, aspect);
   const double visible_width = visible_height * aspect;
   const double half_height = 0.5 * visible_height;
   double focal[3] = {0, 0, 0};

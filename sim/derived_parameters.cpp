@@ -193,10 +193,6 @@ DerivedParameters derive_parameters(const Scene& s) {
   return p;
 }
 
-namespace {
-double max_time(const Scene& s) { return s.intruder.max_time ? *s.intruder.max_time : kDefaultMaxTime; }
-}  // namespace
-
 std::string describe(const Scene& s, const DerivedParameters& p) {
   std::ostringstream o;
   char line[512];
@@ -248,12 +244,12 @@ std::string describe(const Scene& s, const DerivedParameters& p) {
   }
   if (p.steps > 0) put("run              %lld steps, %.6g s", static_cast<long long>(p.steps), p.duration);
   else if (p.has_intruder)
-    put("run              until the intruder rests or max_time = %.6g s%s (%lld steps)", max_time(s),
-        s.intruder.max_time ? "" : ", its default", static_cast<long long>(std::ceil(max_time(s) / p.dt)));
+    put("run              until the intruder rests or max_time = %.6g s%s (%lld steps)", s.intruder.time_limit(),
+        s.intruder.max_time ? "" : ", its default", static_cast<long long>(std::ceil(s.intruder.time_limit() / p.dt)));
   else
     put("run              none: no [intruder] and no [time] steps or duration (crater prepare only)");
   // What the run writes and how often, in simulated time too (the longest run's counts).
-  const double longest = p.steps > 0 ? p.duration : (p.has_intruder ? max_time(s) : 0);
+  const double longest = p.steps > 0 ? p.duration : (p.has_intruder ? s.intruder.time_limit() : 0);
   auto every = [&](std::int64_t steps) {
     char b[96];
     std::snprintf(b, sizeof b, "every %lld steps (%.4g ms)", static_cast<long long>(steps), 1e3 * steps * p.dt);

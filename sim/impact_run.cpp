@@ -33,7 +33,7 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
   if (total == 0) {
     if (!out.intruder)
       throw InputError(s.where("time", "steps") + ": a scene without an intruder needs [time] steps or duration");
-    time_limit = s.intruder.max_time ? *s.intruder.max_time : kDefaultMaxTime;
+    time_limit = s.intruder.time_limit();
     rest_speed = s.intruder.rest_speed > 0 ? s.intruder.rest_speed : 0.02 * p.v0;
     rest_time = s.intruder.rest_time > 0 ? s.intruder.rest_time : 50.0 * p.t_col;
     log.printf("stop when the intruder is slower than %.4g m/s for %.4g s, or at t = %.4g s after launch", rest_speed,

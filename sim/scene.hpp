@@ -61,6 +61,9 @@ struct TimeSpec {
   bool allow_unstable = false;
 };
 
+// An impact stops at this time after the launch when [intruder] max_time is not given (s).
+inline constexpr double kDefaultMaxTime = 2.0;
+
 struct IntruderSpec {
   bool present = false;
   std::optional<double> diameter;     // m
@@ -72,10 +75,8 @@ struct IntruderSpec {
   double rest_speed = 0.0;            // m/s; 0 = 0.02 V0
   double rest_time = 0.0;             // s; 0 = 50 t_col
   std::optional<double> max_time;     // s after the launch; unset = kDefaultMaxTime
+  double time_limit() const { return max_time ? *max_time : kDefaultMaxTime; }  // s after the launch
 };
-
-// An impact stops at this time after the launch when [intruder] max_time is not given (s).
-inline constexpr double kDefaultMaxTime = 2.0;
 
 struct BedSpec {
   BedSource source = BedSource::pour;

@@ -3,6 +3,7 @@
 // Dimension-free: every vector is stored as 3 doubles (z = 0 in 2D) so that sinks need
 // no template parameter. SI units throughout.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,6 +59,12 @@ struct Snapshot {
 
   std::size_t particle_count() const { return id.size(); }
   std::size_t contact_count() const { return contact_i.size(); }
+  // A separation d (m) along axis, brought to its nearest periodic image where that axis
+  // is periodic (unchanged otherwise).
+  double nearest_image(int axis, double d) const {
+    const double length = box_hi[axis] - box_lo[axis];
+    return periodic[axis] && length > 0 ? d - length * std::round(d / length) : d;
+  }
 };
 
 }  // namespace crater

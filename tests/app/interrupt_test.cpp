@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "tests/read_text.hpp"
+#include "tests/render/ffprobe.hpp"
 
 namespace fs = std::filesystem;
 
@@ -79,10 +80,9 @@ TEST(Interrupt, SigtermStopsBetweenStepsWithEveryOutputClosed) {
   EXPECT_EQ(std::count(row.begin(), row.end(), ','), 10) << row;
   // the video is finished: ffprobe counts its frames (at least the one at the launch)
   const fs::path mp4 = dir / "run" / "videos" / "force-chains.mp4";
-  const std::string probe = "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
-                            "-of csv=p=0 '" + mp4.string() + "' > '" + (dir / "probe.txt").string() + "' 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(probe.c_str())), 0) << crater::test::read_text(dir / "probe.txt");
-  EXPECT_GE(std::atoi(crater::test::read_text(dir / "probe.txt").c_str()), 2) << crater::test::read_text(dir / "probe.txt");
+  const auto video = crater::test::ffprobe(mp4.string());
+  ASSERT_TRUE(video.count("nb_read_frames")) << "ffprobe cannot read " << mp4;
+  EXPECT_GE(std::stoi(video.at("nb_read_frames")), 2);
 }
 
 TEST(Interrupt, SigintExitsWith130) {
