@@ -73,10 +73,9 @@ void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings&
   const double bed_height = run.intruder.height[0] - p.intruder_diameter / 2 - p.launch_gap;
   const double travel = a.time ? *a.time - impact : NAN;
   const double speed = a.time && travel > 0 ? bed_height / travel : NAN;
-  // The study compares with V_a = sqrt(k_n/m_g) read as m/s; the wave speed of a grain
-  // chain, D_p times that rate, is the dimensionally consistent reference (crater info
-  // prints both).
-  const double grain_wave_speed = p.d_p * p.v_a;
+  // The study compares with V_a = sqrt(k_n/m_g) (m_g per unit area); the wave speed of a
+  // grain chain scales as D_p sqrt(k_n/m) (crater info prints both).
+  const double grain_wave_speed = p.grain_speed;
   out.table("wall_arrival.csv",
             {"impact_time_s", "arrival_time_s", "travel_time_s", "baseline_N", "baseline_sigma_N", "threshold_N",
              "noise_sigmas", "bed_height_m", "propagation_speed_m_per_s", "v_a_m_per_s", "speed_over_va",

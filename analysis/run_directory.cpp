@@ -28,6 +28,7 @@ RunDirectory load_run_directory(const std::string& dir) {
   RunParameters& p = run.parameters;
   p.dimension = scene.dimension;
   p.v_a = d.v_a;
+  p.grain_speed = d.grain_speed;
   p.v0 = d.v0;
   p.v0_over_va = d.v0_over_va;
   p.d_p = d.d_p;

@@ -13,6 +13,7 @@ namespace crater::analysis {
 struct RunParameters {
   int dimension = 2;
   double v_a = 0;                 // m/s, the study's acoustic speed scale
+  double grain_speed = 0;         // m/s, D_p sqrt(k_n/m): the wave-speed scale of a grain chain
   double v0 = 0, v0_over_va = 0;  // m/s
   double force_scale = 0;         // N: k_n D_p (Hooke) or k_n D_p^2 (Hertz), for F/(k_n D)
   double d_p = 0;                 // m

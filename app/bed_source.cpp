@@ -26,7 +26,7 @@ std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, R
     return e;
   }
   std::string path = s.bed.file;
-  if (s.bed.source == BedSource::pour) {
+  if (s.bed.source == BedSource::pour || s.bed.source == BedSource::pack) {
     path = bed_cache_dir() + "/" + hash + ".h5";
     if (!std::filesystem::exists(path)) {
       log.printf("bed: not in the cache (%s); preparing it", path.c_str());

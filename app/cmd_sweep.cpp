@@ -18,49 +18,12 @@
 #include "app/impact.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_sinks.hpp"
+#include "app/scene_text.hpp"
 #include "sim/run_setup.hpp"
 
 namespace crater {
 
 namespace {
-
-// The scene text with `key = value` in [section], replacing any of the keys in `drop`
-// there (a run directory's scene.toml must reproduce that run on its own).
-std::string with_key(const std::string& text, const std::string& section, const std::string& key, const std::string& value,
-                     const std::vector<std::string>& drop) {
-  std::istringstream in(text);
-  std::ostringstream out;
-  std::string line, current;
-  bool placed = false;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line[first] == '[') {
-      const auto close = line.find(']', first);
-      current = close == std::string::npos ? "" : line.substr(first + 1, close - first - 1);
-      out << line << '\n';
-      if (current == section && !placed) {
-        out << key << " = " << value << "   # set by crater sweep\n";
-        placed = true;
-      }
-      continue;
-    }
-    if (current == section && first != std::string::npos) {
-      const auto eq = line.find('=');
-      std::string k = eq == std::string::npos ? "" : line.substr(first, eq - first);
-      while (!k.empty() && (k.back() == ' ' || k.back() == '\t')) k.pop_back();
-      if (std::find(drop.begin(), drop.end(), k) != drop.end()) continue;
-    }
-    out << line << '\n';
-  }
-  if (!placed) out << "\n[" << section << "]\n" << key << " = " << value << "   # set by crater sweep\n";
-  return out.str();
-}
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 std::vector<double> parse_list(const std::string& opt, const std::string& text) {
   std::vector<double> out;
@@ -137,9 +100,9 @@ int cmd_sweep(const std::vector<std::string>& args) {
   for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
   std::vector<std::string> run_text;
   for (double v : speeds) {
-    std::string text = with_key(base.source_text, "intruder", ratio ? "v0_over_va" : "v0", number_text(v), {"v0", "v0_over_va"});
+    std::string text = with_key(base.source_text, "intruder", ratio ? "v0_over_va" : "v0", number_text(v), {"v0", "v0_over_va"}, "crater sweep");
     if (base.time.reference_speed)
-      text = with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"});
+      text = with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"}, "crater sweep");
     run_text.push_back(text);
   }
 

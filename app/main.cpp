@@ -23,15 +23,20 @@ const std::vector<Command>& commands() {
        "two-grain collision at V0, the grain count, the box and an estimate of the memory.\n"
        "Writes nothing. Exit status 2 on a bad scene, with one line naming the key.\n",
        cmd_info},
-      {"prepare", "pour and settle a scene's bed, verify it is static, save it",
-       "usage: crater prepare SCENE.toml -o DIR [--threads N] [--quiet]\n\n"
-       "Pours the scene's grains in [bed] layers under gravity (friction [bed] pour_mu), settles\n"
-       "them (FIRE relaxation, then the real contact law alone), and checks the bed: 10000\n"
-       "undisturbed steps with the real law in which no grain may move more than 1e-6 D_p.\n"
-       "Reports the bed height (D_p), packing fraction, mean force and torque per grain\n"
-       "relative to its weight, kinetic energy and the preparation time. Writes DIR/log.txt,\n"
-       "DIR/scene.toml, DIR/bed.data (LAMMPS data file), DIR/bed.h5 (checkpoint, also cached).\n"
-       "Exit status 1 if the check fails; 130 / 143 on Ctrl-C / SIGTERM (DIR/FAILED, no bed).\n",
+      {"prepare", "pour or pack and settle a scene's bed, verify it is static, save it",
+       "usage: crater prepare SCENE.toml -o DIR [--seeds LIST] [--threads N] [--quiet]\n\n"
+       "Makes the scene's bed: poured in [bed] layers under gravity (friction [bed] pour_mu), or,\n"
+       "with [bed] source = \"pack\", packed at random to [bed] packing_fraction; then settles it\n"
+       "(FIRE relaxation, then the real contact law alone) and checks it: 10000 undisturbed steps\n"
+       "with the real law in which no grain may move more than 1e-6 D_p. Reports the bed height\n"
+       "(D_p), packing fraction, coordination number, the normal-force anisotropy a_n and its\n"
+       "direction theta_f, mean force and torque per grain relative to its weight, kinetic energy\n"
+       "and the preparation time. Writes DIR/log.txt, DIR/scene.toml, DIR/bed.data (LAMMPS data\n"
+       "file), DIR/bed.h5 (checkpoint, also cached), DIR/bed_report.csv (the report, one row).\n"
+       "--seeds LIST (e.g. 1,2,3 or 1-5): one bed per seed ([grains] seed), realisations of the\n"
+       "same protocol, each in DIR/seed-K/ and cached by its own hash, and DIR/beds.csv with\n"
+       "one row per seed.\n"
+       "Exit status 1 if a check fails; 130 / 143 on Ctrl-C / SIGTERM (DIR/FAILED, no bed).\n",
        cmd_prepare},
       {"run", "run a scene into a run directory",
        "usage: crater run SCENE.toml -o DIR [--threads N] [--quiet]\n\n"

@@ -12,10 +12,11 @@ namespace crater {
 namespace {
 
 using RealField = std::pair<const char*, double DerivedParameters::*>;
-constexpr std::array<RealField, 29> kRealFields{{
+constexpr std::array<RealField, 32> kRealFields{{
     {"d_p", &DerivedParameters::d_p},
     {"d_max", &DerivedParameters::d_max},
     {"density", &DerivedParameters::density},
+    {"m_smallest", &DerivedParameters::m_smallest},
     {"m_g", &DerivedParameters::m_g},
     {"m_eff", &DerivedParameters::m_eff},
     {"r_eff", &DerivedParameters::r_eff},
@@ -32,8 +33,10 @@ constexpr std::array<RealField, 29> kRealFields{{
     {"dt_stable", &DerivedParameters::dt_stable},
     {"stiffness_scale", &DerivedParameters::stiffness_scale},
     {"v_a", &DerivedParameters::v_a},
+    {"grain_speed", &DerivedParameters::grain_speed},
     {"v0", &DerivedParameters::v0},
     {"v0_over_va", &DerivedParameters::v0_over_va},
+    {"v0_over_grain_speed", &DerivedParameters::v0_over_grain_speed},
     {"intruder_diameter", &DerivedParameters::intruder_diameter},
     {"intruder_mass", &DerivedParameters::intruder_mass},
     {"beta", &DerivedParameters::beta},

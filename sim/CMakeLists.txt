@@ -11,6 +11,7 @@ add_library(crater_sim
   run_log.cpp
   impact_run.cpp
   bed_preparation.cpp
+  random_packing.cpp
   bed_hash.cpp
   interrupt.cpp
 )

@@ -22,9 +22,9 @@ std::string bed_hash(const Scene& s, const DerivedParameters& p) {
   // added after v2 beds were cached: only scenes that set it hash differently
   if (s.bed.pour_mu) o << "|pour_mu=" << *s.bed.pour_mu;
   if (s.contact.full_step_dashpot) o << "|dashpot=full_step";  // only when set: other cached beds stay valid
-  // and the round-off floor of the settling target, only where it replaces 1e-9
-  const double target = settle_force_target(settle_force_floor(s, p, estimated_bed_height(s, grains_of_scene(s, p))));
-  if (target > 1e-9) o << "|settle_target=" << target;
+  if (s.bed.source == BedSource::pack) o << "|pack-v1=" << s.bed.packing_fraction;  // the protocol's version and target
+  // and how the settling ends where round-off may stop it above 1e-9 (bed_preparation.cpp)
+  if (settle_force_floor(s, p, estimated_bed_height(s, grains_of_scene(s, p))) > 1e-9) o << "|settle=floor-v2";
   // FNV-1a, 64 bit
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : o.str()) { h ^= c; h *= 1099511628211ull; }

@@ -9,6 +9,7 @@
 #include <random>
 #include <cstdlib>
 
+#include "sim/random_packing.hpp"
 #include "sim/run_setup.hpp"
 
 namespace crater {
@@ -72,6 +73,15 @@ void measure_bed(const Scene& s, const Snapshot& b, double& height, double& pack
 
 namespace {
 
+// The settling target of the mean |F|/(m g) (the study's "of the order of 1e-9"), and how
+// the settling notices that round-off forbids it: once below the floor k eps H/(m g), no new
+// lowest value by this factor for this many chunks of 2000 steps (measured on a 1000-grain
+// 2D bed at the study's parameters, floor 1.0e-8: the mean wanders between 1e-9 and 3e-9 from
+// 2.4 s of settling on, its lowest drifting down by 10% in 20 s).
+constexpr double kSettleTarget = 1e-9;
+constexpr double kFloorGain = 0.8;
+constexpr int kFloorPatience = 10;
+
 // Cundall local damping used while pouring and settling (0.7: falling grains still
 // accelerate at 0.3 g, ringing dies within a few periods).
 constexpr double kAlpha = 0.7;
@@ -125,46 +135,48 @@ double estimated_bed_height(const Scene& s, const ParticleInit& grains) {
 double settle_force_floor(const Scene& s, const DerivedParameters& p, double h_est) {
   // A position near the top of the bed is known to eps H, so each contact force carries a
   // round-off of about k eps H: the mean |F|/(m g) cannot settle much below that.
-  return p.stiffness_scale * std::numeric_limits<double>::epsilon() * h_est / (p.m_g * std::max(s.gravity, 1e-9));
+  return p.stiffness_scale * std::numeric_limits<double>::epsilon() * h_est / (p.m_smallest * std::max(s.gravity, 1e-9));
 }
 
-double settle_force_target(double floor) {
-  // 1e-9 is reached while the floor is within a factor 2 of it (measured: the 40000-disk
-  // bed, floor 1.9e-9); stiffer or taller beds settle to the floor itself (the 2D bed with
-  // k_n = 2e6 N/m, floor 9.7e-9, hovered between 1.4e-9 and 2.9e-9 for 32 s of settling).
-  return floor > 2e-9 ? floor : 1e-9;
+namespace {
+
+// Pouring and settling only need a stable integration, not the run's accuracy: the static
+// packing they end in does not depend on dt. So they run at about t_col/10 (a quarter of
+// Verlet's single-contact limit 2/omega, room for several contacts per grain), and the
+// run's own dt takes over for the last relaxation and the undisturbed check.
+// Pouring friction ([bed] pour_mu): frictionless pouring needs no shear springs at all
+// (the engine without history), packs denser and settles without the frictional creep
+// of a loose packing; the resting bed then gets the scene's friction, which a static
+// packing with no tangential forces does not disturb.
+struct PreparationLaw {
+  Scene scene;
+  DerivedParameters p;
+};
+PreparationLaw preparation_law(const Scene& s, const DerivedParameters& p) {
+  PreparationLaw l{s, p};
+  l.p.dt = std::max(p.dt, std::min(0.1 * p.t_col, 0.15 * p.dt_stable));
+  if (s.bed.pour_mu) {
+    l.scene.contact.mu = l.p.mu = *s.bed.pour_mu;
+    if (*s.bed.pour_mu == 0) l.scene.contact.k_t = l.p.k_t = 0;
+  }
+  return l;
 }
 
-std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, RunLog& log, BedReport& rep) {
-  const auto t0 = std::chrono::steady_clock::now();
+// The study's protocol: layers poured one after the other onto the bed below, each falling
+// as a block under Cundall's local damping.
+std::unique_ptr<Engine> pour_layers(const Scene& s, const DerivedParameters& p, const PreparationLaw& law, ParticleInit& all,
+                                    RunLog& log, const std::chrono::steady_clock::time_point t0) {
   const int dim = s.dimension, v = dim - 1;
-  ParticleInit all = grains_of_scene(s, p);
   const std::size_t n = all.size();
   const int layers = std::max(1, std::min<int>(s.bed.layers, static_cast<int>(n)));
   std::mt19937_64 rng(s.grains.seed * 7919 + 17);
   const double g = std::max(s.gravity, 1e-9);
-  // Slowest mode of the bed: period about 4 H / c, c = D_p sqrt(k/m_g) for the linear law.
   const double h_est = estimated_bed_height(s, all);
-  const double c = p.d_p * std::sqrt(p.stiffness_scale / p.m_g);
-  // Pouring and settling only need a stable integration, not the run's accuracy: the static
-  // packing they end in does not depend on dt. So they run at about t_col/10 (a quarter of
-  // Verlet's single-contact limit 2/omega, room for several contacts per grain), and the
-  // run's own dt takes over for the last relaxation and the undisturbed check.
-  DerivedParameters pp = p;
-  pp.dt = std::max(p.dt, std::min(0.1 * p.t_col, 0.15 * p.dt_stable));
-  // Pouring friction ([bed] pour_mu): frictionless pouring needs no shear springs at all
-  // (the engine without history), packs denser and settles without the frictional creep
-  // of a loose packing; the resting bed then gets the scene's friction, which a static
-  // packing with no tangential forces does not disturb.
-  Scene ps = s;
-  if (s.bed.pour_mu) {
-    ps.contact.mu = pp.mu = *s.bed.pour_mu;
-    if (*s.bed.pour_mu == 0) ps.contact.k_t = pp.k_t = 0;
-  }
-  log.printf("prepare: %zu grains in %d layers; estimated bed height %.4g m (%.4g D_p); Cundall local damping %.2g; "
+  const Scene& ps = law.scene;
+  const DerivedParameters& pp = law.p;
+  log.printf("prepare: %zu grains poured in %d layers; estimated bed height %.4g m (%.4g D_p); Cundall local damping %.2g; "
              "pouring at dt = %.4g s (t_col/%.3g) with friction mu = %.3g%s, checked at the run's dt with mu = %.3g",
              n, layers, h_est, h_est / p.d_p, kAlpha, pp.dt, p.t_col / pp.dt, pp.mu, pp.k_t == 0 ? " (no shear springs)" : "", p.mu);
-
   std::unique_ptr<Engine> e;
   CheckpointState state;
   double floor = 0;
@@ -214,60 +226,144 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     log.printf("layer %d/%d poured: %zu grains, bed top %.4g m, simulated %.4g s, %.0f s elapsed, ETA of the pouring %.0f s",
                L + 1, layers, placed, floor - 0.2 * p.d_max, e->time(), wall, wall * (layers - L - 1) / (L + 1));
   }
-  // settle: FIRE (or, for comparison, damped dynamics) until the net forces are tiny
-  const double weight = p.m_g * g;
+  return e;
+}
+
+// A random packing at packing fraction phi (random_packing.hpp) between the bottom wall and a
+// lid at the height those grains fill at phi, handed to the engine at rest.
+std::unique_ptr<Engine> pack_grains(const Scene& s, const DerivedParameters& p, const PreparationLaw& law, ParticleInit& all,
+                                    double phi, RunLog& log, const std::chrono::steady_clock::time_point t0) {
+  PackingRegion region{s.dimension, s.box.width, s.box.depth, 0.0, s.box.periodic_x, s.box.periodic_y};
+  region.height = 1.0;
+  region.height = packing_fraction_of(region, all.radius) / phi;
+  const double room = s.box.height - (s.intruder.present ? 2.0 * p.intruder_diameter : 0.0);
+  if (region.height > room)
+    throw InputError(s.where("bed", "packing_fraction") + ": the grains fill " + std::to_string(region.height) +
+                     " m at this packing fraction, more than the box holds above them with room for the intruder; raise [box] height");
+  RandomPackingOptions o;
+  o.seed = s.grains.seed;
+  o.report = [&](const std::string& line) { log.line(line); };
+  log.printf("prepare: %zu grains packed at random to packing fraction %.4g between the bottom wall and a lid at %.6g m (%.4g D_p), "
+             "FIRE on the overlaps while the radii grow from %.2g to 1",
+             all.size(), phi, region.height, region.height / p.d_p, o.start_scale);
+  const RandomPacking pk = random_packing(region, all.radius, o);
+  if (!pk.converged)
+    throw InputError(s.where("bed", "packing_fraction") + " = " + std::to_string(phi) +
+                     ": these grains jam below it (overlaps of " + std::to_string(pk.largest_overlap / p.d_p) +
+                     " D_p remain after " + std::to_string(pk.iterations) + " iterations); lower packing_fraction");
+  all.position = pk.position;
+  std::fill(all.velocity.begin(), all.velocity.end(), 0.0);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  log.printf("pack: %lld iterations, no overlaps left (largest %.3g D_p), %.1f s elapsed; gravity and friction mu = %.3g on, "
+             "settling at dt = %.4g s (t_col/%.3g)",
+             static_cast<long long>(pk.iterations), pk.largest_overlap / p.d_p, wall, law.p.mu, law.p.dt, p.t_col / law.p.dt);
+  auto e = make_scene_engine(law.scene, law.p, all, false);
+  e->setup();
+  return e;
+}
+
+// FIRE relaxation of the bed in `e`, in chunks of 2000 steps, until the mean |F|/(m g) is
+// below 1e-9, or, once below the round-off floor, until it stops falling; `lowest` then
+// holds the state of the lowest value seen. Returns true in the second case.
+bool settle_by_fire(const Scene& s, const DerivedParameters& p, double dt, Engine& e, std::size_t n, double h_est,
+                    RunLog& log, CheckpointState& lowest) {
+  const double weight = p.m_smallest * std::max(s.gravity, 1e-9);
   const bool fire = std::getenv("CRATER_SETTLE_CUNDALL") == nullptr;
-  e->set_local_damping(fire ? 0.0 : kAlpha);
-  e->set_fire_relaxation(fire);
+  e.set_local_damping(fire ? 0.0 : kAlpha);
+  e.set_fire_relaxation(fire);
   const std::int64_t chunk = 2000;
   // The limit only stops a bed that never settles: 3D beds creep for longer than 2D ones
-  // (the 3D reference bed was still at 2e-3 after 200 periods).
-  double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / c);
-  // The settled target: mean |F| below 1e-9 of the weight, unless round-off forbids it.
+  // (a poured 3D bed was still at 2e-3 after 200 periods).
+  const double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / p.grain_speed);
   const double floor_ratio = settle_force_floor(s, p, h_est);
-  const double target = settle_force_target(floor_ratio);
-  log.printf("settle: FIRE until the mean |F|/(m g) < %.3g (1e-9, or the round-off floor k eps H/(m g) = %.3g)", target,
-             floor_ratio);
-  double settled = 0;
-  int chunks = 0;
+  log.printf("settle: FIRE until the mean |F|/(m g) < %.3g, or, below the round-off floor k eps H/(m g) = %.3g, until it "
+             "stops falling (no new low by a factor %.2g in %lld steps; the lowest state is kept)",
+             kSettleTarget, floor_ratio, kFloorGain, static_cast<long long>(kFloorPatience * chunk));
+  double settled = 0, best = INFINITY;
+  int chunks = 0, since_best = 0;
   for (;;) {
-    e->advance(chunk);
-    settled += static_cast<double>(chunk) * pp.dt;
-    auto st = e->grain_motion_stats();
+    e.advance(chunk);
+    settled += static_cast<double>(chunk) * dt;
+    auto st = e.grain_motion_stats();
     const double fr = st[1] / static_cast<double>(n) / weight;
-    if (++chunks % 10 == 0) {
-      log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest speed %.3g m/s", settled, fr, st[0]);
+    if (++chunks % 10 == 0) log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest speed %.3g m/s", settled, fr, st[0]);
+    if (fr < kSettleTarget) {
+      lowest = e.checkpoint();
+      return false;
     }
-    if (fr < target) break;
+    if (fr < floor_ratio && fr < best) {
+      if (fr < kFloorGain * best) since_best = 0;
+      best = fr;
+      lowest = e.checkpoint();
+    } else if (best < floor_ratio && ++since_best >= kFloorPatience) {
+      log.printf("settle: at the round-off floor after %.4g s: mean |F|/(m g) = %.3g, lowest %.3g (kept)", settled, fr, best);
+      return true;
+    }
     if (settled > settle_limit) {
       log.printf("settle: stopped at the limit t = %.4g s ([bed] settle_time) with mean |F|/(m g) = %.3g", settled, fr);
-      break;
+      if (!(best < fr)) lowest = e.checkpoint();
+      return false;
     }
   }
-  // the run's dt and the scene's friction from here on; remove the last motion, then the real law alone
-  e = restored_scene_engine(s, p, e->checkpoint(), false);
+}
+
+}  // namespace
+
+std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, RunLog& log, BedReport& rep) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int dim = s.dimension;
+  ParticleInit all = grains_of_scene(s, p);
+  const std::size_t n = all.size();
+  const double weight = p.m_smallest * std::max(s.gravity, 1e-9);
+  const double h_est = estimated_bed_height(s, all);
+  const PreparationLaw law = preparation_law(s, p);
+  std::unique_ptr<Engine> e = s.bed.source == BedSource::pack ? pack_grains(s, p, law, all, s.bed.packing_fraction, log, t0)
+                                                              : pour_layers(s, p, law, all, log, t0);
+  CheckpointState settled;
+  rep.at_round_off_floor = settle_by_fire(s, p, law.p.dt, *e, n, h_est, log, settled);
+  // The run's dt and the scene's friction from here on. The bed at rest under the real law:
+  // every grain stopped and the forces evaluated afresh (no dashpot of the last step's
+  // velocities in them); the mean |F|/(m g) of that.
+  const auto stop_and_weigh = [&](Engine& en) {
+    en.freeze_grains();
+    en.setup();
+    return en.grain_motion_stats()[1] / static_cast<double>(n) / weight;
+  };
+  e = restored_scene_engine(s, p, settled, false);
   e->set_local_damping(0.0);
-  e->freeze_grains();
+  const double relaxed = stop_and_weigh(*e);
+  CheckpointState lowest = e->checkpoint();
   e->advance(2000);
-  e->freeze_grains();
+  // FIRE's state or 2000 steps of the real law from it: the lower. At the round-off floor the
+  // two are often one (a grain with a net force of 1e-9 of its weight moves less than an ulp
+  // of its position in 2000 steps).
+  if (const double after = stop_and_weigh(*e); after <= kSettleTarget || after <= relaxed) {
+    lowest = e->checkpoint();
+  } else {
+    log.printf("settle: 2000 steps of the real law end at mean |F|/(m g) = %.3g, FIRE's state at %.3g: FIRE's is the bed", after,
+               relaxed);
+  }
+  e = restored_scene_engine(s, p, lowest, false);
+  stop_and_weigh(*e);
   // check: undisturbed run with the real law, no grain moves more than 1e-6 D_p
-  Snapshot before, after;
-  e->snapshot(SnapshotFields{}, before);
+  Snapshot& before = rep.bed;
+  Snapshot after;
+  SnapshotFields with_contacts;
+  with_contacts.contacts = true;
+  e->snapshot(with_contacts, before);
   const std::int64_t check = 10000;
   CheckpointState ready = e->checkpoint();
   e->advance(check);
   e->snapshot(SnapshotFields{}, after);
   double worst = 0;
   {
-    std::vector<std::size_t> idx_after(after.particle_count());
     std::vector<std::size_t> pos(static_cast<std::size_t>(*std::max_element(after.id.begin(), after.id.end()) + 1));
     for (std::size_t k = 0; k < after.particle_count(); ++k) pos[static_cast<std::size_t>(after.id[k])] = k;
     for (std::size_t k = 0; k < before.particle_count(); ++k) {
       const std::size_t m = pos[static_cast<std::size_t>(before.id[k])];
       double d2 = 0;
       for (int d = 0; d < dim; ++d) {
-        double dx = after.position[3 * m + d] - before.position[3 * k + d];
-        if (before.periodic[d]) { double len = before.box_hi[d] - before.box_lo[d]; dx -= len * std::nearbyint(dx / len); }
+        const double dx = before.nearest_image(d, after.position[3 * m + d] - before.position[3 * k + d]);
         d2 += dx * dx;
       }
       worst = std::max(worst, std::sqrt(d2));
@@ -286,20 +382,29 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   measure_bed(s, before, h, pf);
   rep.height_over_dp = h / p.d_p;
   rep.packing_fraction = pf;
+  rep.coordination = coordination_number(before);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return e;
+}
+
+double coordination_number(const Snapshot& b) {
+  std::size_t grains = 0, ends = 0;
+  for (std::size_t k = 0; k < b.particle_count(); ++k) grains += b.kind[k] == ParticleKind::grain;
+  for (std::size_t c = 0; c < b.contact_count(); ++c) ends += b.contact_j[c] == kWallIndex ? 1 : 2;
+  return grains ? static_cast<double>(ends) / static_cast<double>(grains) : 0.0;
 }
 
 std::string describe(const BedReport& r) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
-                "bed: height %.4g D_p, packing fraction %.4f, mean |F|/(m g) = %.3g, mean |tau|/(r m g) = %.3g, kinetic energy "
-                "%.3g J\n"
+                "bed: height %.4g D_p, packing fraction %.4f, coordination number %.3f, mean |F|/(m g) = %.3g, mean |tau|/(r m g) = %.3g "
+                "(%s), kinetic energy %.3g J\n"
                 "bed check: %lld undisturbed steps with the real law, largest move %.3g D_p (%s 1e-6)\n"
                 "bed prepared in %lld steps, %.1f s",
-                r.height_over_dp, r.packing_fraction, r.mean_force_ratio, r.mean_torque_ratio, r.kinetic_energy,
-                static_cast<long long>(r.check_steps), r.max_check_move_over_dp, r.max_check_move_over_dp <= 1e-6 ? "passes" : "FAILS",
-                static_cast<long long>(r.steps), r.seconds);
+                r.height_over_dp, r.packing_fraction, r.coordination, r.mean_force_ratio, r.mean_torque_ratio,
+                r.at_round_off_floor ? "settled to the round-off floor of the positions" : "settled below 1e-9",
+                r.kinetic_energy, static_cast<long long>(r.check_steps), r.max_check_move_over_dp,
+                r.max_check_move_over_dp <= 1e-6 ? "passes" : "FAILS", static_cast<long long>(r.steps), r.seconds);
   return buf;
 }
 

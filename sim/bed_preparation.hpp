@@ -1,6 +1,7 @@
 #pragma once
-// The study's protocol for a bed: pour the grains layer by layer under gravity, settle them
-// to a static packing under the real contact law, and verify it.
+// A bed for an impact: the grains poured layer by layer under gravity (the study's protocol)
+// or packed at random to a chosen packing fraction ([bed] source = "pack"), settled to a
+// static packing under the real contact law, and verified.
 #include <cstdint>
 #include <memory>
 
@@ -17,11 +18,14 @@ struct BedReport {
   double packing_fraction = 0;      // below the free surface
   double mean_force_ratio = 0;      // mean |F_i| / (m_i g)
   double mean_torque_ratio = 0;     // mean |tau_i| / (r_i m_i g)
+  bool at_round_off_floor = false;  // the settling ended at the round-off floor, above 1e-9
+  double coordination = 0;          // contact ends per grain (a wall contact counts once)
   double kinetic_energy = 0;        // J
   double max_check_move_over_dp = 0;  // largest move in the undisturbed check / D_p
   std::int64_t check_steps = 0;
   std::int64_t steps = 0;           // pour + settle steps
   double seconds = 0;               // computer time
+  Snapshot bed;                     // the bed handed on, with its contacts
 };
 
 // The grains of a scene, before pouring: ids 1..N, diameters by the scene's fractions in a
@@ -33,12 +37,11 @@ double estimated_bed_height(const Scene& scene, const ParticleInit& grains);
 // The mean |F|/(m g) that position round-off leaves in a bed of height h_est (m):
 // k eps H/(m g), k the stiffness scale.
 double settle_force_floor(const Scene& scene, const DerivedParameters& p, double h_est);
-// Settling target of the mean |F|/(m g): 1e-9, or the floor where round-off forbids 1e-9.
-// Beds that use the floor hash differently (bed_hash.cpp).
-double settle_force_target(double floor);
-
 // Pours, settles and checks; returns the engine holding the settled bed (no intruder).
 std::unique_ptr<Engine> prepare_bed(const Scene& scene, const DerivedParameters& p, RunLog& log, BedReport& report);
+
+// Contact ends per grain of a frame with contacts: 2 per grain pair, 1 per wall contact.
+double coordination_number(const Snapshot& bed);
 
 // Height (mean top of the surface grains, m) and packing fraction below it.
 void measure_bed(const Scene& scene, const Snapshot& bed, double& height, double& packing);

@@ -61,15 +61,16 @@ DerivedParameters derive_parameters(const Scene& s) {
   p.d_max = *std::max_element(g.diameters.begin(), g.diameters.end());
   p.grain_count = g.count;
   p.inertia_factor = (s.dimension == 2 && g.mass_model == MassModel::disc) ? 0.5 : 0.4;
-  if (g.density) {
-    p.density = *g.density;
-  } else {
-    p.density = *g.mass_smallest / grain_mass(s.dimension, g.mass_model, 1.0, p.d_p);
-  }
+  const double area_p = M_PI * 0.25 * p.d_p * p.d_p;  // pi R_p^2, m^2
+  // The smallest grain's mass fixed by one of three keys (the parser admits exactly one).
+  const std::optional<double> m_fixed = g.mass_smallest ? g.mass_smallest
+                                        : g.mass_per_area_smallest ? std::optional<double>(*g.mass_per_area_smallest * area_p)
+                                                                   : std::nullopt;
+  p.density = m_fixed ? *m_fixed / grain_mass(s.dimension, g.mass_model, 1.0, p.d_p) : *g.density;
   for (double d : g.diameters) p.grain_mass.push_back(grain_mass(s.dimension, g.mass_model, p.density, d));
-  p.m_g = grain_mass(s.dimension, g.mass_model, p.density, p.d_p);
-  if (g.mass_smallest) p.m_g = *g.mass_smallest;
-  p.m_eff = p.m_g * p.m_g / (p.m_g + p.m_g);
+  p.m_smallest = m_fixed ? *m_fixed : grain_mass(s.dimension, g.mass_model, p.density, p.d_p);
+  p.m_g = p.m_smallest / area_p;
+  p.m_eff = p.m_smallest * p.m_smallest / (p.m_smallest + p.m_smallest);
   p.r_eff = 0.25 * p.d_p;
 
   const auto& c = s.contact;
@@ -79,12 +80,14 @@ DerivedParameters derive_parameters(const Scene& s) {
   p.beta = c.law == ContactLaw::hooke ? 1.0 : 1.5;
   p.stiffness_scale = c.law == ContactLaw::hooke ? c.k_n : c.k_n * p.d_p;
   p.v_a = std::sqrt(p.stiffness_scale / p.m_g);
+  p.grain_speed = p.d_p * std::sqrt(p.stiffness_scale / p.m_smallest);
 
   // Intruder and V0.
   if (s.intruder.present) {
     p.has_intruder = true;
     p.v0 = s.intruder.v0 ? *s.intruder.v0 : *s.intruder.v0_over_va * p.v_a;
     p.v0_over_va = p.v0 / p.v_a;
+    p.v0_over_grain_speed = p.v0 / p.grain_speed;
     p.intruder_diameter = s.intruder.diameter ? *s.intruder.diameter : s.intruder.diameter_over_dp * p.d_p;
     double rho_i = s.intruder.density ? *s.intruder.density : p.density;
     p.intruder_mass = grain_mass(s.dimension, g.mass_model, rho_i, p.intruder_diameter);
@@ -210,8 +213,9 @@ std::string describe(const Scene& s, const DerivedParameters& p) {
   for (std::size_t k = 0; k < s.grains.diameters.size(); ++k)
     put("  D = %.6g m     fraction %.4g, mass %.6g kg", s.grains.diameters[k], s.grains.fractions[k], p.grain_mass[k]);
   put("density          %.6g %s%s", p.density, (s.dimension == 2 && s.grains.mass_model == MassModel::disc) ? "kg/m^2" : "kg/m^3",
-      s.grains.mass_smallest ? " (derived from mass_smallest)" : "");
-  put("m_g              %.6g kg (smallest grain)", p.m_g);
+      s.grains.mass_smallest ? " (derived from mass_smallest)" : s.grains.mass_per_area_smallest ? " (derived from mass_per_area_smallest)" : "");
+  put("m                %.6g kg (smallest grain)", p.m_smallest);
+  put("m_g              %.6g kg/m^2 = m/(pi R_p^2), the study's mass per unit area of the smallest grain", p.m_g);
   put("m_eff            %.6g kg (smallest pair)", p.m_eff);
   if (s.dimension == 2)
     put("box              %.6g x %.6g m (%.4g x %.4g D_p), periodic x: %s", s.box.width, s.box.height, s.box.width / p.d_p, s.box.height / p.d_p, s.box.periodic_x ? "yes" : "no (walls)");
@@ -233,12 +237,14 @@ std::string describe(const Scene& s, const DerivedParameters& p) {
       hooke && !s.contact.clip_normal_force ? " = pi/sqrt(k_n/m_eff - gamma_n^2/4)" : " (two-grain collision)");
   put("dt               %.6g s = t_col/%.4g (stable limit %.6g s)", p.dt, p.t_col / p.dt, p.dt_stable);
   put("gravity          %.6g m/s^2", s.gravity);
-  put("V_a              %.6g m/s = sqrt(%s/m_g) (the study's normalisation; the grain-scale wave speed D_p sqrt(%s/m_g) is %.6g m/s)",
-      p.v_a, hooke ? "k_n" : "k_n D_p", hooke ? "k_n" : "k_n D_p", p.d_p * p.v_a);
+  put("V_a              %.6g m/s = sqrt(%s/m_g), the study's acoustic speed", p.v_a, hooke ? "k_n" : "k_n D_p");
+  put("grain speed      %.6g m/s = D_p sqrt(%s/m), a grain diameter per its contact time (%.4g V_a)", p.grain_speed,
+      hooke ? "k_n" : "k_n D_p", p.grain_speed / p.v_a);
   put("P(beta)          %.5f (beta = %.2g)", p.p_beta, p.beta);
   if (p.has_intruder) {
     put("intruder         D = %.6g m (%.4g D_p), mass %.6g kg", p.intruder_diameter, p.intruder_diameter / p.d_p, p.intruder_mass);
-    put("V0               %.6g m/s, V0/V_a = %.6g", p.v0, p.v0_over_va);
+    put("V0               %.6g m/s, V0/V_a = %.6g, V0/(D_p sqrt(%s/m)) = %.6g (grain units)", p.v0, p.v0_over_va,
+        hooke ? "k_n" : "k_n D_p", p.v0_over_grain_speed);
     put("B (study)        %.6g = P(beta) (V0/V_a)^(2/(beta+1))", p.b_study);
     put("B (measured)     %.6g = t_col(V0) V0 / D_p, t_col(V0) = %.6g s", p.b_measured, p.t_col_at_v0);
   }

@@ -15,7 +15,10 @@ struct DerivedParameters {
   double d_max = 0;                  // largest grain diameter, m
   double density = 0;                // kg/m^3 (sphere) or kg/m^2 (disc)
   std::vector<double> grain_mass;    // kg, per scene diameter
-  double m_g = 0;                    // smallest grain mass, kg
+  double m_smallest = 0;             // mass of the smallest grain, kg
+  // The study's m_g: the MASS PER UNIT AREA of the smallest grain, m_smallest / (pi R_p^2),
+  // kg/m^2 (LAMMPS's default density 1 and D_p = 0.2 m give 0.13333, the study's 0.133).
+  double m_g = 0;
   double m_eff = 0;                  // effective mass of the smallest pair, kg
   double r_eff = 0;                  // R_i R_j/(R_i+R_j) of that pair, m
   double inertia_factor = 0.4;       // I = factor m r^2
@@ -29,10 +32,12 @@ struct DerivedParameters {
   double dt = 0;                     // s
   double dt_stable = 0;              // s, stability limit 2/omega_max of velocity Verlet
   double stiffness_scale = 0;        // N/m: k_n (Hooke) or k_n D_p (Hertz)
-  double v_a = 0;                    // sqrt(stiffness_scale / m_g), the study's V_a
+  double v_a = 0;                    // m/s, sqrt(stiffness_scale / m_g), the study's V_a
+  double grain_speed = 0;            // m/s, D_p sqrt(stiffness_scale / m_smallest): a grain's length per its contact time
 
   bool has_intruder = false;
-  double v0 = 0, v0_over_va = 0;
+  double v0 = 0, v0_over_va = 0;     // m/s, and in units of V_a
+  double v0_over_grain_speed = 0;    // V0 / (D_p sqrt(k/m)), V0 in grain units
   double intruder_diameter = 0, intruder_mass = 0;
   double beta = 1;                   // 1 Hooke, 1.5 Hertz
   double p_beta = 0;                 // P(beta) of the study

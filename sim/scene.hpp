@@ -19,7 +19,7 @@ struct InputError : std::runtime_error {
 
 enum class ContactLaw { hooke, hertz };
 enum class MassModel { sphere, disc };  // 2D only: LAMMPS sphere-in-plane or set density/disc
-enum class BedSource { pour, lammps_data, checkpoint };
+enum class BedSource { pour, pack, lammps_data, checkpoint };
 
 struct GrainsSpec {
   std::int64_t count = 0;
@@ -27,6 +27,7 @@ struct GrainsSpec {
   std::vector<double> fractions;      // number fractions, sum 1
   std::optional<double> density;      // kg/m^3 (sphere) or kg/m^2 (disc)
   std::optional<double> mass_smallest;  // kg; fixes the density instead
+  std::optional<double> mass_per_area_smallest;  // kg/m^2, the study's m_g = m/(pi R_p^2); fixes the density instead
   MassModel mass_model = MassModel::sphere;
   std::uint64_t seed = 1;
 };
@@ -84,6 +85,7 @@ struct BedSpec {
   int layers = 10;
   double settle_time = 0;             // s; 0 = automatic
   std::optional<double> pour_mu;      // Coulomb friction while pouring and settling; unset = [contact] mu
+  double packing_fraction = 0;        // pack: the bed's target, below 0.9 of its height
 };
 
 struct OutputSpec {

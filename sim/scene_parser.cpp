@@ -212,12 +212,19 @@ void read_scene(Reader& r, Scene& s) {
   if (std::abs(fsum - 1.0) > 1e-9) c.fail("grains", "fractions", "sum " + fmt_num(fsum), "fractions must sum to 1");
   s.grains.density = r.number(g, "density", "grains", "density");
   s.grains.mass_smallest = r.number(g, "mass_smallest", "grains", "mass_smallest");
-  if (s.grains.density && s.grains.mass_smallest)
-    throw InputError(s.where("grains", "mass_smallest") + ": give density or mass_smallest, not both");
-  if (!s.grains.density && !s.grains.mass_smallest)
-    throw InputError(s.where("grains", "") + ": [grains] needs density (kg/m^3) or mass_smallest (kg)");
+  s.grains.mass_per_area_smallest = r.number(g, "mass_per_area_smallest", "grains", "mass_per_area_smallest");
+  {
+    const int given = !!s.grains.density + !!s.grains.mass_smallest + !!s.grains.mass_per_area_smallest;
+    if (given > 1)
+      throw InputError(s.where("grains", s.grains.mass_per_area_smallest ? "mass_per_area_smallest" : "mass_smallest") +
+                       ": give one of density, mass_smallest and mass_per_area_smallest, not several");
+    if (given == 0)
+      throw InputError(s.where("grains", "") +
+                       ": [grains] needs density (kg/m^3), mass_smallest (kg) or mass_per_area_smallest (kg/m^2, the study's m_g)");
+  }
   if (s.grains.density) c.positive("grains", "density", *s.grains.density);
   if (s.grains.mass_smallest) c.positive("grains", "mass_smallest", *s.grains.mass_smallest);
+  if (s.grains.mass_per_area_smallest) c.positive("grains", "mass_per_area_smallest", *s.grains.mass_per_area_smallest);
   if (auto mm = r.string(g, "mass_model")) {
     if (*mm == "sphere") s.grains.mass_model = MassModel::sphere;
     else if (*mm == "disc") s.grains.mass_model = MassModel::disc;
@@ -342,18 +349,20 @@ void read_scene(Reader& r, Scene& s) {
   if (auto* bd = r.section("bed")) {
     if (auto src = r.string(bd, "source")) {
       if (*src == "pour") s.bed.source = BedSource::pour;
+      else if (*src == "pack") s.bed.source = BedSource::pack;
       else if (*src == "lammps_data") s.bed.source = BedSource::lammps_data;
       else if (*src == "checkpoint") s.bed.source = BedSource::checkpoint;
-      else c.fail("bed", "source", "\"" + *src + "\"", "must be \"pour\", \"lammps_data\" or \"checkpoint\"");
+      else c.fail("bed", "source", "\"" + *src + "\"", "must be \"pour\", \"pack\", \"lammps_data\" or \"checkpoint\"");
     }
+    const bool prepared = s.bed.source == BedSource::pour || s.bed.source == BedSource::pack;
     if (auto f = r.string(bd, "file")) {
       std::filesystem::path p(*f);
       if (p.is_relative()) p = std::filesystem::path(s.path).parent_path() / p;
       s.bed.file = p.lexically_normal().string();
     }
-    if (s.bed.source != BedSource::pour && s.bed.file.empty())
+    if (!prepared && s.bed.file.empty())
       throw InputError(s.where("bed", "source") + ": source needs [bed] file = \"PATH\"");
-    if (s.bed.source != BedSource::pour && !std::filesystem::exists(s.bed.file))
+    if (!prepared && !std::filesystem::exists(s.bed.file))
       c.fail("bed", "file", "\"" + s.bed.file + "\"", "no such file");
     if (auto l = r.integer(bd, "layers")) {
       if (*l < 1 || *l > 10000) c.fail("bed", "layers", std::to_string(*l), "must be in 1 to 10000");
@@ -361,6 +370,16 @@ void read_scene(Reader& r, Scene& s) {
     }
     if (auto st = r.number(bd, "settle_time", "bed", "settle_time")) { c.non_negative("bed", "settle_time", *st); s.bed.settle_time = *st; }
     if (auto pm = r.number(bd, "pour_mu", "bed", "pour_mu")) { c.non_negative("bed", "pour_mu", *pm); s.bed.pour_mu = *pm; }
+    const auto pf = r.number(bd, "packing_fraction", "bed", "packing_fraction");
+    const double pf_max = s.dimension == 2 ? 0.9 : 0.7;  // about the densest random packings, and below order
+    if (s.bed.source == BedSource::pack) {
+      if (!pf) throw InputError(s.where("bed", "source") + ": source = \"pack\" needs [bed] packing_fraction (2D 0.75 to 0.86, 3D 0.55 to 0.635)");
+      if (*pf <= 0.1 || *pf >= pf_max)
+        c.fail("bed", "packing_fraction", fmt_num(*pf), std::string("must be in (0.1, ") + (s.dimension == 2 ? "0.9" : "0.7") + ")");
+      s.bed.packing_fraction = *pf;
+    } else if (pf) {
+      throw InputError(s.where("bed", "packing_fraction") + ": packing_fraction is for source = \"pack\"");
+    }
   }
 
   // output

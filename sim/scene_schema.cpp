@@ -17,8 +17,9 @@ constexpr SceneKey kKeys[] = {
   {"grains", "count", K::integer, "", "(required)", "1 to 10^8", "Number of grains."},
   {"grains", "diameters", K::number_list, "m", "(required)", "each > 0", "Grain diameters; the smallest is D_p, the study's unit of length."},
   {"grains", "fractions", K::number_list, "", "equal", "each in (0, 1], sum 1", "Number fraction of each diameter."},
-  {"grains", "density", K::number, "kg/m^3 (sphere) or kg/m^2 (disc)", "-", "> 0", "Grain density. Give this or mass_smallest, not both."},
-  {"grains", "mass_smallest", K::number, "kg", "-", "> 0", "Mass of the smallest grain (the study's m_g); fixes the density."},
+  {"grains", "density", K::number, "kg/m^3 (sphere) or kg/m^2 (disc)", "-", "> 0", "Grain density. Give one of density, mass_smallest and mass_per_area_smallest."},
+  {"grains", "mass_smallest", K::number, "kg", "-", "> 0", "Mass of the smallest grain, m; fixes the density."},
+  {"grains", "mass_per_area_smallest", K::number, "kg/m^2", "-", "> 0", "The study's m_g: mass per unit area of the smallest grain, m / (pi R_p^2); fixes the density (the study's 0.133 is density 1 kg/m^3 with D_p = 0.2 m, sphere mass model)."},
   {"grains", "mass_model", K::string, "", "\"sphere\"", "\"sphere\" or \"disc\" (2D only)", "2D mass and inertia: sphere-in-plane (m = 4/3 pi r^3 rho, I = 2/5 m r^2, LAMMPS default) or disc (m = pi r^2 rho, I = 1/2 m r^2, LAMMPS set density/disc)."},
   {"grains", "seed", K::integer, "", "1", ">= 0", "Seed of the random placement when pouring."},
 
@@ -59,10 +60,11 @@ constexpr SceneKey kKeys[] = {
   {"intruder", "rest_time", K::number, "s", "50 t_col", "> 0", "... for this long."},
   {"intruder", "max_time", K::number, "s", "2", "> 0", "Stop the impact at this time after the launch even if the intruder moves."},
 
-  {"bed", "source", K::string, "", "\"pour\"", "\"pour\", \"lammps_data\" or \"checkpoint\"", "Where the initial grains come from."},
+  {"bed", "source", K::string, "", "\"pour\"", "\"pour\", \"pack\", \"lammps_data\" or \"checkpoint\"", "Where the initial grains come from: poured in layers, packed at packing_fraction and settled (docs/beds.md), a LAMMPS data file, or a checkpoint."},
   {"bed", "file", K::string, "", "-", "a path, relative to the scene file", "LAMMPS data file (atom_style sphere) or crater checkpoint."},
   {"bed", "layers", K::integer, "", "10", "1 to 10000", "Pouring: number of layers the grains are poured in."},
   {"bed", "settle_time", K::number, "s", "automatic", ">= 0", "Pouring: the longest settling after the last layer; it ends earlier, when the mean force per grain is below 1e-9 of its weight. Automatic: 2000 times the bed's slowest period 4 H/c."},
+  {"bed", "packing_fraction", K::number, "", "(required with pack)", "(0.1, 0.9) in 2D, (0.1, 0.7) in 3D", "Pack: the bed's packing fraction below 0.9 of its height. The grains are packed at random to it without gravity, then settled under gravity with the contact law; jammed packings are denser than about 0.84 (2D bidisperse) and 0.64 (3D)."},
   {"bed", "pour_mu", K::number, "", "[contact] mu", ">= 0", "Pouring: Coulomb friction coefficient while the grains are poured and settled. 0 pours them frictionless (no shear springs): a denser packing that settles fast; the scene's friction is switched on in the resting bed, before the undisturbed check with the real law."},
 
   {"output", "interval", K::integer, "steps", "100", ">= 1", "Interval of intruder.csv and energy.csv rows."},

@@ -21,39 +21,106 @@ std::string run_capture(const std::string& cmd, int* status) {
 }
 }  // namespace
 
-TEST(Derived, ReferenceSceneByHand) {
-  Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/2d_reference_10000.toml");
-  DerivedParameters p = derive_parameters(s);
-  // By hand: m_g = 0.133, m_eff = 0.0665, V_a = sqrt(2e5/0.133) = 1226.27.
-  EXPECT_DOUBLE_EQ(p.m_g, 0.133);
-  EXPECT_NEAR(p.m_eff, 0.0665, 1e-15);
-  EXPECT_NEAR(p.v_a, 1226.2786, 1e-3);
-  // e = 0.9: ln e = -0.1053605, gamma_n = 2 sqrt(2e5/0.0665)(0.1053605)/sqrt(pi^2 + 0.0111008)
-  double w0 = std::sqrt(2e5 / 0.0665);
-  double gamma = 2 * w0 * 0.10536051565782628 / std::sqrt(M_PI * M_PI + 0.10536051565782628 * 0.10536051565782628);
-  EXPECT_NEAR(p.gamma_n, gamma, 1e-10 * gamma);
-  EXPECT_NEAR(p.gamma_n, 116.257, 0.001);
-  double tcol = M_PI / std::sqrt(w0 * w0 - gamma * gamma / 4);
-  EXPECT_NEAR(p.t_col, tcol, 1e-15);
-  EXPECT_NEAR(p.t_col, 1.81255e-3, 1e-8);
-  EXPECT_NEAR(p.restitution, 0.9, 1e-12);
-  EXPECT_NEAR(p.dt, tcol / 50, 1e-18);
+// The study's table with grains of density 1 (LAMMPS's default, spheres in 2D too), by hand:
+// m = 4/3 pi 0.1^3 = 4.18879e-3 kg, m_g = m/(pi 0.1^2) = 4/3 * 0.1 = 0.133333 kg/m^2,
+// V_a = sqrt(2e5/0.133333) = 1224.745 m/s, m_eff = m/2, t_col = pi/sqrt(k_n/m_eff - 600^2/4)
+// = 3.21639e-4 s, e = exp(-600 t_col/2) = 0.908017, dt = t_col/50 = 6.43278e-6 s,
+// V0 = 0.03 V_a = 36.742 m/s, D_p sqrt(k_n/m) = 1381.98 m/s, intruder 4/3 pi 1^3 = 4.18879 kg.
+static void expect_study_parameters(const DerivedParameters& p) {
+  const double m = 4.0 / 3.0 * M_PI * 1e-3;
+  EXPECT_NEAR(p.m_smallest, m, 1e-18);
+  EXPECT_NEAR(p.m_smallest, 4.18879e-3, 1e-8);
+  EXPECT_NEAR(p.m_g, 0.4 / 3.0, 1e-15);
+  EXPECT_NEAR(p.v_a, std::sqrt(2e5 * 3.0 / 0.4), 1e-9);
+  EXPECT_NEAR(p.v_a, 1224.745, 1e-3);
+  EXPECT_NEAR(p.m_eff, m / 2, 1e-18);
+  const double tcol = M_PI / std::sqrt(2e5 / (m / 2) - 600.0 * 600.0 / 4);
+  EXPECT_NEAR(p.t_col, tcol, 1e-18);
+  EXPECT_NEAR(p.t_col, 3.21639e-4, 1e-9);
+  EXPECT_NEAR(p.restitution, std::exp(-600.0 * tcol / 2), 1e-15);
+  EXPECT_NEAR(p.restitution, 0.908017, 1e-6);
+  EXPECT_NEAR(p.dt, tcol / 50, 1e-20);
+  EXPECT_NEAR(p.dt, 6.43278e-6, 1e-11);
+  EXPECT_NEAR(p.v0, 0.03 * 1224.745, 1e-3);
+  EXPECT_NEAR(p.v0, 36.742, 1e-3);
+  EXPECT_NEAR(p.grain_speed, 0.2 * std::sqrt(2e5 / m), 1e-9);
+  EXPECT_NEAR(p.v0_over_grain_speed, p.v0 / (0.2 * std::sqrt(2e5 / m)), 1e-15);
+  EXPECT_NEAR(p.intruder_mass, 4.0 / 3.0 * M_PI, 1e-12);
+  EXPECT_NEAR(p.intruder_mass / p.m_smallest, 1000.0, 1e-9);
+  EXPECT_NEAR(p.gamma_n, 600.0, 0);
+  EXPECT_NEAR(p.gamma_t, 600.0, 0);
+  EXPECT_NEAR(p.k_t, 2e5 * 2.0 / 7.0, 1e-9);
   EXPECT_NEAR(p.p_beta, 3.9374, 5e-5);
-  EXPECT_NEAR(p.v0, 0.03 * 1226.2786, 1e-3);
-  EXPECT_NEAR(p.b_study, 3.9374 * 0.03, 1e-4);
+  EXPECT_NEAR(p.b_study, p.p_beta * 0.03, 1e-12);
   // Measured B = t_col V0 / D_p; Hooke t_col is speed independent.
   EXPECT_NEAR(p.b_measured, tcol * p.v0 / 0.2, 2e-4 * p.b_measured);
-  EXPECT_NEAR(p.gamma_t, p.gamma_n, 1e-12);
+}
+
+TEST(Derived, StudyParametersByHand2D) {
+  const Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/2d_reference_10000.toml");
+  const DerivedParameters p = derive_parameters(s);
+  expect_study_parameters(p);
+  EXPECT_NEAR(p.grain_mass[1], 4.0 / 3.0 * M_PI * 0.14 * 0.14 * 0.14, 1e-18);
+  EXPECT_NEAR(p.inertia_factor, 0.4, 0);
+}
+
+TEST(Derived, StudyParametersByHand3D) {
+  const Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/3d_reference_50000.toml");
+  expect_study_parameters(derive_parameters(s));
+}
+
+// The disc variant: the study's m_g given directly; every grain weighs what it does in the
+// reference scene (pi R^2 4R/3 = 4/3 pi R^3), the inertia is a disc's, and the intruder, a disc
+// of the same areal density, weighs pi 1^2 0.133333 = 0.418879 kg, 100 grain masses.
+TEST(Derived, MassPerAreaGivesTheSameGrainsAsDiscs) {
+  const Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/2d_reference_10000_disc.toml");
+  const DerivedParameters p = derive_parameters(s);
+  EXPECT_NEAR(p.m_g, 0.4 / 3.0, 1e-15);
+  EXPECT_NEAR(p.m_smallest, 4.0 / 3.0 * M_PI * 1e-3, 1e-17);
+  EXPECT_NEAR(p.density, 0.4 / 3.0, 1e-15);  // kg/m^2
+  EXPECT_NEAR(p.grain_mass[1], M_PI * 0.14 * 0.14 * 0.4 / 3.0, 1e-17);
+  EXPECT_NEAR(p.inertia_factor, 0.5, 0);
+  EXPECT_NEAR(p.v_a, 1224.745, 1e-3);
+  EXPECT_NEAR(p.restitution, 0.908017, 1e-6);
+  EXPECT_NEAR(p.intruder_mass, M_PI * 0.4 / 3.0, 1e-14);
+  EXPECT_NEAR(p.intruder_mass / p.m_smallest, 100.0, 1e-9);
+}
+
+// Grains given by their mass in kg (the key's SI meaning is unchanged): m_g is still that mass
+// over pi R_p^2, so V_a, and V0 at a given V0/V_a, follow from the areal mass.
+TEST(Derived, MassSmallestKeepsItsMeaningInKg) {
+  Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/demo_2d_1000.toml");
+  const DerivedParameters p = derive_parameters(s);
+  EXPECT_DOUBLE_EQ(p.m_smallest, 0.133);
+  EXPECT_NEAR(p.m_g, 0.133 / (M_PI * 0.01), 1e-13);
+  EXPECT_NEAR(p.v_a, std::sqrt(2e5 * M_PI * 0.01 / 0.133), 1e-9);
+  EXPECT_NEAR(p.grain_speed, 0.2 * std::sqrt(2e5 / 0.133), 1e-9);
+  EXPECT_NEAR(p.v0, 0.03 * p.v_a, 1e-12);
+  // e = 0.9 given: gamma_n = 2 sqrt(k/m_eff)(-ln e)/sqrt(pi^2 + ln^2 e), m_eff = 0.0665
+  const double w0 = std::sqrt(2e5 / 0.0665), l = std::log(0.9);
+  EXPECT_NEAR(p.gamma_n, 2 * w0 * (-l) / std::sqrt(M_PI * M_PI + l * l), 1e-10);
+  EXPECT_NEAR(p.restitution, 0.9, 1e-12);
 }
 
 TEST(Derived, InfoPrintsTheStudyNumbers) {
-  int status = 0;
-  std::string out = run_capture(std::string(CRATER_BINARY) + " info " + CRATER_SOURCE_DIR + "/scenes/2d_reference_10000.toml", &status);
-  EXPECT_EQ(status, 0) << out;
-  EXPECT_NE(out.find("V_a              1226.28 m/s"), std::string::npos) << out;
-  EXPECT_NE(out.find("P(beta)          3.93740"), std::string::npos) << out;
-  EXPECT_NE(out.find("t_col            0.00181255 s"), std::string::npos) << out;
-  EXPECT_NE(out.find("e                0.9 (given)"), std::string::npos) << out;
+  for (const char* scene : {"2d_reference_10000", "3d_reference_50000"}) {
+    SCOPED_TRACE(scene);
+    int status = 0;
+    std::string out =
+        run_capture(std::string(CRATER_BINARY) + " info " + CRATER_SOURCE_DIR + "/scenes/" + scene + ".toml", &status);
+    EXPECT_EQ(status, 0) << out;
+    EXPECT_NE(out.find("m                0.00418879 kg (smallest grain)"), std::string::npos) << out;
+    EXPECT_NE(out.find("m_g              0.133333 kg/m^2"), std::string::npos) << out;
+    EXPECT_NE(out.find("V_a              1224.74 m/s = sqrt(k_n/m_g)"), std::string::npos) << out;
+    EXPECT_NE(out.find("grain speed      1381.98 m/s = D_p sqrt(k_n/m)"), std::string::npos) << out;
+    EXPECT_NE(out.find("e                0.908017 (derived from gamma_n)"), std::string::npos) << out;
+    EXPECT_NE(out.find("dt               6.43278e-06 s = t_col/50"), std::string::npos) << out;
+    EXPECT_NE(out.find("V0               36.7423 m/s, V0/V_a = 0.03, V0/(D_p sqrt(k_n/m)) = 0.0265868 (grain units)"),
+              std::string::npos)
+        << out;
+    EXPECT_NE(out.find("P(beta)          3.93740"), std::string::npos) << out;
+    EXPECT_NE(out.find("intruder         D = 2 m (10 D_p), mass 4.18879 kg"), std::string::npos) << out;
+  }
 }
 
 TEST(Derived, InfoPrintsWhatTheRunWritesAndHowOften) {
@@ -125,6 +192,7 @@ TEST(Derived, HertzCollisionTimeAtSpeed) {
 TEST(Derived, ClippedHookeRestitutionFromTheClippedCollision) {
   Scene s = load_scene(std::string(CRATER_SOURCE_DIR) + "/scenes/2d_reference_10000.toml");
   s.contact.restitution = 0.3;
+  s.contact.gamma_n_given = false;
   const DerivedParameters free = derive_parameters(s);
   s.contact.clip_normal_force = true;
   const DerivedParameters clipped = derive_parameters(s);

@@ -84,7 +84,9 @@ TEST(Analyze, RunDirectoryMeasuresPeakArrivalAndEnergy) {
 
 TEST(Analyze, FramesGiveAnisotropyPeakLagAndDissipationMap) {
   const fs::path dir = fresh_dir("analyze_frames");
-  const auto truth = test::write_synthetic_run(dir.string(), 0.03);
+  // V0 = 0.17 V_a = 36.9 m/s on the demo's grains: the synthetic force peaks at first
+  // contact, within the 50 ms of frames
+  const auto truth = test::write_synthetic_run(dir.string(), 0.17);
   const RunDirectory run = load_run_directory(dir.string());
   // a_n peaks 6 ms after the intruder force does (the synthetic force peaks at first contact).
   const double a_peak = truth.f_max_time + 6e-3;

@@ -63,7 +63,7 @@ TEST(Sweep, FiveSpeedsFromOneBed) {
     const fs::path out = dir / (std::string(sub) + "_info.txt");
     ASSERT_EQ(run(std::string(CRATER_BINARY) + " info '" + (dir / "sweep" / sub / "scene.toml").string() + "' > '" + out.string() + "' 2>&1"), 0);
     const std::string info = crater::test::read_text(out);
-    EXPECT_NE(info.find(std::string("V0/V_a = ") + speed + "\n"), std::string::npos) << sub << ":\n" << info;
+    EXPECT_NE(info.find(std::string("V0/V_a = ") + speed + ","), std::string::npos) << sub << ":\n" << info;
   }
   // the energy ledger of every impact closes to 1e-6 of its initial total (energy.csv's
   // total column, and crater analyze's recomputed sum of the channels)
