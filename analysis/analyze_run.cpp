@@ -70,7 +70,11 @@ void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings&
   }
   // Distance the front travels: from the bed surface under the intruder down to the wall
   // at height 0; the intruder is launched launch_gap above that surface.
-  const double bed_height = run.intruder.height[0] - p.intruder_diameter / 2 - p.launch_gap;
+  // (placed explicitly, the gap is not known: the intruder's bottom at its first recorded contact)
+  std::size_t touch = 0;
+  while (touch + 1 < run.intruder.force.size() && run.intruder.force[touch] == 0.0) ++touch;
+  const double bed_height = std::isnan(p.launch_gap) ? run.intruder.height[touch] - p.intruder_diameter / 2
+                                                     : run.intruder.height[0] - p.intruder_diameter / 2 - p.launch_gap;
   const double travel = a.time ? *a.time - impact : NAN;
   const double speed = a.time && travel > 0 ? bed_height / travel : NAN;
   // The study compares with V_a = sqrt(k_n/m_g) read as m/s; the wave speed of a grain

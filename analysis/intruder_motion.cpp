@@ -14,6 +14,7 @@ double impact_time(const IntruderTrack& track, const RunParameters& parameters, 
   if (first_contact == track.force.size())
     throw InputError(source + ": the intruder force is zero throughout (no impact recorded)");
   const double speed = std::fabs(track.velocity[0]), g = parameters.gravity, gap = parameters.launch_gap;
+  if (std::isnan(gap)) return track.time[first_contact];  // placed explicitly: the first recorded contact
   const double flight = g > 0 ? (std::sqrt(speed * speed + 2 * g * gap) - speed) / g : (speed > 0 ? gap / speed : 0.0);
   return std::min(track.time[0] + flight, track.time[first_contact]);
 }

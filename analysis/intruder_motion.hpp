@@ -16,7 +16,8 @@ namespace crater::analysis {
 // in free flight (speed |v(0)|, gravity g) its bottom reaches the bed at
 //     t0 + (sqrt(v(0)^2 + 2 g gap) - |v(0)|) / g,
 // exact however coarse the samples. If a non-zero contact force is sampled before that
-// (contact with a grain off the axis), the first such sample is the impact instead.
+// (contact with a grain off the axis), the first such sample is the impact instead; it is
+// the impact too when launch_gap is NaN (the intruder placed explicitly).
 // Throws InputError if the intruder force is zero throughout (no impact recorded).
 double impact_time(const IntruderTrack& track, const RunParameters& parameters, const std::string& source);
 

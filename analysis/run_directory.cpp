@@ -1,6 +1,7 @@
 #include "analysis/run_directory.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -35,7 +36,8 @@ RunDirectory load_run_directory(const std::string& dir) {
   p.gravity = scene.gravity;
   p.intruder_diameter = d.intruder_diameter;
   p.intruder_mass = d.intruder_mass;
-  p.launch_gap = scene.intruder.gap_over_dp * d.d_p;
+  // an explicit position ([intruder] position, or the data file's intruder) sets no gap
+  p.launch_gap = scene.intruder.position ? NAN : scene.intruder.gap_over_dp * d.d_p;
 
   const CsvTable intruder = read_csv((fs::path(dir) / "intruder.csv").string());
   const std::string up = p.dimension == 3 ? "z" : "y";

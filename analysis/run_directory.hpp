@@ -19,7 +19,7 @@ struct RunParameters {
   double gravity = 0;             // m/s^2
   double intruder_diameter = 0;   // m
   double intruder_mass = 0;       // kg
-  double launch_gap = 0;          // m, gap between intruder bottom and bed surface at launch
+  double launch_gap = 0;          // m, gap between intruder bottom and bed surface at launch (NaN: not known, placed explicitly)
 };
 
 struct IntruderTrack {

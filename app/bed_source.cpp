@@ -20,9 +20,10 @@ std::string bed_cache_dir() {
 std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log) {
   const std::string hash = bed_hash(s, p);
   if (s.bed.source == BedSource::lammps_data) {
-    auto e = make_scene_engine(s, p, bed_from_lammps_data(s, p));
+    const LammpsBed bed = bed_from_lammps_data(s, p);
+    for (const std::string& note : bed.notes) log.line(note);
+    auto e = make_scene_engine(s, p, bed.grains);
     e->setup();
-    log.printf("bed: %s (LAMMPS data file; no contact history)", s.bed.file.c_str());
     return e;
   }
   std::string path = s.bed.file;

@@ -14,6 +14,7 @@
 #include "sim/checkpoint_state.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/lammps_data.hpp"
+#include "sim/lammps_input_script.hpp"
 
 namespace crater {
 
@@ -65,8 +66,14 @@ int cmd_prepare(const std::vector<std::string>& args) {
   std::array<double, 3> lo = snap.box_lo, hi = snap.box_hi;
   if (scene.dimension == 2) { lo[2] = -0.5 * p.d_max; hi[2] = 0.5 * p.d_max; }
   lo[scene.dimension - 1] = -p.d_max;  // LAMMPS needs the atoms inside its box; the wall stays at 0
-  write_lammps_data(dir + "/bed.data", bed, scene.dimension, scene.grains.mass_model, lo, hi);
-  log.printf("wrote %s/bed.data (LAMMPS atom_style sphere; the bottom wall is at 0)", dir.c_str());
+  write_lammps_data(dir + "/bed.data", bed, lo, hi);
+  log.printf("wrote %s/bed.data (LAMMPS atom_style sphere, one atom type per diameter; density column mass / (4/3 pi r^3), "
+             "LAMMPS's convention in 2D too; the bottom wall is at 0)", dir.c_str());
+  const long lammps_steps = p.steps > 0 ? static_cast<long>(p.steps) : static_cast<long>(rep.check_steps);
+  write_text_file(dir + "/bed.in", lammps_bed_input(scene, p, "bed.data", lammps_steps));
+  log.printf("wrote %s/bed.in (LAMMPS input continuing the bed: lmp -in bed.in [-var steps N], %ld steps by default)", dir.c_str(),
+             lammps_steps);
+  if (const std::string diff = lammps_differences(scene); !diff.empty()) log.line("bed.in: not as in crater: " + diff);
   CheckpointState st = engine->checkpoint();
   st.scene_text = scene.source_text;
   st.bed_hash = bed_hash(scene, p);

@@ -65,7 +65,7 @@ int cmd_run(const std::vector<std::string>& args) {
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
 
   const std::size_t cleared = prepare_run_directory(a.dir);
-  write_text_file(a.dir + "/scene.toml", scene.source_text);
+  write_text_file(a.dir + "/scene.toml", resolved_scene_text(scene));
   RunLog log(a.dir + "/log.txt", a.quiet);
   log.line(describe(scene, p));
   log_cleared(log, cleared, a.dir);

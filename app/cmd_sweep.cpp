@@ -24,38 +24,6 @@ namespace crater {
 
 namespace {
 
-// The scene text with `key = value` in [section], replacing any of the keys in `drop`
-// there (a run directory's scene.toml must reproduce that run on its own).
-std::string with_key(const std::string& text, const std::string& section, const std::string& key, const std::string& value,
-                     const std::vector<std::string>& drop) {
-  std::istringstream in(text);
-  std::ostringstream out;
-  std::string line, current;
-  bool placed = false;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line[first] == '[') {
-      const auto close = line.find(']', first);
-      current = close == std::string::npos ? "" : line.substr(first + 1, close - first - 1);
-      out << line << '\n';
-      if (current == section && !placed) {
-        out << key << " = " << value << "   # set by crater sweep\n";
-        placed = true;
-      }
-      continue;
-    }
-    if (current == section && first != std::string::npos) {
-      const auto eq = line.find('=');
-      std::string k = eq == std::string::npos ? "" : line.substr(first, eq - first);
-      while (!k.empty() && (k.back() == ' ' || k.back() == '\t')) k.pop_back();
-      if (std::find(drop.begin(), drop.end(), k) != drop.end()) continue;
-    }
-    out << line << '\n';
-  }
-  if (!placed) out << "\n[" << section << "]\n" << key << " = " << value << "   # set by crater sweep\n";
-  return out.str();
-}
-
 std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -107,6 +75,10 @@ int cmd_sweep(const std::vector<std::string>& args) {
     throw InputError("usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR");
   Scene base = load_scene(scene_path);
   if (!base.intruder.present) throw InputError(scene_path + ": a sweep needs an [intruder] section");
+  if (base.intruder.velocity)  // [intruder] velocity, or the data file's intruder atom
+    throw InputError((base.intruder.from_data_file ? base.where("bed", "intruder_type") : base.where("intruder", "velocity")) +
+                     ": the intruder is launched with its own velocity; a sweep sets the speed (straight down), so "
+                     "run these speeds one by one with crater run");
   // In-situ video renders through one off-screen OpenGL context per run, and VTK's OpenGL
   // layer is not safe to drive from two threads of one process (two at once crashed).
   if (!base.videos.empty() && jobs > 1)
@@ -137,14 +109,16 @@ int cmd_sweep(const std::vector<std::string>& args) {
   for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
   std::vector<std::string> run_text;
   for (double v : speeds) {
-    std::string text = with_key(base.source_text, "intruder", ratio ? "v0_over_va" : "v0", number_text(v), {"v0", "v0_over_va"});
+    std::string text = scene_text_with_key(resolved_scene_text(base), "intruder", ratio ? "v0_over_va" : "v0", number_text(v),
+                                           {"v0", "v0_over_va"}, "crater sweep");
     if (base.time.reference_speed)
-      text = with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"});
+      text = scene_text_with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"},
+                                 "crater sweep");
     run_text.push_back(text);
   }
 
   const std::size_t cleared = prepare_run_directory(dir);
-  write_text_file(dir + "/scene.toml", base.source_text);
+  write_text_file(dir + "/scene.toml", resolved_scene_text(base));
   RunLog log(dir + "/log.txt");
   log.line(describe(scenes.front(), params.front()));
   log_cleared(log, cleared, dir);

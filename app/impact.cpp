@@ -31,11 +31,20 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
     ref.bed_hash = bed_hash(scene, p);
     ref.derived_text = describe(scene, p);
     write_checkpoint(dir + "/reference.h5", ref);
-    engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity);
+    engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity, ip.id, ip.omega);
     engine.reset_clock();
     plan.surface_height = ip.surface_height;
-    log.printf("intruder placed at height %.6g m (%.4g D_p above first touch), launched at %.6g m/s",
-               ip.position[scene.dimension - 1], scene.intruder.gap_over_dp, p.v0);
+    const int v = scene.dimension - 1;
+    if (ip.given_by.empty())
+      log.printf("intruder placed at height %.6g m (%.4g D_p above first touch), launched at %.6g m/s",
+                 ip.position[v], scene.intruder.gap_over_dp, p.v0);
+    else
+      log.printf("intruder at (%.10g, %.10g, %.10g) m as given (%s): its bottom %.4g D_p above the bed under it%s; launched at "
+                 "(%.10g, %.10g, %.10g) m/s, V0 = %.6g m/s",
+                 ip.position[0], ip.position[1], ip.position[2], ip.given_by.c_str(),
+                 (ip.position[v] - ip.radius - ip.surface_height) / p.d_p,
+                 ip.position[v] - ip.radius < ip.surface_height ? " (overlapping grains)" : "", ip.velocity[0], ip.velocity[1],
+                 ip.velocity[2], p.v0);
   }
   RunSummary sum;
   try {

@@ -30,7 +30,8 @@ const std::vector<Command>& commands() {
        "undisturbed steps with the real law in which no grain may move more than 1e-6 D_p.\n"
        "Reports the bed height (D_p), packing fraction, mean force and torque per grain\n"
        "relative to its weight, kinetic energy and the preparation time. Writes DIR/log.txt,\n"
-       "DIR/scene.toml, DIR/bed.data (LAMMPS data file), DIR/bed.h5 (checkpoint, also cached).\n"
+       "DIR/scene.toml, DIR/bed.data (LAMMPS data file), DIR/bed.in (the LAMMPS input that\n"
+       "continues it: cd DIR && lmp -in bed.in), DIR/bed.h5 (checkpoint, also cached).\n"
        "Exit status 1 if the check fails; 130 / 143 on Ctrl-C / SIGTERM (DIR/FAILED, no bed).\n",
        cmd_prepare},
       {"run", "run a scene into a run directory",

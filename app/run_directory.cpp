@@ -1,8 +1,10 @@
 #include "app/run_directory.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace crater {
@@ -104,6 +106,47 @@ void log_cleared(RunLog& log, std::size_t cleared, const std::string& dir) {
 void record_stop(RunLog& log, const std::string& dir, const char* what, const std::string& why, const char* note) {
   log.printf("%s stopped: %s%s", what, why.c_str(), note);
   write_text_file(dir + "/FAILED", why + "\n");
+}
+
+std::string scene_text_with_key(const std::string& text, const std::string& section, const std::string& key,
+                                const std::string& value, const std::vector<std::string>& drop, const std::string& who) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string line, current;
+  bool placed = false;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line[first] == '[') {
+      const auto close = line.find(']', first);
+      current = close == std::string::npos ? "" : line.substr(first + 1, close - first - 1);
+      out << line << '\n';
+      if (current == section && !placed) {
+        out << key << " = " << value << "   # set by " << who << "\n";
+        placed = true;
+      }
+      continue;
+    }
+    if (current == section && first != std::string::npos) {
+      const auto eq = line.find('=');
+      std::string k = eq == std::string::npos ? "" : line.substr(first, eq - first);
+      while (!k.empty() && (k.back() == ' ' || k.back() == '\t')) k.pop_back();
+      if (std::find(drop.begin(), drop.end(), k) != drop.end()) continue;
+    }
+    out << line << '\n';
+  }
+  if (!placed) out << "\n[" << section << "]\n" << key << " = " << value << "   # set by " << who << "\n";
+  return out.str();
+}
+
+std::string resolved_scene_text(const Scene& s) {
+  if (s.bed.source == BedSource::pour) return s.source_text;
+  std::string quoted = "\"";
+  for (char c : fs::absolute(s.bed.file).lexically_normal().string()) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  quoted += '"';
+  return scene_text_with_key(s.source_text, "bed", "file", quoted, {"file"}, "crater: the path made absolute");
 }
 
 }  // namespace crater

@@ -2,6 +2,7 @@
 // The run directory of `crater run` / `crater sweep`: created (or reused) before any work,
 // checked writable, and given the resolved scene.
 #include <string>
+#include <vector>
 
 #include "sim/run_log.hpp"
 #include "sim/scene.hpp"
@@ -21,6 +22,15 @@ std::size_t prepare_run_directory(const std::string& dir, const char* option = "
 // DIR/log.txt show an earlier crater command. Returns the number of files removed.
 std::size_t clear_previous_outputs(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);
+
+// The scene text with `key = value` in [section] (a comment says it was set by `who`),
+// replacing any of the keys in `drop` there.
+std::string scene_text_with_key(const std::string& text, const std::string& section, const std::string& key,
+                                const std::string& value, const std::vector<std::string>& drop, const std::string& who);
+// The scene as a run directory keeps it (DIR/scene.toml): the text as read, with [bed] file
+// made absolute, so that the directory reproduces its run on its own (and crater analyze
+// reads it) wherever it is opened from.
+std::string resolved_scene_text(const Scene& scene);
 
 // A sweep's run directory for impact speed v: v0va_0.0300 (v = V0/V_a) or v0_12 (m/s);
 // and whether a name is one (clear_previous_outputs removes a sweep's earlier runs).

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     DerivedParameters p = derive_parameters(scene);
     EngineConfig cfg = engine_config(scene, p);
     cfg.ledger = false;  // LAMMPS keeps no energy ledger either
-    ParticleInit bed = bed_from_lammps_data(scene, p);
+    ParticleInit bed = bed_from_lammps_data(scene, p).grains;
     std::filesystem::create_directories(work);
 
     // Place and launch the intruder as crater run does, then write the common start.
@@ -75,21 +75,20 @@ int main(int argc, char** argv) {
     lo[v] = -p.d_max;
     if (scene.dimension == 2) { lo[2] = -0.5 * p.d_max; hi[2] = 0.5 * p.d_max; }
     const std::string start_file = work + "/start.data";
-    write_lammps_data(start_file, start, scene.dimension, scene.grains.mass_model, lo, hi);
-    LammpsData start_read = read_lammps_data(start_file, scene.dimension, scene.grains.mass_model);
+    const int types = write_lammps_data(start_file, start, lo, hi);
+    const ParticleInit start_read = lammps_particles(read_lammps_data(start_file), scene.dimension, types);
 
     testing::LammpsRun lr;
     lr.dimension = scene.dimension;
     lr.law = scene.contact.law;
     lr.mass_model = scene.grains.mass_model;
-    lr.disc_density = p.density;
     lr.config = cfg;
     lr.data_file = start_file;
     lr.steps = steps;
     lr.multi = true;
     lr.final_dump = true;
 
-    const double atoms = static_cast<double>(start_read.particles.size());
+    const double atoms = static_cast<double>(start_read.size());
     // crater's impact on `cores` threads from the common start: advance()'s wall time (s)
     // and the number of list builds, and the final state in `s`
     struct CraterRun {
@@ -98,7 +97,7 @@ int main(int argc, char** argv) {
     };
     auto run_crater = [&](int cores, Snapshot& s) {
       omp_set_num_threads(cores);
-      auto e = make_scene_engine(scene, p, start_read.particles, false);  // no ledger: LAMMPS keeps none
+      auto e = make_scene_engine(scene, p, start_read, false);  // no ledger: LAMMPS keeps none
       e->setup();
       auto t0 = std::chrono::steady_clock::now();
       e->advance(steps);

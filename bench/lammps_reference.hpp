@@ -14,8 +14,7 @@ namespace crater::testing {
 struct LammpsRun {
   int dimension = 2;
   ContactLaw law = ContactLaw::hooke;
-  MassModel mass_model = MassModel::sphere;
-  double disc_density = 0;        // for MassModel::disc: LAMMPS set density/disc value
+  MassModel mass_model = MassModel::sphere;  // disc: fix nve/sphere disc (the data file holds the masses)
   EngineConfig config;            // k, gamma, mu, dt, gravity, box, skin
   std::string data_file;
   std::string work_dir;
@@ -28,6 +27,7 @@ struct LammpsRun {
 
 struct LammpsAtom {
   double x[3], v[3], w[3], f[3];
+  double mass, diameter;  // kg, m
 };
 
 struct LammpsResult {
@@ -40,6 +40,14 @@ struct LammpsResult {
 bool lammps_available();
 // Throws std::runtime_error with LAMMPS's output if it fails.
 LammpsResult run_lammps(const LammpsRun& run);
+// Runs a complete LAMMPS input (written to WORK_DIR/in.crater) and reads the log, the thermo
+// row at `steps` of a compute `wf` of wall forces if the input has one, and, with
+// final_dump, the atoms final.dump holds at `steps` (final_dump_commands() writes it).
+LammpsResult run_lammps_input(const std::string& input, const std::string& work_dir, long steps, int ranks = 1,
+                              bool final_dump = true);
+// dump every atom at step `steps` (id x y z vx vy vz omegax omegay omegaz fx fy fz mass
+// diameter, full precision) into final.dump.
+std::string final_dump_commands(long steps);
 std::string lammps_input(const LammpsRun& run);
 
 }  // namespace crater::testing

@@ -7,6 +7,8 @@ add_library(crater_sim
   engine_2d.cpp
   engine_3d.cpp
   lammps_data.cpp
+  data_file_intruder.cpp
+  lammps_input_script.cpp
   run_setup.cpp
   run_log.cpp
   impact_run.cpp

@@ -88,6 +88,7 @@ DerivedParameters derive_parameters(const Scene& s) {
     p.intruder_diameter = s.intruder.diameter ? *s.intruder.diameter : s.intruder.diameter_over_dp * p.d_p;
     double rho_i = s.intruder.density ? *s.intruder.density : p.density;
     p.intruder_mass = grain_mass(s.dimension, g.mass_model, rho_i, p.intruder_diameter);
+    if (s.intruder.from_data_file) p.intruder_mass = s.intruder.from_data_file->mass;  // [bed] intruder_type: as in the file
     if (p.intruder_diameter >= s.box.width || (s.dimension == 3 && p.intruder_diameter >= s.box.depth))
       throw InputError(s.where("intruder", s.intruder.diameter ? "diameter" : "diameter_over_dp") +
                        ": intruder of diameter " + std::to_string(p.intruder_diameter) +

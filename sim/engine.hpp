@@ -19,7 +19,8 @@ namespace crater {
 // The intruder's state, 3 components (z = 0 in 2D).
 struct BodyState {
   bool present = false;
-  std::array<double, 3> position{}, velocity{}, force{};  // m, m/s, N (contact force only)
+  std::array<double, 3> position{}, velocity{}, force{};  // m, m/s, N (contact force only: grains and wall)
+  std::array<double, 3> total_force{};  // N, contact force + gravity m g (what LAMMPS's fcm() of its group sums)
   double radius = 0, mass = 0;
   double peak_force = 0;       // largest upward (against gravity) contact force so far, N
   double peak_time = 0;        // s
@@ -57,9 +58,11 @@ class Engine {
   virtual void set_reference() = 0;
   // time() counts from this step on (0 now): an impact's clock starts at the launch.
   virtual void reset_clock() = 0;
-  // Adds the intruder (kind intruder) at position with velocity; id = max id + 1.
+  // Adds the intruder (kind intruder) at position with velocity and spin omega (rad/s; 2D:
+  // its z component); id < 0 gives it max grain id + 1 (an id a grain holds is refused).
   virtual void add_intruder(double radius, double mass, const std::array<double, 3>& position,
-                            const std::array<double, 3>& velocity) = 0;
+                            const std::array<double, 3>& velocity, std::int64_t id = -1,
+                            const std::array<double, 3>& omega = {}) = 0;
   // Sets every grain's velocity and spin to zero (bed preparation).
   virtual void freeze_grains() = 0;
   // Scales every grain velocity and spin by factor (bed preparation damping).

@@ -66,18 +66,20 @@ class EngineImpl final : public Engine {
     std::size_t g = 0;
     for (std::size_t k = 0; k < p.size(); ++k) {
       if (p.kind[k] == ParticleKind::intruder) {
-        std::array<double, 3> x{}, v{};
-        for (int d = 0; d < 3; ++d) { x[d] = p.position[3 * k + d]; v[d] = p.velocity[3 * k + d]; }
-        add_intruder_with_id(p.radius[k], p.mass[k], x, v, p.id[k]);
+        std::array<double, 3> x{}, v{}, w{};
+        for (int d = 0; d < 3; ++d) { x[d] = p.position[3 * k + d]; v[d] = p.velocity[3 * k + d]; w[d] = p.omega[3 * k + d]; }
+        add_intruder_with_id(p.radius[k], p.mass[k], x, v, p.id[k], w);
         continue;
       }
       id_[g] = p.id[k];
       radius_[g] = p.radius[k];
       mass_[g] = p.mass[k];
+      const bool images = p.image.size() == 3 * p.size();
       for (int d = 0; d < Dim; ++d) {
         x_[d][g] = p.position[3 * k + d];
         v_[d][g] = p.velocity[3 * k + d];
-        xref_[d][g] = x_[d][g];
+        if (images && periodic_[d]) image_[d][g] = p.image[3 * k + d];
+        xref_[d][g] = unwrapped(d, g);
       }
       if constexpr (Dim == 2) w_[0][g] = p.omega[3 * k + 2];
       else for (int d = 0; d < 3; ++d) w_[d][g] = p.omega[3 * k + d];
@@ -121,7 +123,12 @@ class EngineImpl final : public Engine {
     BodyState b;
     b.present = body_.present;
     if (!b.present) return b;
-    for (int d = 0; d < Dim; ++d) { b.position[d] = body_.x[d]; b.velocity[d] = body_.v[d]; b.force[d] = body_.fc[d]; }
+    for (int d = 0; d < Dim; ++d) {
+      b.position[d] = body_.x[d];
+      b.velocity[d] = body_.v[d];
+      b.force[d] = body_.fc[d];
+      b.total_force[d] = body_.f[d];
+    }
     b.radius = body_.radius;
     b.mass = body_.mass;
     b.peak_force = body_.peak_force;
@@ -169,11 +176,14 @@ class EngineImpl final : public Engine {
     ledger_acc_ = {};
   }
 
-  void add_intruder(double radius, double mass, const std::array<double, 3>& position,
-                    const std::array<double, 3>& velocity) override {
+  void add_intruder(double radius, double mass, const std::array<double, 3>& position, const std::array<double, 3>& velocity,
+                    std::int64_t id, const std::array<double, 3>& omega) override {
     std::int64_t next = 0;
-    for (auto i : id_) next = std::max(next, i + 1);
-    add_intruder_with_id(radius, mass, position, velocity, next);
+    for (auto i : id_) {
+      next = std::max(next, i + 1);
+      if (i == id) throw InputError("the intruder's atom id " + std::to_string(id) + " is a grain's id too");
+    }
+    add_intruder_with_id(radius, mass, position, velocity, id >= 0 ? id : next, omega);
     build_intruder_list();
     // the grains' forces are recomputed unchanged (same state), so the dashpot and spring
     // charges of the last step stand, with their pending halves
@@ -244,14 +254,17 @@ class EngineImpl final : public Engine {
     kicks_valid_ = false;
   }
 
-  void add_intruder_with_id(double radius, double mass, const std::array<double, 3>& x,
-                            const std::array<double, 3>& v, std::int64_t id) {
+  // omega: spin, rad/s (2D: its z component)
+  void add_intruder_with_id(double radius, double mass, const std::array<double, 3>& x, const std::array<double, 3>& v,
+                            std::int64_t id, const std::array<double, 3>& omega) {
     body_ = Body{};
     body_.present = true;
     body_.id = id;
     body_.radius = radius;
     body_.mass = mass;
     for (int d = 0; d < Dim; ++d) { body_.x[d] = x[d]; body_.v[d] = v[d]; body_.xref[d] = x[d]; }
+    if constexpr (Dim == 2) body_.w[0] = omega[2];
+    else for (int d = 0; d < 3; ++d) body_.w[d] = omega[d];
     body_.lowest = body_.x[V];
   }
 

@@ -13,6 +13,9 @@ struct ParticleInit {
   std::vector<ParticleKind> kind;
   std::vector<double> radius, mass;
   std::vector<double> position, velocity, omega;  // 3 per particle
+  // Periodic images, 3 per particle (LAMMPS's ix iy iz: the unwrapped position is
+  // x + ix L_x, ...); empty when every image is 0.
+  std::vector<int> image;
   std::size_t size() const { return id.size(); }
   void add(std::int64_t pid, ParticleKind k, double r, double m, const double* x, const double* v = nullptr,
            const double* w = nullptr) {

@@ -2,6 +2,8 @@
 // From a validated scene to an engine: the engine parameters, the initial bed (LAMMPS data
 // file or checkpoint), and the intruder's placement and launch.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "sim/derived_parameters.hpp"
 #include "sim/checkpoint_state.hpp"
@@ -26,18 +28,30 @@ std::unique_ptr<Engine> restored_scene_engine(const Scene& scene, const DerivedP
 // frames (run.h5, vtu/) that carry the per-grain dissipated energy, or a video of it.
 bool scene_needs_ledger(const Scene& scene);
 
-// Initial particles from [bed] source = "lammps_data". Checks that the file's grains fit
-// the scene (count, box, diameters).
-ParticleInit bed_from_lammps_data(const Scene& scene, const DerivedParameters& p);
+struct LammpsBed {
+  ParticleInit grains;             // the file's grains (its intruder atom, if any, is the scene's [intruder])
+  std::vector<std::string> notes;  // how each column and section was read, for the run log
+};
+
+// The grains of [bed] source = "lammps_data", read by LAMMPS's conventions (sim/lammps_data.hpp):
+// periodic coordinates brought into the box with their image flags, image flags along
+// non-periodic directions reset to 0 and, in 2D, vz, wx, wy set to 0 (as LAMMPS and fix
+// enforce2d do). Checks that they fit the scene: the periods of the box, the grain count,
+// each diameter one of [grains] diameters and each mass the scene's for it (to 1e-9), every
+// grain inside the box.
+LammpsBed bed_from_lammps_data(const Scene& scene, const DerivedParameters& p);
 
 struct IntruderPlacement {
   double radius = 0, mass = 0;
-  std::array<double, 3> position{}, velocity{};
+  std::array<double, 3> position{}, velocity{}, omega{};
+  std::int64_t id = -1;        // -1: the engine gives it max grain id + 1
   double surface_height = 0;   // highest grain top under the intruder's footprint, m
+  std::string given_by;        // where an explicit position came from ("" for the automatic placement)
 };
 
-// Centre over the middle of the box, a gap of gap_over_dp D_p above the highest grain top
-// under its footprint, moving down at V0.
+// Automatic: centre over the middle of the box, a gap of gap_over_dp D_p above the highest
+// grain top under its footprint, moving down at V0. [intruder] position / velocity, or the
+// data file's intruder atom, replace position and velocity (and give its id and spin).
 IntruderPlacement place_intruder(const Scene& scene, const DerivedParameters& p, const Snapshot& bed);
 
 }  // namespace crater

@@ -2,6 +2,7 @@
 // A validated scene: what a scene file asks for, in SI units, before anything is derived.
 // Parsing and validation live in scene_parser.cpp; the key table (names, units, defaults,
 // ranges) in scene_schema.cpp, which docs/scenes.md documents key by key.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -76,6 +77,17 @@ struct IntruderSpec {
   double rest_time = 0.0;             // s; 0 = 50 t_col
   std::optional<double> max_time;     // s after the launch; unset = kDefaultMaxTime
   double time_limit() const { return max_time ? *max_time : kDefaultMaxTime; }  // s after the launch
+  std::optional<std::array<double, 3>> position;  // m, centre at launch (z = 0 in 2D); unset: over the middle, gap_over_dp above the bed
+  std::optional<std::array<double, 3>> velocity;  // m/s at launch; unset: V0 straight down (v0 is then |velocity|)
+  // The intruder taken as it is from the LAMMPS data file ([bed] intruder_type): the scene's
+  // diameter, v0, position and velocity above are its atom's, and these the rest of it.
+  struct FromDataFile {
+    std::int64_t id = 0;
+    long line = 0;                    // of its Atoms row
+    double mass = 0;                  // kg, from the file's density column as LAMMPS reads it
+    std::array<double, 3> omega{};    // rad/s
+  };
+  std::optional<FromDataFile> from_data_file;
 };
 
 struct BedSpec {
@@ -84,6 +96,7 @@ struct BedSpec {
   int layers = 10;
   double settle_time = 0;             // s; 0 = automatic
   std::optional<double> pour_mu;      // Coulomb friction while pouring and settling; unset = [contact] mu
+  std::optional<int> intruder_type;   // LAMMPS data file: atoms of this type are the intruder; unset = none
 };
 
 struct OutputSpec {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "sim/data_file_intruder.hpp"
 #include "sim/scene.hpp"
 #include "sim/scene_schema.hpp"
 
@@ -177,6 +178,22 @@ struct Checker {
   }
 };
 
+// [intruder] position or velocity: [x, y] in 2D, [x, y, z] in 3D (z = 0 in 2D).
+std::optional<std::array<double, 3>> launch_vector(const Reader& r, const Checker& c, const toml::table* t, const char* key) {
+  const std::vector<double> v = r.numbers(t, key);
+  if (v.empty()) return std::nullopt;
+  const int dim = c.s.dimension;
+  if (static_cast<int>(v.size()) != dim)
+    c.fail("intruder", key, std::to_string(v.size()) + " values", std::string("must have ") + (dim == 2 ? "2 (x, y)" : "3 (x, y, z)") +
+                                                                      " in a " + std::to_string(dim) + "D scene");
+  std::array<double, 3> out{0, 0, 0};
+  for (int d = 0; d < dim; ++d) {
+    if (!std::isfinite(v[d])) c.fail("intruder", key, fmt_num(v[d]), "must be finite");
+    out[d] = v[d];
+  }
+  return out;
+}
+
 void read_scene(Reader& r, Scene& s) {
   Checker c{s};
   auto* sc = r.section("scene");
@@ -327,7 +344,26 @@ void read_scene(Reader& r, Scene& s) {
     s.intruder.v0 = r.number(in, "v0", "intruder", "v0");
     s.intruder.v0_over_va = r.number(in, "v0_over_va", "intruder", "v0_over_va");
     if (s.intruder.v0 && s.intruder.v0_over_va) throw InputError(s.where("intruder", "v0_over_va") + ": give v0 or v0_over_va, not both");
-    if (!s.intruder.v0 && !s.intruder.v0_over_va) throw InputError(s.where("intruder", "") + ": [intruder] needs v0 (m/s) or v0_over_va");
+    if (auto v = launch_vector(r, c, in, "velocity")) {
+      if (s.intruder.v0 || s.intruder.v0_over_va)
+        throw InputError(s.where("intruder", "velocity") + ": give velocity or " + (s.intruder.v0 ? "v0" : "v0_over_va") + ", not both");
+      s.intruder.v0 = std::sqrt((*v)[0] * (*v)[0] + (*v)[1] * (*v)[1] + (*v)[2] * (*v)[2]);
+      if (!(*s.intruder.v0 > 0)) c.fail("intruder", "velocity", "[0, ...]", "must not be all 0 (V0 = |velocity|)");
+      s.intruder.velocity = v;
+    }
+    if (auto x = launch_vector(r, c, in, "position")) {
+      if (s.lines.count("intruder.gap_over_dp"))
+        throw InputError(s.where("intruder", "gap_over_dp") + ": give position or gap_over_dp, not both");
+      const double extent[3] = {s.box.width, s.dimension == 3 ? s.box.depth : s.box.height, s.box.height};
+      for (int d = 0; d < s.dimension; ++d)
+        if (!((*x)[d] >= 0 && (*x)[d] <= extent[d]))
+          c.fail("intruder", "position", fmt_num((*x)[d]) + " (" + "xyz"[d] + ")",
+                 "must lie inside the box, 0 to " + fmt_num(extent[d]) + " m");
+      s.intruder.position = x;
+    }
+    const bool from_data_file = r.section("bed") && r.section("bed")->contains("intruder_type");
+    if (!s.intruder.v0 && !s.intruder.v0_over_va && !from_data_file)
+      throw InputError(s.where("intruder", "") + ": [intruder] needs v0 (m/s), v0_over_va or velocity");
     if (s.intruder.v0) c.positive("intruder", "v0", *s.intruder.v0);
     if (s.intruder.v0_over_va) c.positive("intruder", "v0_over_va", *s.intruder.v0_over_va);
     s.intruder.gap_over_dp = r.number(in, "gap_over_dp", "intruder", "gap_over_dp").value_or(0.05);
@@ -361,6 +397,16 @@ void read_scene(Reader& r, Scene& s) {
     }
     if (auto st = r.number(bd, "settle_time", "bed", "settle_time")) { c.non_negative("bed", "settle_time", *st); s.bed.settle_time = *st; }
     if (auto pm = r.number(bd, "pour_mu", "bed", "pour_mu")) { c.non_negative("bed", "pour_mu", *pm); s.bed.pour_mu = *pm; }
+    if (auto t = r.integer(bd, "intruder_type")) {
+      if (s.bed.source != BedSource::lammps_data) c.fail("bed", "intruder_type", std::to_string(*t), "is for [bed] source = \"lammps_data\"");
+      if (*t < 1 || *t > 1000000) c.fail("bed", "intruder_type", std::to_string(*t), "must be an atom type, 1 or more");
+      s.bed.intruder_type = static_cast<int>(*t);
+      for (const char* key : {"diameter", "diameter_over_dp", "density", "v0", "v0_over_va", "gap_over_dp", "position", "velocity"})
+        if (s.lines.count(std::string("intruder.") + key))
+          throw InputError(s.where("intruder", key) + ": the intruder is the data file's atom of type " + std::to_string(*t) +
+                           " ([bed] intruder_type), taken as it is (diameter, mass, position, velocity); remove " + key);
+      take_intruder_from_data_file(s);
+    }
   }
 
   // output

@@ -58,11 +58,14 @@ constexpr SceneKey kKeys[] = {
   {"intruder", "rest_speed", K::number, "m/s", "0.02 V0", "> 0", "The intruder is at rest when slower than this ... (the bed rings after the impact: with e = 0.9 the intruder keeps jiggling at about 1% of V0 long after it has stopped penetrating)"},
   {"intruder", "rest_time", K::number, "s", "50 t_col", "> 0", "... for this long."},
   {"intruder", "max_time", K::number, "s", "2", "> 0", "Stop the impact at this time after the launch even if the intruder moves."},
+  {"intruder", "position", K::number_list, "m", "automatic", "[x, y] (2D) or [x, y, z] (3D), inside the box", "Centre at launch, instead of over the middle of the box gap_over_dp above the bed (then not given). It may touch or overlap grains, as a LAMMPS input may place it."},
+  {"intruder", "velocity", K::number_list, "m/s", "V0 straight down", "[vx, vy] (2D) or [vx, vy, vz] (3D), not all 0", "Launch velocity, instead of v0 or v0_over_va (then not given): V0 = |velocity|."},
 
   {"bed", "source", K::string, "", "\"pour\"", "\"pour\", \"lammps_data\" or \"checkpoint\"", "Where the initial grains come from."},
   {"bed", "file", K::string, "", "-", "a path, relative to the scene file", "LAMMPS data file (atom_style sphere) or crater checkpoint."},
   {"bed", "layers", K::integer, "", "10", "1 to 10000", "Pouring: number of layers the grains are poured in."},
   {"bed", "settle_time", K::number, "s", "automatic", ">= 0", "Pouring: the longest settling after the last layer; it ends earlier, when the mean force per grain is below 1e-9 of its weight. Automatic: 2000 times the bed's slowest period 4 H/c."},
+  {"bed", "intruder_type", K::integer, "", "none", "1 to the file's atom types", "LAMMPS data file: the atoms of this type are the intruder (one atom), taken as it is (position, velocity, spin, diameter, mass); [intruder] may then hold only rest_speed, rest_time and max_time. Unset: every atom is a grain."},
   {"bed", "pour_mu", K::number, "", "[contact] mu", ">= 0", "Pouring: Coulomb friction coefficient while the grains are poured and settled. 0 pours them frictionless (no shear springs): a denser packing that settles fast; the scene's friction is switched on in the resting bed, before the undisturbed check with the real law."},
 
   {"output", "interval", K::integer, "steps", "100", ">= 1", "Interval of intruder.csv and energy.csv rows."},

@@ -80,11 +80,11 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string data = (dir / "bed.data").string();
-  write_lammps_data(data, bed, c.dim, c.model, lo, hi);
-  LammpsData read = read_lammps_data(data, c.dim, c.model);
+  const int types = write_lammps_data(data, bed, lo, hi);
+  const ParticleInit particles = lammps_particles(read_lammps_data(data), c.dim, c.intruder ? types : 0);
 
   EngineConfig cfg;
-  const double m_small = read.particles.mass[0];
+  const double m_small = particles.mass[0];
   const double meff = 0.5 * m_small;
   if (c.law == ContactLaw::hooke) {
     cfg.k_n = 2e5;
@@ -112,7 +112,6 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
   lr.dimension = c.dim;
   lr.law = c.law;
   lr.mass_model = c.model;
-  lr.disc_density = density;
   lr.config = cfg;
   lr.data_file = data;
   lr.work_dir = dir.string();
@@ -124,7 +123,7 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
   for (bool ledger : {true, false}) {
     SCOPED_TRACE(ledger ? "with the energy ledger" : "without the ledger (lane loop)");
     cfg.ledger = ledger;
-    auto engine = make_engine(c.dim, c.law, true, cfg, read.particles);
+    auto engine = make_engine(c.dim, c.law, true, cfg, particles);
     engine->setup();
     engine->advance(lr.steps);
     Snapshot s;

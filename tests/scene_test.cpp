@@ -127,6 +127,12 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"video file not mp4", edit("", "[[video]]\nview = \"force-chains\"\nfile = \"a.avi\""), R"(\[\[video\]\] file = "a\.avi": must be a file name ending in \.mp4)"},
       {"two videos one file", edit("", "[[video]]\nview = \"force-chains\"\n[[video]]\nview = \"force-chains\"\nwidth = 640"), R"(bad\.toml:\d+: \[\[video\]\] file = "force-chains\.mp4": another \[\[video\]\] already writes this file)"},
       {"v0 and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nv0 = 3.0"), R"(give v0 or v0_over_va, not both)"},
+      {"velocity and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nvelocity = [0.0, -3.0]"), R"(bad\.toml:\d+: \[intruder\] velocity: give velocity or v0_over_va, not both)"},
+      {"velocity zero", edit("v0_over_va = 0.03", "velocity = [0, 0]"), R"(\[intruder\] velocity = \[0, \.\.\.\]: must not be all 0)"},
+      {"position of 3D in 2D", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nposition = [1.0, 2.0, 0.0]"), R"(\[intruder\] position = 3 values: must have 2 \(x, y\) in a 2D scene)"},
+      {"position outside", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nposition = [5.0, 2.0]"), R"(\[intruder\] position = 5 \(x\): must lie inside the box, 0 to 4 m)"},
+      {"position and gap", edit("v0_over_va = 0.03", "v0_over_va = 0.03\ngap_over_dp = 1\nposition = [2.0, 2.0]"), R"(\[intruder\] gap_over_dp: give position or gap_over_dp, not both)"},
+      {"intruder type of a pour", edit("", "[bed]\nintruder_type = 3"), R"(\[bed\] intruder_type = 3: is for \[bed\] source = "lammps_data")"},
   };
   EXPECT_GE(cases.size(), 15u);
   for (const auto& c : cases) {

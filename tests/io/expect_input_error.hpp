@@ -1,6 +1,6 @@
 #pragma once
-// Checks that `open` throws an InputError of one line containing every fragment (the file
-// name, the column, what is wrong).
+// InputError messages in tests: what f() says, and a check that `open` throws an InputError
+// of one line containing every fragment (the file name, the column, what is wrong).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,6 +9,17 @@
 #include "sim/scene.hpp"
 
 namespace crater::testing {
+
+// The message of the InputError f() throws; empty when it throws none.
+template <class F>
+std::string input_error_message(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 template <class F>
 void expect_input_error(F open, const std::vector<std::string>& fragments) {

@@ -5,17 +5,14 @@
 
 #include "render/render_options.hpp"
 #include "sim/scene.hpp"
+#include "tests/io/expect_input_error.hpp"
 
 using namespace crater;
 
 namespace {
-std::string message_of(void (*f)()) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+template <class F>
+std::string message_of(F f) {
+  return crater::testing::input_error_message(f);
 }
 }  // namespace
 
