@@ -45,7 +45,9 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
   CsvSeries intruder_csv, wall_csv, energy_csv;
   if (!plan.dir.empty() && plan.write_csv) {
     if (out.intruder && s.output.intruder_csv)
-      intruder_csv = CsvSeries(plan.dir + "/intruder.csv", "step,time,x,y,z,vx,vy,vz,fx,fy,fz");
+      // fx fy fz: contact force only (grains and wall), no gravity; *_total: with gravity, as
+      // LAMMPS's fcm() of the intruder's group sums it
+      intruder_csv = CsvSeries(plan.dir + "/intruder.csv", "step,time,x,y,z,vx,vy,vz,fx,fy,fz,fx_total,fy_total,fz_total");
     wall_csv = CsvSeries(plan.dir + "/wall.csv", "step,time,fx,fy,fz");
     if (s.output.energy_csv)
       energy_csv = CsvSeries(plan.dir + "/energy.csv",
@@ -63,7 +65,7 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
     if (intruder_csv.open()) {
       BodyState b = e.intruder();
       intruder_csv.row(st, {t, b.position[0], b.position[1], b.position[2], b.velocity[0], b.velocity[1], b.velocity[2],
-                            b.force[0], b.force[1], b.force[2]});
+                            b.force[0], b.force[1], b.force[2], b.total_force[0], b.total_force[1], b.total_force[2]});
     }
     if (wall_csv.open()) {
       auto w = e.wall_force();

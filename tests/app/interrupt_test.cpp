@@ -75,9 +75,9 @@ TEST(Interrupt, SigtermStopsBetweenStepsWithEveryOutputClosed) {
   EXPECT_NE(crater::test::read_text(dir / "run" / "log.txt").find("run stopped: interrupted by SIGTERM"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "run" / "summary.csv")) << "a stopped run must not look complete";
-  // the series end on a whole row of 11 columns
+  // the series end on a whole row of 14 columns
   const std::string row = last_line(crater::test::read_text(dir / "run" / "intruder.csv"));
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 10) << row;
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), 13) << row;
   // the video is finished: ffprobe counts its frames (at least the one at the launch)
   const fs::path mp4 = dir / "run" / "videos" / "force-chains.mp4";
   const auto video = crater::test::ffprobe(mp4.string());
