@@ -17,7 +17,11 @@ constexpr const char* kScript = R"PY(# ParaView state for a crater VTU series (w
 # Grains: Point Gaussian spheres of radius `radius`, coloured by `speed`.
 # Force chains: contact line cells (cell_kind 1 grain-grain, 2 wall) as tubes whose
 # radius grows linearly with `f_over_mean` = |f| / mean |f| of the frame.
-# Use: File > Load State... (this file), or `pvpython crater_state.py [--screenshot out.png]`.
+# Use: File > Load State... (this file, "Python state file"), or without a display
+#   xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" python3 crater_state.py --screenshot out.png
+# with ParaView's Python modules on PYTHONPATH (crater's docs/output.md: "Opening it in
+# ParaView"; not pvpython beside python3-vtk9). 2D runs are seen along -z, 3D runs from the
+# side (along +y, z up); the first frame shows.
 import os
 import sys
 
@@ -96,6 +100,10 @@ if TWO_D:
     view.CameraPosition = [0, 0, 1]
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 1, 0]
+else:  # from the side (looking along +y), z up: the bed's depth profile
+    view.CameraPosition = [0, -1, 0]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
 SetActiveSource(tubes)
 view.ResetCamera()
 Render(view)

@@ -7,7 +7,7 @@
 namespace crater {
 
 struct ParaviewStateOptions {
-  int dimension = 2;            // 2: 2D camera (looking down -z)
+  int dimension = 2;            // 2: 2D camera (looking down -z); 3: from the side (along +y, z up)
   double grain_radius = 0.1;    // m, the smallest grain radius: sets the tube radius
 };
 

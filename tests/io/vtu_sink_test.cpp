@@ -1,7 +1,7 @@
 // VTU series: read back with VTK's XML reader (counts, array names and values, contact
 // cells joining the right grains, wall contacts), run.pvd valid after every frame,
-// missing or broken frames refused, and the ParaView state script runs (against a
-// recording stand-in for paraview.simple: ParaView itself cannot be installed here).
+// missing or broken frames refused. ParaView itself renders the state script in
+// paraview_state_test.cpp.
 #include <gtest/gtest.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
@@ -13,7 +13,6 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -183,21 +182,4 @@ TEST(VtuSeries, BrokenFrameAndIndexAreRefused) {
   std::ofstream(dir / "run.pvd") << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"0\"";
   EXPECT_THROW(read_vtu_series(dir.path().string()), InputError);
   EXPECT_THROW(read_vtu_series((dir / "nothing").string()), InputError);
-}
-
-TEST(ParaviewState, ScriptRunsAgainstRecordingParaviewSimple) {
-  if (std::system("python3 -c pass > /dev/null 2>&1") != 0) GTEST_SKIP() << "python3 not found";
-  ScratchDir dir;
-  VtuSink sink(1, dir.path().string());
-  sink.write(make_synthetic_frame(2, 300, 1));
-  const fs::path record = dir / "calls.json";
-  const std::string command = "cd / && PYTHONPATH=" CRATER_SOURCE_DIR "/tests/io/fake_paraview FAKE_PARAVIEW_RECORD=" + record.string() +
-                              " python3 " + (dir / "crater_state.py").string();
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const std::string calls = slurp(record);
-  EXPECT_NE(calls.find("\"FileName\": \"" + (dir / "run.pvd").string() + "\""), std::string::npos) << calls;
-  EXPECT_NE(calls.find("\"VaryRadius\": \"By Scalar\""), std::string::npos) << calls;
-  EXPECT_NE(calls.find("\"Scalars\": [\"POINTS\", \"f_over_mean\"]"), std::string::npos) << calls;
-  EXPECT_NE(calls.find("\"SetScaleArray\": [\"POINTS\", \"radius\"]"), std::string::npos) << calls;
-  EXPECT_NE(calls.find("Point Gaussian"), std::string::npos) << calls;
 }
