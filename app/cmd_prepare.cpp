@@ -10,12 +10,12 @@
 #include "app/bed_source.hpp"
 #include "app/command.hpp"
 #include "app/run_directory.hpp"
-#include "app/scene_text.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/lammps_data.hpp"
+#include "sim/lammps_input_script.hpp"
 
 namespace crater {
 
@@ -102,8 +102,14 @@ PreparedBed prepare_into(const Scene& scene, const std::string& dir, bool quiet)
   std::array<double, 3> lo = snap.box_lo, hi = snap.box_hi;
   if (scene.dimension == 2) { lo[2] = -0.5 * p.d_max; hi[2] = 0.5 * p.d_max; }
   lo[scene.dimension - 1] = -p.d_max;  // LAMMPS needs the atoms inside its box; the wall stays at 0
-  write_lammps_data(dir + "/bed.data", bed, scene.dimension, scene.grains.mass_model, lo, hi);
-  log.printf("wrote %s/bed.data (LAMMPS atom_style sphere; the bottom wall is at 0)", dir.c_str());
+  write_lammps_data(dir + "/bed.data", bed, lo, hi);
+  log.printf("wrote %s/bed.data (LAMMPS atom_style sphere, one atom type per diameter; density column mass / (4/3 pi r^3), "
+             "LAMMPS's convention in 2D too; the bottom wall is at 0)", dir.c_str());
+  const long lammps_steps = p.steps > 0 ? static_cast<long>(p.steps) : static_cast<long>(out.report.check_steps);
+  write_text_file(dir + "/bed.in", lammps_bed_input(scene, p, "bed.data", lammps_steps));
+  log.printf("wrote %s/bed.in (LAMMPS input continuing the bed: lmp -in bed.in [-var steps N], %ld steps by default)", dir.c_str(),
+             lammps_steps);
+  if (const std::string diff = lammps_differences(scene); !diff.empty()) log.line("bed.in: not as in crater: " + diff);
   CheckpointState st = engine->checkpoint();
   st.scene_text = scene.source_text;
   st.bed_hash = out.hash = bed_hash(scene, p);
@@ -157,7 +163,7 @@ int cmd_prepare(const std::vector<std::string>& args) {
   std::string table = std::string(kReportHeader) + "\n";
   bool all_pass = true;
   for (const std::uint64_t seed : seeds) {
-    const std::string text = with_key(scene.source_text, "grains", "seed", std::to_string(seed), {"seed"}, "crater prepare --seeds");
+    const std::string text = scene_text_with_key(scene.source_text, "grains", "seed", std::to_string(seed), {"seed"}, "crater prepare --seeds");
     const Scene realisation = parse_scene(text, scene.path);
     const PreparedBed b = prepare_into(realisation, dir + "/seed-" + std::to_string(seed), quiet);
     all_pass = all_pass && b.report.max_check_move_over_dp <= 1e-6;

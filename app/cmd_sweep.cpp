@@ -18,12 +18,17 @@
 #include "app/impact.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_sinks.hpp"
-#include "app/scene_text.hpp"
 #include "sim/run_setup.hpp"
 
 namespace crater {
 
 namespace {
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
 
 std::vector<double> parse_list(const std::string& opt, const std::string& text) {
   std::vector<double> out;
@@ -70,6 +75,10 @@ int cmd_sweep(const std::vector<std::string>& args) {
     throw InputError("usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR");
   Scene base = load_scene(scene_path);
   if (!base.intruder.present) throw InputError(scene_path + ": a sweep needs an [intruder] section");
+  if (base.intruder.velocity)  // [intruder] velocity, or the data file's intruder atom
+    throw InputError((base.intruder.from_data_file ? base.where("bed", "intruder_type") : base.where("intruder", "velocity")) +
+                     ": the intruder is launched with its own velocity; a sweep sets the speed (straight down), so "
+                     "run these speeds one by one with crater run");
   // In-situ video renders through one off-screen OpenGL context per run, and VTK's OpenGL
   // layer is not safe to drive from two threads of one process (two at once crashed).
   if (!base.videos.empty() && jobs > 1)
@@ -100,14 +109,16 @@ int cmd_sweep(const std::vector<std::string>& args) {
   for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
   std::vector<std::string> run_text;
   for (double v : speeds) {
-    std::string text = with_key(base.source_text, "intruder", ratio ? "v0_over_va" : "v0", number_text(v), {"v0", "v0_over_va"}, "crater sweep");
+    std::string text = scene_text_with_key(resolved_scene_text(base), "intruder", ratio ? "v0_over_va" : "v0", number_text(v),
+                                           {"v0", "v0_over_va"}, "crater sweep");
     if (base.time.reference_speed)
-      text = with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"}, "crater sweep");
+      text = scene_text_with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"},
+                                 "crater sweep");
     run_text.push_back(text);
   }
 
   const std::size_t cleared = prepare_run_directory(dir);
-  write_text_file(dir + "/scene.toml", base.source_text);
+  write_text_file(dir + "/scene.toml", resolved_scene_text(base));
   RunLog log(dir + "/log.txt");
   log.line(describe(scenes.front(), params.front()));
   log_cleared(log, cleared, dir);
