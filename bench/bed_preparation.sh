@@ -2,8 +2,9 @@
 # docs/beds.md's table and BENCHMARKS.md's bed-preparation cost: the reference beds at the
 # study's parameters, each prepared from scratch (an empty bed cache) by `crater prepare`,
 # with their reports (bed_report.csv / beds.csv) and wall and CPU times.
-# usage: bash bench/bed_preparation.sh [WORK_DIR] [BED ...]
+# usage: [THREADS=N] bash bench/bed_preparation.sh [WORK_DIR] [BED ...]
 #   BED: 2d_10000 (seeds 1-3), 2d_40000, 3d_50000 (seeds 1-3), 3d_250000; default all four.
+#   THREADS: crater prepare --threads (default: OpenMP's, one per core).
 # Writes WORK_DIR/table.md (the beds, one row each) and WORK_DIR/cost.md (time against N).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +28,8 @@ for bed in "${beds[@]}"; do
     out="$work/$bed/seed-$seed"
     mkdir -p "$out"
     /usr/bin/time -f '%e %U %S %M' -o "$out.time" \
-      env CRATER_BED_CACHE="$work/$bed/cache" "$crater" prepare "$scene" --seeds "$seed" -o "$out" --quiet > /dev/null 2>&1 || true
+      env CRATER_BED_CACHE="$work/$bed/cache" "$crater" prepare "$scene" --seeds "$seed" -o "$out" --quiet \
+      ${THREADS:+--threads "$THREADS"} > /dev/null 2>&1 || true
   done
 done
 python3 - "$work" "${beds[@]}" <<'PY'

@@ -262,13 +262,22 @@ std::unique_ptr<Engine> pack_grains(const Scene& s, const DerivedParameters& p, 
   return e;
 }
 
-// FIRE relaxation of the bed in `e`, in chunks of 2000 steps, until the mean |F|/(m g) is
-// below 1e-9, or, once below the round-off floor, until it stops falling; `lowest` then
-// holds the state of the lowest value seen. Returns true in the second case.
-bool settle_by_fire(const Scene& s, const DerivedParameters& p, double dt, Engine& e, std::size_t n, double h_est,
-                    RunLog& log, CheckpointState& lowest) {
+// How a bed relaxes to rest: FIRE for a poured bed (a 3D bed of 50000 spheres poured with
+// friction still crept after 39 minutes of Cundall-damped settling, mean |F|/(m g) about
+// 1e-4), Cundall's local damping for a packed one (4700 spheres packed at 0.62, 42 D high,
+// at the study's parameters: at rest in 76000 steps with it, 182000 with FIRE, which kept
+// stopping the grains in small avalanches). CRATER_SETTLE_CUNDALL=1 takes Cundall's for both.
+bool settles_by_fire(const Scene& s) {
+  return s.bed.source != BedSource::pack && std::getenv("CRATER_SETTLE_CUNDALL") == nullptr;
+}
+
+// Relaxation of the bed in `e`, in chunks of 2000 steps, until the mean |F|/(m g) is below
+// 1e-9, or, once below the round-off floor, until it stops falling; `lowest` then holds the
+// state of the lowest value seen. Returns true in the second case.
+bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, std::size_t n, double h_est, RunLog& log,
+            CheckpointState& lowest) {
   const double weight = p.m_smallest * std::max(s.gravity, 1e-9);
-  const bool fire = std::getenv("CRATER_SETTLE_CUNDALL") == nullptr;
+  const bool fire = settles_by_fire(s);
   e.set_local_damping(fire ? 0.0 : kAlpha);
   e.set_fire_relaxation(fire);
   const std::int64_t chunk = 2000;
@@ -276,9 +285,10 @@ bool settle_by_fire(const Scene& s, const DerivedParameters& p, double dt, Engin
   // (a poured 3D bed was still at 2e-3 after 200 periods).
   const double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / p.grain_speed);
   const double floor_ratio = settle_force_floor(s, p, h_est);
-  log.printf("settle: FIRE until the mean |F|/(m g) < %.3g, or, below the round-off floor k eps H/(m g) = %.3g, until it "
+  log.printf("settle: %s until the mean |F|/(m g) < %.3g, or, below the round-off floor k eps H/(m g) = %.3g, until it "
              "stops falling (no new low by a factor %.2g in %lld steps; the lowest state is kept)",
-             kSettleTarget, floor_ratio, kFloorGain, static_cast<long long>(kFloorPatience * chunk));
+             fire ? "FIRE" : "Cundall's local damping (0.7)", kSettleTarget, floor_ratio, kFloorGain,
+             static_cast<long long>(kFloorPatience * chunk));
   double settled = 0, best = INFINITY;
   int chunks = 0, since_best = 0;
   for (;;) {
@@ -320,7 +330,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   std::unique_ptr<Engine> e = s.bed.source == BedSource::pack ? pack_grains(s, p, law, all, s.bed.packing_fraction, log, t0)
                                                               : pour_layers(s, p, law, all, log, t0);
   CheckpointState settled;
-  rep.at_round_off_floor = settle_by_fire(s, p, law.p.dt, *e, n, h_est, log, settled);
+  rep.at_round_off_floor = settle(s, p, law.p.dt, *e, n, h_est, log, settled);
   // The run's dt and the scene's friction from here on. The bed at rest under the real law:
   // every grain stopped and the forces evaluated afresh (no dashpot of the last step's
   // velocities in them); the mean |F|/(m g) of that.
@@ -334,14 +344,13 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   const double relaxed = stop_and_weigh(*e);
   CheckpointState lowest = e->checkpoint();
   e->advance(2000);
-  // FIRE's state or 2000 steps of the real law from it: the lower. At the round-off floor the
-  // two are often one (a grain with a net force of 1e-9 of its weight moves less than an ulp
-  // of its position in 2000 steps).
+  // The settled state or 2000 steps of the real law from it: the lower (the settled one in the
+  // packed test beds: 2.2e-9 against 1.4e-8 in 2D, 1.3e-9 against 8.4e-9 in 3D).
   if (const double after = stop_and_weigh(*e); after <= kSettleTarget || after <= relaxed) {
     lowest = e->checkpoint();
   } else {
-    log.printf("settle: 2000 steps of the real law end at mean |F|/(m g) = %.3g, FIRE's state at %.3g: FIRE's is the bed", after,
-               relaxed);
+    log.printf("settle: 2000 steps of the real law end at mean |F|/(m g) = %.3g, the settled state at %.3g: the settled one is the bed",
+               after, relaxed);
   }
   e = restored_scene_engine(s, p, lowest, false);
   stop_and_weigh(*e);
