@@ -277,7 +277,7 @@ bool settles_by_fire(const Scene& s) {
 bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, std::size_t n, double h_est, RunLog& log,
             CheckpointState& lowest) {
   const double weight = p.m_smallest * std::max(s.gravity, 1e-9);
-  const bool fire = settles_by_fire(s);
+  bool fire = settles_by_fire(s);
   e.set_local_damping(fire ? 0.0 : kAlpha);
   e.set_fire_relaxation(fire);
   const std::int64_t chunk = 2000;
@@ -300,6 +300,13 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
     if (fr < kSettleTarget) {
       lowest = e.checkpoint();
       return false;
+    }
+    if (!fire && fr < floor_ratio) {
+      // at the floor: FIRE's stops explore more states near it than the damping does
+      fire = true;
+      e.set_local_damping(0.0);
+      e.set_fire_relaxation(true);
+      log.printf("settle: below the floor at t = %.4g s (mean |F|/(m g) = %.3g); FIRE from here", settled, fr);
     }
     if (fr < floor_ratio && fr < best) {
       if (fr < kFloorGain * best) since_best = 0;
