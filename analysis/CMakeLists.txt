@@ -19,6 +19,16 @@ add_library(crater_analysis
   analyze_run.cpp
   analyze_sweep.cpp
   plot_png.cpp
+  early_peak_force.cpp
+  scaling_over_realisations.cpp
+  stop_and_go.cpp
+  cross_correlation.cpp
+  force_pulses.cpp
+  intruder_window.cpp
+  bottom_displacement.cpp
+  sign_phases.cpp
+  peak_transient.cpp
+  drag_law_leave_one_out.cpp
 )
 target_link_libraries(crater_analysis PUBLIC crater_sim crater_render Eigen3::Eigen ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS crater_analysis MODULES ${VTK_LIBRARIES})

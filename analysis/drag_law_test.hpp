@@ -30,6 +30,7 @@ struct DragLawPoint {
   double depth = 0, label = 0;
   double speed_squared = 0;  // V^2, m^2/s^2
   double a_plus_g = 0;       // m/s^2
+  std::size_t run = 0;       // which run (index into the caller's list), for leave-one-run-out
 };
 
 struct DepthLine {

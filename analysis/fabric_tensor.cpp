@@ -91,7 +91,11 @@ Anisotropy force_anisotropy(const std::vector<ContactNormalForce>& contacts, int
   return out;
 }
 
-std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame) {
+std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame) { return grain_contact_forces(frame, {}); }
+
+std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame, const std::vector<char>& keep) {
+  if (!keep.empty() && keep.size() != frame.particle_count())
+    throw std::invalid_argument("grain contacts: one flag per particle expected");
   std::vector<ContactNormalForce> out;
   const std::size_t m = frame.contact_count();
   if (frame.force_normal.size() != 3 * m) throw std::invalid_argument("frame has contacts but no normal forces");
@@ -102,6 +106,7 @@ std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame) {
     if (frame.kind.size() == frame.particle_count() &&
         (frame.kind[i] == ParticleKind::intruder || frame.kind[j] == ParticleKind::intruder))
       continue;
+    if (!keep.empty() && !keep[i] && !keep[j]) continue;
     std::array<double, 3> d{};
     for (int k = 0; k < 3; ++k) d[k] = frame.nearest_image(k, frame.position[3 * i + k] - frame.position[3 * j + k]);
     const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);

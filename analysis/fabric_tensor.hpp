@@ -54,5 +54,8 @@ Anisotropy force_anisotropy(const std::vector<ContactNormalForce>& contacts, int
 // "force network" is the bed's), normal from the grain centres (periodic minimum image),
 // force = F_n . n.
 std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame);
+// The same, only the contacts of the grains flagged in keep (one flag per particle, e.g.
+// grains_near_intruder): contacts with at least one end flagged.
+std::vector<ContactNormalForce> grain_contact_forces(const Snapshot& frame, const std::vector<char>& keep);
 
 }  // namespace crater::analysis

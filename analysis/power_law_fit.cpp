@@ -40,4 +40,14 @@ PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double
   return p;
 }
 
+void power_law_curve(const PowerLawFit& fit, std::vector<double>& x, std::vector<double>& y, int points) {
+  x.clear();
+  y.clear();
+  for (int i = 0; i <= points; ++i) {
+    const double xi = fit.x_min * std::pow(fit.x_max / fit.x_min, static_cast<double>(i) / points);
+    x.push_back(xi);
+    y.push_back(fit.prefactor * std::pow(xi, fit.exponent));
+  }
+}
+
 }  // namespace crater::analysis

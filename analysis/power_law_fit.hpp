@@ -21,4 +21,8 @@ struct PowerLawFit {
 PowerLawFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y, double confidence = 0.95,
                           double x_lo = 0, double x_hi = 1e300);
 
+// The fitted line for a plot: points + 1 values of x spaced evenly in ln x over the fit
+// range, and prefactor x^exponent at each.
+void power_law_curve(const PowerLawFit& fit, std::vector<double>& x, std::vector<double>& y, int points = 50);
+
 }  // namespace crater::analysis

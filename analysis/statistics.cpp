@@ -79,4 +79,26 @@ double f_distribution_upper_tail(double f, double dof1, double dof2) {
   return regularized_incomplete_beta(dof2 / 2, dof1 / 2, dof2 / (dof2 + dof1 * f));
 }
 
+MeanInterval mean_interval(const std::vector<double>& values, double confidence) {
+  if (values.empty()) throw std::invalid_argument("mean interval: no values");
+  if (!(confidence > 0 && confidence < 1)) throw std::invalid_argument("mean interval: confidence must be in (0, 1)");
+  MeanInterval m;
+  m.n = values.size();
+  m.confidence = confidence;
+  for (double v : values) m.mean += v;
+  m.mean /= static_cast<double>(m.n);
+  if (m.n < 2) {
+    m.sd = m.low = m.high = std::numeric_limits<double>::quiet_NaN();
+    return m;
+  }
+  double ss = 0;
+  for (double v : values) ss += (v - m.mean) * (v - m.mean);
+  m.sd = std::sqrt(ss / static_cast<double>(m.n - 1));
+  const double half = student_t_quantile(0.5 + confidence / 2, static_cast<double>(m.n - 1)) * m.sd /
+                      std::sqrt(static_cast<double>(m.n));
+  m.low = m.mean - half;
+  m.high = m.mean + half;
+  return m;
+}
+
 }  // namespace crater::analysis

@@ -54,6 +54,12 @@ std::vector<double> moving_average(const std::vector<double>& y, std::size_t hal
   return out;
 }
 
+std::vector<double> detrended(const std::vector<double>& y, std::size_t half_width) {
+  std::vector<double> d = moving_average(y, half_width);
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = y[i] - d[i];
+  return d;
+}
+
 std::vector<double> derivative(const std::vector<double>& time, const std::vector<double>& y) {
   const std::size_t n = y.size();
   if (n < 2 || time.size() != n) throw std::invalid_argument("derivative: need >= 2 matched samples");

@@ -28,6 +28,10 @@ double at_position(const std::vector<double>& y, double position);
 // Centred moving average over 2 half_width + 1 samples (shrinking at the ends).
 std::vector<double> moving_average(const std::vector<double>& y, std::size_t half_width);
 
+// y minus its centred moving average over 2 half_width + 1 samples: the fluctuation about
+// the running mean (the slow trend removed), in y's unit.
+std::vector<double> detrended(const std::vector<double>& y, std::size_t half_width);
+
 // dy/dt by central differences (one-sided at the ends); needs >= 2 samples.
 std::vector<double> derivative(const std::vector<double>& time, const std::vector<double>& y);
 

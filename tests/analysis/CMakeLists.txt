@@ -10,6 +10,15 @@ add_executable(test_analysis
   synthetic_run.cpp
   png_check.cpp
   plot_png_test.cpp
+  early_peak_force_test.cpp
+  scaling_over_realisations_test.cpp
+  stop_and_go_test.cpp
+  cross_correlation_test.cpp
+  force_pulses_test.cpp
+  intruder_window_test.cpp
+  bottom_displacement_test.cpp
+  peak_transient_test.cpp
+  drag_law_leave_one_out_test.cpp
 )
 target_link_libraries(test_analysis PRIVATE crater_analysis GTest::gtest_main)
 target_compile_definitions(test_analysis PRIVATE

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace crater::analysis;
 
 TEST(Statistics, StudentTQuantilesMatchTables) {
@@ -29,4 +31,16 @@ TEST(Statistics, FUpperTailMatchesTables) {
 TEST(Statistics, IncompleteBetaKnownValues) {
   EXPECT_NEAR(regularized_incomplete_beta(1, 1, 0.3), 0.3, 1e-14);     // uniform
   EXPECT_NEAR(regularized_incomplete_beta(2, 3, 0.4), 0.5248, 1e-12);  // polynomial
+}
+
+TEST(Statistics, MeanIntervalIsStudentT) {
+  const MeanInterval m = mean_interval({1, 2, 3, 4, 5}, 0.95);
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.sd, std::sqrt(2.5), 1e-15);
+  EXPECT_NEAR(m.high - m.mean, 2.776445 * std::sqrt(2.5) / std::sqrt(5.0), 1e-6);  // t_{0.975, 4}
+  EXPECT_NEAR(m.mean - m.low, m.high - m.mean, 1e-15);
+  const MeanInterval one = mean_interval({7.0});
+  EXPECT_DOUBLE_EQ(one.mean, 7.0);
+  EXPECT_TRUE(std::isnan(one.low));
+  EXPECT_THROW(mean_interval({}), std::invalid_argument);
 }
