@@ -20,15 +20,21 @@ add_library(crater_analysis
   analyze_sweep.cpp
   plot_png.cpp
   early_peak_force.cpp
+  early_peak_outputs.cpp
   scaling_over_realisations.cpp
+  early_peak_scaling_outputs.cpp
   stop_and_go.cpp
+  stop_and_go_outputs.cpp
   cross_correlation.cpp
   force_pulses.cpp
+  wall_correlation_outputs.cpp
   intruder_window.cpp
   bottom_displacement.cpp
   sign_phases.cpp
   peak_transient.cpp
   drag_law_leave_one_out.cpp
+  drag_law_outputs.cpp
+  run_measure_tables.cpp
 )
 target_link_libraries(crater_analysis PUBLIC crater_sim crater_render Eigen3::Eigen ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS crater_analysis MODULES ${VTK_LIBRARIES})

@@ -8,6 +8,7 @@
 #include "analysis/energy_budget.hpp"
 #include "analysis/frame_analysis.hpp"
 #include "analysis/intruder_motion.hpp"
+#include "analysis/run_outputs.hpp"
 #include "analysis/time_series.hpp"
 
 namespace crater::analysis {
@@ -43,15 +44,15 @@ void intruder_outputs(const RunDirectory& run, double impact, AnalysisOutput& ou
   out.line_plots.push_back(v);
 }
 
-void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings& settings, AnalysisOutput& out) {
+std::optional<FrontFlight> wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings& settings,
+                                        AnalysisOutput& out) {
   if (!run.wall) {
     out.note("wall force skipped: no wall.csv");
-    return;
+    return std::nullopt;
   }
   const RunParameters& p = run.parameters;
   const std::vector<double>& time = run.wall->column("time");
-  std::vector<double> load = run.wall->column(vertical_force_column(p.dimension));
-  for (double& f : load) f = -f;  // the grains push the wall down: report that push as positive
+  const std::vector<double> load = wall_load(run);
   out.table("wall_force.csv", {"time_s", "wall_load_N"}, {time, load});
 
   LinePlot w =
@@ -66,7 +67,7 @@ void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings&
     a = detect_arrival(time, load, impact, settings);
   } catch (const std::invalid_argument& e) {
     out.note(std::string("wall arrival skipped: ") + e.what());
-    return;
+    return std::nullopt;
   }
   // Distance the front travels: from the bed surface under the intruder down to the wall
   // at height 0; the intruder is launched launch_gap above that surface.
@@ -104,6 +105,8 @@ void wall_outputs(const RunDirectory& run, double impact, const ArrivalSettings&
                *a.time, travel, settings.noise_sigmas, a.baseline_samples, bed_height, speed, speed / p.v_a));
   else
     out.note("wall: no departure from the pre-impact baseline detected");
+  if (!(speed > 0)) return std::nullopt;
+  return FrontFlight{*a.time, travel, bed_height, speed};
 }
 
 void energy_outputs(const RunDirectory& run, AnalysisOutput& out) {
@@ -141,6 +144,18 @@ void energy_outputs(const RunDirectory& run, AnalysisOutput& out) {
 
 }  // namespace
 
+std::vector<double> wall_load(const RunDirectory& run) {
+  std::vector<double> load = run.wall->column(vertical_force_column(run.parameters.dimension));
+  for (double& f : load) f = -f;  // the grains push the wall down: report that push as positive
+  return load;
+}
+
+std::vector<double> intruder_bottom_height(const RunDirectory& run) {
+  std::vector<double> h = run.intruder.height;
+  for (double& y : h) y -= run.parameters.intruder_diameter / 2;
+  return h;
+}
+
 AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& options, const FrameOpener& open_frames) {
   AnalysisOutput out;
   out.directory = (std::filesystem::path(run.path) / "plots").string();
@@ -149,13 +164,16 @@ AnalysisOutput analyze_run(const RunDirectory& run, const AnalysisOptions& optio
   if (!run.failed.empty()) out.note("run stopped early (FAILED: a guard, a failed output or an interruption): " + run.failed);
   const double impact = impact_time(run.intruder, run.parameters, run.path + "/intruder.csv");
   intruder_outputs(run, impact, out);
-  wall_outputs(run, impact, options.arrival, out);
+  const std::optional<FrontFlight> flight = wall_outputs(run, impact, options.arrival, out);
+  early_peak_outputs(run, impact, flight, out);
+  stop_and_go_outputs(run, impact, options, out);
+  wall_correlation_outputs(run, impact, flight, options, out);
   energy_outputs(run, out);
   std::string why_not;
   std::unique_ptr<SnapshotSource> frames = open_frames ? open_frames(run.path, why_not) : nullptr;
   if (frames) {
     try {
-      analyze_frames(*frames, run, impact, options.bins, options.map_cells, out);
+      analyze_frames(*frames, run, impact, options, out);
     } catch (const std::exception& e) {  // a damaged frame: the tables above still stand
       out.note(std::string("anisotropy and dissipation map stopped: ") + e.what());
     }

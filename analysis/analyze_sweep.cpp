@@ -1,14 +1,15 @@
-// Sweep-level observables: F_max/(k_n D) against V0/V_a with its power-law fit, velocity
-// against depth for every run, the drag-law test, the propagation speed and the largest
-// overlap against V0/V_a.
+// Sweep-level observables: F_max/(k_n D) against V0/V_a with its power-law fit, the early
+// peak force per bed realisation, velocity against depth for every run, the drag-law
+// test, the propagation speed, the largest overlap and the per-run measures against
+// V0/V_a; and a directory of sweeps (bed realisations) pooled.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "analysis/analyze_directory.hpp"
-#include "analysis/drag_law_test.hpp"
 #include "analysis/intruder_motion.hpp"
 #include "analysis/power_law_fit.hpp"
+#include "analysis/sweep_outputs.hpp"
 #include "sim/scene.hpp"
 
 namespace crater::analysis {
@@ -48,11 +49,7 @@ void peak_force_outputs(const CsvTable& sweep, const AnalysisOptions& options, A
         "fit over V0/V_a in [%.4g, %.4g], %zu runs",
         f.prefactor, f.exponent, 100 * f.confidence, f.exponent_low, f.exponent_high, f.n - 2, f.x_min, f.x_max, f.n));
     std::vector<double> fx, fy;
-    for (int i = 0; i <= 50; ++i) {
-      const double xi = f.x_min * std::pow(f.x_max / f.x_min, i / 50.0);
-      fx.push_back(xi);
-      fy.push_back(f.prefactor * std::pow(xi, f.exponent));
-    }
+    power_law_curve(f, fx, fy);
     p.series.push_back(curve(format("fit over %.3g-%.3g: exponent %.3f, %.0f%% CI %.3f to %.3f", f.x_min, f.x_max,
                                     f.exponent, 100 * f.confidence, f.exponent_low, f.exponent_high),
                              fx, fy, palette_colour(1)));
@@ -106,86 +103,6 @@ void trajectory_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& o
   out.line_plots.push_back(f);
 }
 
-void drag_law_outputs(const std::vector<RunDirectory>& runs, const AnalysisOptions& options, AnalysisOutput& out) {
-  std::vector<Trajectory> tracks;
-  for (const auto& run : runs)
-    tracks.push_back(
-        {run.parameters.v0_over_va, run.intruder.time, intruder_depth(run.intruder), run.intruder.velocity});
-  const std::vector<double> depths =
-      options.depths.empty() ? default_depths(tracks, options.depth_count) : options.depths;
-  std::vector<DragLawPoint> points;
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    auto p = sample_at_depths(tracks[r], depths, runs[r].parameters.gravity, options.smoothing_half_width);
-    points.insert(points.end(), p.begin(), p.end());
-  }
-  std::vector<double> pd, pl, px, py;
-  for (const auto& p : points) {
-    pd.push_back(p.depth);
-    pl.push_back(p.label);
-    px.push_back(p.speed_squared);
-    py.push_back(p.a_plus_g);
-  }
-  out.table("drag_law_points.csv", {"depth_m", "v0_over_va", "speed_squared_m2_per_s2", "a_plus_g_m_per_s2"},
-            {pd, pl, px, py});
-  DragLawTest t;
-  try {
-    t = test_drag_law(points);
-  } catch (const std::invalid_argument& e) {
-    out.note(std::string("drag-law test skipped: ") + e.what());
-    return;
-  }
-  std::vector<double> ld, ln, ls, lse, li, lie;
-  LinePlot plot =
-      line_plot("drag_law.png", "Drag-law test: a + g against V^2 at fixed depths", "V^2 (m^2/s^2)", "a + g (m/s^2)");
-  plot.legend_left = true;
-  for (std::size_t k = 0; k < t.lines.size(); ++k) {
-    const DepthLine& l = t.lines[k];
-    ld.push_back(l.depth);
-    ln.push_back(static_cast<double>(l.fit.n));
-    ls.push_back(l.fit.slope);
-    lse.push_back(l.fit.slope_se);
-    li.push_back(l.fit.intercept);
-    lie.push_back(l.fit.intercept_se);
-    std::vector<double> x, y;
-    for (const auto& p : points)
-      if (p.depth == l.depth) {
-        x.push_back(p.speed_squared);
-        y.push_back(p.a_plus_g);
-      }
-    const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-    const std::vector<double> fx = {*lo, *hi};
-    const std::vector<double> fy = {l.fit.intercept + l.fit.slope * *lo, l.fit.intercept + l.fit.slope * *hi};
-    plot.series.push_back(markers(format("depth %.3g m", l.depth), x, y, palette_colour(k)));
-    plot.series.push_back(curve(format("fit, slope %.3g 1/m", l.fit.slope), fx, fy, palette_colour(k)));
-  }
-  out.table("drag_law_fits.csv",
-            {"depth_m", "runs", "slope_per_m", "slope_se_per_m", "intercept_m_per_s2", "intercept_se_m_per_s2"},
-            {ld, ln, ls, lse, li, lie});
-  out.text_table("drag_law_test.csv",
-                 {"depths", "points", "common_slope_per_m", "f_statistic", "dof1", "dof2", "p_value", "significance",
-                  "parallel", "verdict"},
-                 {{format("%zu", t.lines.size()), format("%zu", t.points.size()), format("%.17g", t.common_slope),
-                   format("%.17g", t.f_statistic), format("%g", t.dof1), format("%g", t.dof2),
-                   format("%.17g", t.p_value), format("%g", t.significance), t.parallel ? "yes" : "no", t.verdict}});
-  out.note("drag law: " + t.verdict);
-  out.line_plots.push_back(plot);
-}
-
-// One row per run from a one-row table each run's analysis wrote (RUN/plots/file):
-// the run's V0/V_a first, then the named columns. Runs without the table are left out.
-std::vector<std::vector<double>> per_run_rows(const std::vector<RunDirectory>& runs, const std::string& file,
-                                              const std::vector<std::string>& columns) {
-  std::vector<std::vector<double>> table(columns.size() + 1);
-  for (const auto& run : runs) {
-    const fs::path p = fs::path(run.path) / "plots" / file;
-    if (!fs::exists(p)) continue;
-    const CsvTable t = read_csv(p.string());
-    table[0].push_back(run.parameters.v0_over_va);
-    for (std::size_t k = 0; k < columns.size(); ++k) table[k + 1].push_back(t.column(columns[k]).at(0));
-  }
-  return table;
-}
-
 void propagation_outputs(const std::vector<RunDirectory>& runs, AnalysisOutput& out) {
   const auto rows =
       per_run_rows(runs, "wall_arrival.csv", {"travel_time_s", "propagation_speed_m_per_s", "speed_over_va"});
@@ -217,11 +134,10 @@ void anisotropy_lag_outputs(const std::vector<RunDirectory>& runs, AnalysisOutpu
   out.line_plots.push_back(p);
 }
 
-}  // namespace
-
-std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const AnalysisOptions& options,
-                                          const FrameOpener& open_frames) {
-  std::vector<AnalysisOutput> outputs;
+// Every run into its own plots/ (appended to outputs), then the sweep's plots/; returns
+// the runs that finished, by increasing V0/V_a.
+std::vector<RunDirectory> analyze_one_sweep(const std::string& dir, const AnalysisOptions& options,
+                                            const FrameOpener& open_frames, std::vector<AnalysisOutput>& outputs) {
   std::vector<RunDirectory> runs;
   std::vector<std::string> stopped;
   for (const auto& path : sweep_runs(dir)) {
@@ -247,9 +163,76 @@ std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const Analysis
     out.note("no run directories: velocity-depth, drag-law and propagation-speed outputs skipped");
   } else {
     trajectory_outputs(runs, out);
+    early_peak_scaling_outputs(runs, options, out);
     drag_law_outputs(runs, options, out);
     propagation_outputs(runs, out);
     anisotropy_lag_outputs(runs, out);
+    run_measure_tables(runs, out);
+  }
+  outputs.push_back(std::move(out));
+  return runs;
+}
+
+// Realisations are pooled only when they are of one system: the same dimension, grains,
+// contact scales and intruder (the seed, the bed's file and the speeds may differ).
+void check_same_system(const RunDirectory& a, const RunDirectory& b) {
+  const RunParameters &p = a.parameters, &q = b.parameters;
+  auto same = [](double x, double y) { return std::fabs(x - y) <= 1e-9 * std::max(std::fabs(x), std::fabs(y)); };
+  std::string what;
+  if (p.dimension != q.dimension) what = format("dimension %d vs %d", p.dimension, q.dimension);
+  else if (!same(p.grain_count, q.grain_count)) what = format("%.0f vs %.0f grains", p.grain_count, q.grain_count);
+  else if (!same(p.v_a, q.v_a)) what = format("V_a %.6g vs %.6g m/s", p.v_a, q.v_a);
+  else if (!same(p.force_scale, q.force_scale)) what = format("k_n D %.6g vs %.6g N", p.force_scale, q.force_scale);
+  else if (!same(p.d_p, q.d_p)) what = format("D_p %.6g vs %.6g m", p.d_p, q.d_p);
+  else if (!same(p.t_col, q.t_col)) what = format("t_col %.6g vs %.6g s", p.t_col, q.t_col);
+  else if (!same(p.intruder_diameter, q.intruder_diameter) || !same(p.intruder_mass, q.intruder_mass))
+    what = format("intruder %.6g m, %.6g kg vs %.6g m, %.6g kg", p.intruder_diameter, p.intruder_mass,
+                  q.intruder_diameter, q.intruder_mass);
+  else if (!same(p.gravity, q.gravity)) what = format("g %.6g vs %.6g m/s^2", p.gravity, q.gravity);
+  if (!what.empty())
+    throw InputError(a.path + " and " + b.path + " are runs of different systems (" + what +
+                     "): a directory of sweeps pools bed realisations of one system only");
+}
+
+}  // namespace
+
+std::vector<AnalysisOutput> analyze_sweep(const std::string& dir, const AnalysisOptions& options,
+                                          const FrameOpener& open_frames) {
+  std::vector<AnalysisOutput> outputs;
+  analyze_one_sweep(dir, options, open_frames, outputs);
+  return outputs;
+}
+
+bool is_sweep_set_directory(const std::string& dir) {
+  if (is_sweep_directory(dir) || is_run_directory(dir)) return false;
+  return !sweep_set_members(dir).empty();
+}
+
+std::vector<AnalysisOutput> analyze_sweep_set(const std::string& dir, const AnalysisOptions& options,
+                                              const FrameOpener& open_frames) {
+  std::vector<AnalysisOutput> outputs;
+  std::vector<RunDirectory> all;
+  const std::vector<std::string> members = sweep_set_members(dir);
+  for (const auto& sweep : members) {
+    std::vector<RunDirectory> runs = analyze_one_sweep(sweep, options, open_frames, outputs);
+    for (auto& r : runs) {
+      if (!all.empty()) check_same_system(all.front(), r);
+      all.push_back(std::move(r));
+    }
+  }
+  std::sort(all.begin(), all.end(), [](const RunDirectory& a, const RunDirectory& b) {
+    return a.parameters.v0_over_va < b.parameters.v0_over_va;
+  });
+  AnalysisOutput out;
+  out.directory = (fs::path(dir) / "plots").string();
+  fs::create_directories(out.directory);
+  out.note(format("directory of sweeps: %zu sweeps, %zu finished runs pooled as bed realisations", members.size(),
+                  all.size()));
+  if (all.empty())
+    out.note("no finished run: the pooled early peak force scaling skipped");
+  else {
+    early_peak_scaling_outputs(all, options, out);
+    run_measure_tables(all, out);
   }
   outputs.push_back(std::move(out));
   return outputs;

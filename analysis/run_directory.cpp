@@ -39,6 +39,12 @@ RunDirectory load_run_directory(const std::string& dir) {
   p.intruder_mass = d.intruder_mass;
   // an explicit position ([intruder] position, or the data file's intruder) sets no gap
   p.launch_gap = scene.intruder.position ? NAN : scene.intruder.gap_over_dp * d.d_p;
+  p.t_col = d.t_col;
+  p.b_study = d.b_study;
+  const bool from_file = scene.bed.source == BedSource::lammps_data || scene.bed.source == BedSource::checkpoint;
+  p.bed = from_file ? fs::path(scene.bed.file).filename().string() : "seed " + std::to_string(scene.grains.seed);
+  p.grain_count = static_cast<double>(d.grain_count);
+  p.bed_seed = from_file ? NAN : static_cast<double>(scene.grains.seed);
 
   const CsvTable intruder = read_csv((fs::path(dir) / "intruder.csv").string());
   const std::string up = p.dimension == 3 ? "z" : "y";
@@ -68,12 +74,20 @@ std::string stop_reason(const std::string& dir) {
   return why.empty() ? "(no reason given)" : why;
 }
 
-std::vector<std::string> sweep_runs(const std::string& dir) {
+namespace {
+std::vector<std::string> sorted_subdirectories(const std::string& dir, bool (*is_one)(const std::string&)) {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_directory() && is_run_directory(e.path().string())) out.push_back(e.path().string());
+    if (e.is_directory() && is_one(e.path().string())) out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
+}
+}  // namespace
+
+std::vector<std::string> sweep_runs(const std::string& dir) { return sorted_subdirectories(dir, is_run_directory); }
+
+std::vector<std::string> sweep_set_members(const std::string& dir) {
+  return sorted_subdirectories(dir, is_sweep_directory);
 }
 
 }  // namespace crater::analysis

@@ -21,6 +21,14 @@ struct RunParameters {
   double intruder_diameter = 0;   // m
   double intruder_mass = 0;       // kg
   double launch_gap = 0;          // m, gap between intruder bottom and bed surface at launch (NaN: not known, placed explicitly)
+  double t_col = 0;               // s, the smallest pair's collision time (Hertz: at the reference speed)
+  double b_study = 0;             // the study's B = P(beta) (V0/V_a)^(2/(beta+1))
+  // Which bed realisation the run stands on: "seed N" for a poured or packed bed, the
+  // file's name for one read from a LAMMPS data file or a checkpoint. Runs of one speed
+  // on different beds are the realisations the sweep's intervals come from.
+  std::string bed;
+  double grain_count = 0;  // grains in the bed
+  double bed_seed = 0;  // [grains] seed of a poured or packed bed; NaN for a bed read from a file
 };
 
 struct IntruderTrack {
@@ -49,6 +57,8 @@ std::string stop_reason(const std::string& dir);
 
 // Run sub-directories of a sweep, sorted by name.
 std::vector<std::string> sweep_runs(const std::string& dir);
+// Sweep sub-directories of a directory of sweeps (bed realisations), sorted by name.
+std::vector<std::string> sweep_set_members(const std::string& dir);
 
 // Index of the vertical axis: y (1) in 2D, z (2) in 3D.
 inline int vertical_axis(int dimension) { return dimension == 3 ? 2 : 1; }

@@ -74,7 +74,7 @@ void report(const analysis::AnalysisOutput& out, const std::vector<std::string>&
 int cmd_analyze(const std::vector<std::string>& args) {
   analysis::AnalysisOptions options;
   std::string dir;
-  bool plots = true;
+  bool plots = true, realisations = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -103,8 +103,26 @@ int cmd_analyze(const std::vector<std::string>& args) {
       options.confidence = parse_number(a, value());
     else if (a == "--map-cells")
       options.map_cells = parse_count(a, value(), 1);
+    else if (a == "--stop-go-speed")
+      options.stop_go_speed_fraction = parse_number(a, value());
+    else if (a == "--detrend-tcol")
+      options.detrend_window_tcol = parse_number(a, value());
+    else if (a == "--pulse-sigmas")
+      options.pulse_sigmas = parse_number(a, value());
+    else if (a == "--window-dp")
+      options.window_dp = parse_number(a, value());
+    else if (a == "--bottom-dp")
+      options.bottom_layers_dp = parse_number(a, value());
+    else if (a == "--reversal-dp")
+      options.reversal_threshold_dp = parse_number(a, value());
+    else if (a == "--lag-window-tcol")
+      options.lag_window_tcol = parse_number(a, value());
+    else if (a == "--transient-fraction")
+      options.transient_fraction = parse_number(a, value());
     else if (a == "--no-plots")
       plots = false;
+    else if (a == "--realisations")
+      realisations = true;
     else if (!a.empty() && a[0] == '-')
       throw InputError("unknown option '" + a + "'; see crater analyze --help");
     else if (dir.empty())
@@ -117,15 +135,34 @@ int cmd_analyze(const std::vector<std::string>& args) {
   if (!(options.arrival.noise_sigmas > 0)) throw InputError("--sigmas must be > 0");
   if (!(options.fit_lo < options.fit_hi))
     throw InputError("--fit-min must be below --fit-max (a V0/V_a range for the peak-force fit)");
+  if (!(options.stop_go_speed_fraction >= 0 && options.stop_go_speed_fraction < 1))
+    throw InputError("--stop-go-speed must be in [0, 1) (a fraction of V0)");
+  if (!(options.detrend_window_tcol > 0)) throw InputError("--detrend-tcol must be > 0 (a window in t_col)");
+  if (!(options.pulse_sigmas > 0)) throw InputError("--pulse-sigmas must be > 0");
+  if (!(options.window_dp > 0)) throw InputError("--window-dp must be > 0 (a distance in D_p)");
+  if (!(options.bottom_layers_dp > 0)) throw InputError("--bottom-dp must be > 0 (a height in D_p)");
+  if (!(options.reversal_threshold_dp >= 0)) throw InputError("--reversal-dp must be >= 0 (a displacement in D_p)");
+  if (!(options.lag_window_tcol > 0)) throw InputError("--lag-window-tcol must be > 0 (a duration in t_col)");
+  if (!(options.transient_fraction > 0 && options.transient_fraction < 1))
+    throw InputError("--transient-fraction must be in (0, 1) (a fraction of the peak a + g)");
   if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": not a directory");
 
   std::vector<analysis::AnalysisOutput> outputs;
-  if (analysis::is_sweep_directory(dir))
+  if (realisations) {
+    if (!analysis::is_sweep_set_directory(dir))
+      throw InputError(dir +
+                       ": --realisations needs a directory of sweep directories (sub-directories with sweep.csv, "
+                       "and no sweep.csv or intruder.csv of its own)");
+    outputs = analysis::analyze_sweep_set(dir, options, frame_opener());
+  } else if (analysis::is_sweep_directory(dir))
     outputs = analysis::analyze_sweep(dir, options, frame_opener());
   else if (analysis::is_run_directory(dir))
     outputs.push_back(analysis::analyze_run(analysis::load_run_directory(dir), options, frame_opener()));
   else
-    throw InputError(dir + ": neither a run directory (intruder.csv) nor a sweep directory (sweep.csv)");
+    throw InputError(dir + ": neither a run directory (intruder.csv) nor a sweep directory (sweep.csv)" +
+                     (analysis::is_sweep_set_directory(dir)
+                          ? std::string("; it holds sweep directories: --realisations pools them as bed realisations")
+                          : std::string()));
   // Tables first, then the PNGs: a plotting failure leaves every table in place.
   for (auto& out : outputs) {
     std::vector<std::string> pngs;

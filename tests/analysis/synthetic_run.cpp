@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string scene_at(const std::string& scene_file, double v0_over_va) {
+std::string scene_at(const std::string& scene_file, double v0_over_va, std::uint64_t seed) {
   std::ifstream in(std::string(CRATER_SOURCE_DIR) + "/scenes/" + scene_file);
   std::stringstream s;
   s << in.rdbuf();
@@ -26,7 +27,11 @@ std::string scene_at(const std::string& scene_file, double v0_over_va) {
   if (at == std::string::npos) throw std::runtime_error("demo scene lacks " + key);
   char value[64];
   std::snprintf(value, sizeof value, "v0_over_va = %.17g", v0_over_va);
-  return text.replace(at, key.size(), value);
+  text.replace(at, key.size(), value);
+  if (seed == 0) return text;
+  const auto seed_at = text.find("\nseed = ");
+  if (seed_at == std::string::npos) throw std::runtime_error("demo scene lacks a seed");
+  return text.replace(seed_at + 1, text.find('\n', seed_at + 1) - seed_at - 1, "seed = " + std::to_string(seed));
 }
 
 FILE* open(const fs::path& p) {
@@ -37,9 +42,10 @@ FILE* open(const fs::path& p) {
 
 }  // namespace
 
-SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, const std::string& scene_file) {
+SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, const std::string& scene_file,
+                                   std::uint64_t seed) {
   fs::create_directories(dir);
-  const std::string text = scene_at(scene_file, v0_over_va);
+  const std::string text = scene_at(scene_file, v0_over_va, seed);
   { std::ofstream(fs::path(dir) / "scene.toml") << text; }
   const Scene scene = parse_scene(text, (fs::path(dir) / "scene.toml").string());
   const DerivedParameters p = derive_parameters(scene);
@@ -73,19 +79,38 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
   const double substeps = 100, dt = truth.sample_dt / substeps;
   double y = y0, v = -p.v0, t = 0;
   const double e0 = 0.5 * m * v * v + m * g * y;
-  auto contact_acc = [&](double yy, double vv) {  // a + g = c z + h V^2 while in contact and moving down
+  // The peak transient: a bump S sin^2(pi (t - t_i)/(2 tau)) over [t_i, t_i + 2 tau] that
+  // takes 30% of V0 (S tau = 0.3 V0), on top of the drag.
+  const double tau = kTransientTau, bump = 0.3 * p.v0 / tau;
+  auto contact_acc = [&](double yy, double vv, double tt) {  // a + g while in contact and moving down
     const double z = surface - (yy - radius);
-    return z > 0 && vv < 0 ? kDragC * z + kDragH * vv * vv : 0.0;
+    const double s = tt - truth.impact_time;
+    const double transient = s > 0 && s < 2 * tau ? bump * std::pow(std::sin(M_PI * s / (2 * tau)), 2) : 0.0;
+    return z > 0 && vv < 0 ? kDragC * z + kDragH * vv * vv + transient : 0.0;
+  };
+  // The wall load carries the intruder force delayed by the flight time H / c (scaled by
+  // kWallEcho), so that the wall-intruder correlation has a known lag.
+  const double flight = truth.bed_height / truth.front_speed;
+  std::vector<double> force_history;
+  auto force_before = [&](double tt) {        // intruder force at time tt (rows every sample_dt)
+    if (tt <= truth.impact_time) return 0.0;  // no contact yet
+    const double k = tt / truth.sample_dt;
+    const std::size_t i = static_cast<std::size_t>(k);
+    if (i + 1 >= force_history.size()) return force_history.empty() ? 0.0 : force_history.back();
+    return force_history[i] + (k - i) * (force_history[i + 1] - force_history[i]);
   };
   int rest_rows = 0;
-  for (long row = 0; rest_rows < 20 && t < 1.0; ++row) {
-    const double f = m * contact_acc(y, v);
+  // to rest, and on at rest until four flight times after the impact (the wall-intruder
+  // correlation looks for the echo up to half the record after the impact)
+  for (long row = 0; (rest_rows < 20 || t < truth.impact_time + 4 * flight) && t < 1.0; ++row) {
+    const double f = m * contact_acc(y, v, t);
+    force_history.push_back(f);
     if (f > truth.f_max) {
       truth.f_max = f;
       truth.f_max_time = t;
     }
     const double rise = t > truth.arrival_time ? 200 * (1 - std::exp(-(t - truth.arrival_time) / 1e-3)) : 0.0;
-    const double load = weight + wall_noise(rng) + rise;
+    const double load = weight + wall_noise(rng) + rise + kWallEcho * force_before(t - flight);
     if (scene.dimension == 2) {
       std::fprintf(intruder, "%ld,%.17g,0,%.17g,0,0,%.17g,0,0,%.17g,0\n", row * 10, t, y, v, f);
       std::fprintf(wall, "%ld,%.17g,0,%.17g,0\n", row * 10, t, -load);
@@ -104,10 +129,11 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
       continue;
     }
     for (int s = 0; s < substeps && v < 0; ++s) {
-      const double am = contact_acc(y, v) - g;
+      const double ts = t + s * dt;
+      const double am = contact_acc(y, v, ts) - g;
       const double ym = y + 0.5 * dt * v, vm = v + 0.5 * dt * am;
       y += dt * vm;
-      v += dt * (contact_acc(ym, vm) - g);
+      v += dt * (contact_acc(ym, vm, ts + 0.5 * dt) - g);
     }
     t += truth.sample_dt;
   }
@@ -125,7 +151,8 @@ SyntheticTruth write_synthetic_run(const std::string& dir, double v0_over_va, co
   return truth;
 }
 
-std::vector<SyntheticTruth> write_synthetic_sweep(const std::string& dir, const std::vector<double>& speeds) {
+std::vector<SyntheticTruth> write_synthetic_sweep(const std::string& dir, const std::vector<double>& speeds,
+                                                  std::uint64_t seed) {
   std::vector<SyntheticTruth> out;
   fs::create_directories(dir);
   FILE* sweep = open(fs::path(dir) / "sweep.csv");
@@ -137,7 +164,7 @@ std::vector<SyntheticTruth> write_synthetic_sweep(const std::string& dir, const 
   for (std::size_t i = 0; i < speeds.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "run_%02zu", i);
-    out.push_back(write_synthetic_run((fs::path(dir) / name).string(), speeds[i]));
+    out.push_back(write_synthetic_run((fs::path(dir) / name).string(), speeds[i], "demo_2d_1000.toml", seed));
     const double f_over = kSweepPrefactor * std::pow(speeds[i], kSweepExponent) * std::exp(scatter(rng));
     std::fprintf(sweep, "%.17g,%.17g,0,0,%.17g,%.17g,0,0,0,%.17g,1\n", speeds[i], out.back().v0, out.back().f_max,
                  f_over, 0.02 + 0.5 * speeds[i]);
@@ -152,7 +179,12 @@ SyntheticFrames::SyntheticFrames(double t_end, std::size_t frames, double anisot
 double SyntheticFrames::frame_time(std::size_t frame) const { return t_end_ * frame / (frames_ - 1); }
 
 double SyntheticFrames::anisotropy_at(double t) const {
+  if (anisotropy_) return anisotropy_(t);
   return 0.2 + 0.5 * std::exp(-((t - peak_) / width_) * ((t - peak_) / width_));
+}
+
+double SyntheticFrames::bottom_displacement_at(double t) const {
+  return -bottom_amplitude_ * std::sin(2 * M_PI * t / bottom_period_);
 }
 
 Snapshot SyntheticFrames::read(std::size_t frame) const {
@@ -164,16 +196,21 @@ Snapshot SyntheticFrames::read(std::size_t frame) const {
   s.periodic = {true, false, false};
   const double a = anisotropy_at(s.time);
   const std::size_t pairs = 3600;
+  const double u = bottom_displacement_at(s.time);
   for (std::size_t k = 0; k < pairs; ++k) {
-    // directions evenly spread, forces f0 (1 + a cos 2(theta - 90 deg))
-    const double theta = 2 * M_PI * (k + 0.5) / pairs;
+    // directions evenly spread (every one of the 3600 once; 37 k mod 3600 so that any
+    // block of neighbouring pairs spans all directions too), forces f0 (1 + a cos 2(theta - 90 deg))
+    const double theta = 2 * M_PI * ((37 * k) % pairs + 0.5) / pairs;
     const double x = 0.5 + 5.0 * (k % 60) / 60.0, y = 0.5 + 8.0 * (k / 60) / 60.0;
     for (int end = 0; end < 2; ++end) {
       s.id.push_back(static_cast<std::int64_t>(s.id.size()));
       s.kind.push_back(ParticleKind::grain);
       s.radius.push_back(0.05);
       s.mass.push_back(0.1);
-      s.position.insert(s.position.end(), {x + end * 0.1 * std::cos(theta), y + end * 0.1 * std::sin(theta), 0.0});
+      const double y_ref = y + end * 0.1 * std::sin(theta);
+      const double uy = y_ref < bottom_below_ ? u : 0.0;  // the bottom layers move together
+      s.position.insert(s.position.end(), {x + end * 0.1 * std::cos(theta), y_ref + uy, 0.0});
+      s.displacement.insert(s.displacement.end(), {0.0, uy, 0.0});
       // dissipation in one cell only: around x in [1, 1.1), y in [2, 2.1) in the last frame
       const bool hot = frame + 1 == frames_ && end == 0 && k == 0;
       s.dissipated.push_back(hot ? 5.0 : 0.0);
@@ -185,6 +222,15 @@ Snapshot SyntheticFrames::read(std::size_t frame) const {
     s.force_tangential.insert(s.force_tangential.end(), {0.0, 0.0, 0.0});
     s.overlap.push_back(1e-4);
     s.sliding.push_back(0);
+  }
+  if (intruder_radius_ > 0) {
+    s.id.push_back(static_cast<std::int64_t>(s.id.size()));
+    s.kind.push_back(ParticleKind::intruder);
+    s.radius.push_back(intruder_radius_);
+    s.mass.push_back(13.3);
+    s.position.insert(s.position.end(), {intruder_x_, intruder_y_, 0.0});
+    s.displacement.insert(s.displacement.end(), {0.0, 0.0, 0.0});
+    s.dissipated.push_back(0.0);
   }
   return s;
 }
