@@ -266,8 +266,8 @@ void bottom_outputs(const BottomDisplacementSeries& b, const RunDirectory& run, 
        {ph.reversal_times.empty() ? NAN : ph.reversal_times.front()}});
   out.note(
       format("bottom layers (%.3g D_p above the wall, %.0f grains): mean vertical displacement up to %.4g m "
-             "(%.4g D_p); with a hysteresis of +-%.3g D_p (%.3g m) it starts %s at %.6g s and reverses %zu "
-             "times: %zu compression and %zu decompression phases, %zu cycles",
+             "(%.4g D_p); with a hysteresis of +-%.3g D_p (%.3g m) it starts %s at %.6g s; reversals: %zu, "
+             "compression phases: %zu, decompression phases: %zu, cycles: %zu",
              options.bottom_layers_dp, b.grains.empty() ? 0.0 : b.grains.front(), largest, largest / p.d_p,
              options.reversal_threshold_dp, epsilon,
              ph.first_state < 0   ? "downward (compression)"

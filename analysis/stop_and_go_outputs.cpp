@@ -61,9 +61,10 @@ void stop_and_go_outputs(const RunDirectory& run, double impact, const AnalysisO
                weight, min_speed));
   else
     out.note(
-        format("stop and go: %zu spells with the contact force below the weight m g = %.4g N while moving down "
+        format("stop and go: %zu spell%s with the contact force below the weight m g = %.4g N while moving down "
                "faster than %.3g m/s, %.4g s in all, from depth %.4g m to %.4g m (below the launch height)",
-               spells.size(), weight, min_speed, total, spells.front().start_depth, spells.back().end_depth));
+               spells.size(), spells.size() == 1 ? "" : "s", weight, min_speed, total, spells.front().start_depth,
+               spells.back().end_depth));
 
   LinePlot plot =
       line_plot("stop_and_go.png", format("Stop and go, V0/V_a = %.4g: contact force against depth", p.v0_over_va),
