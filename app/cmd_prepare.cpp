@@ -52,15 +52,15 @@ struct PreparedBed {
 };
 
 const char* kReportHeader =
-    "seed,grains,height_over_dp,packing_fraction,coordination,a_n,theta_f_deg,mean_force_ratio,mean_torque_ratio,"
+    "seed,grains,height_over_dp,packing_fraction,coordination,a_n,theta_f_deg,mean_force_ratio,largest_force_ratio,mean_torque_ratio,"
     "at_round_off_floor,largest_check_move_over_dp,steps,seconds,bed_hash";
 
 std::string report_row(const PreparedBed& b, std::int64_t grains) {
   char buf[512];
   const BedReport& r = b.report;
-  std::snprintf(buf, sizeof buf, "%llu,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%lld,%.1f,%s", static_cast<unsigned long long>(b.seed),
+  std::snprintf(buf, sizeof buf, "%llu,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g,%lld,%.1f,%s", static_cast<unsigned long long>(b.seed),
                 static_cast<long long>(grains), r.height_over_dp, r.packing_fraction, r.coordination, b.fabric.a_n, b.fabric.theta_f_deg,
-                r.mean_force_ratio, r.mean_torque_ratio, r.at_round_off_floor ? 1 : 0, r.max_check_move_over_dp,
+                r.mean_force_ratio, r.largest_force_ratio, r.mean_torque_ratio, r.at_round_off_floor ? 1 : 0, r.max_check_move_over_dp,
                 static_cast<long long>(r.steps), r.seconds, b.hash.c_str());
   return buf;
 }

@@ -5,6 +5,7 @@
 # usage: [THREADS=N] bash bench/bed_preparation.sh [WORK_DIR] [BED ...]
 #   BED: 2d_10000 (seeds 1-3), 2d_40000, 3d_50000 (seeds 1-3), 3d_250000; default all four.
 #   THREADS: crater prepare --threads (default: OpenMP's, one per core).
+#   REPORT_ONLY=1: prepare nothing, only write the tables from the beds already in WORK_DIR.
 # Writes WORK_DIR/table.md (the beds, one row each) and WORK_DIR/cost.md (time against N).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,6 +23,7 @@ for bed in "${beds[@]}"; do
     3d_250000) scene=scenes/3d_reference_250000.toml; seeds=1 ;;
     *) echo "unknown bed '$bed': 2d_10000, 2d_40000, 3d_50000 or 3d_250000" >&2; exit 2 ;;
   esac
+  [ -n "${REPORT_ONLY:-}" ] && continue
   rm -rf "$work/$bed"
   # one seed at a time, each timed on its own
   for seed in $(python3 -c "a,b=('$seeds'+'-$seeds').split('-')[:2]; print(*range(int(a),int(b)+1))"); do
@@ -42,17 +44,17 @@ for bed in beds:
         wall, user, sys_, rss = open(t).read().split()[-4:]
         reports = glob.glob(f"{d}/beds.csv")
         if not reports:
-            rows.append(f"| {bed} | {os.path.basename(d)} | failed: see {d} | | | | | | | | |")
+            rows.append(f"| {bed} | {os.path.basename(d)} | failed: see {d} | | | | | | | | | |")
             continue
         r = list(csv.DictReader(open(reports[0])))[0]
-        rows.append("| {} | {} | {:.1f} | {:.4f} | {:.3f} | {:.3f} | {:.1f} | {:.2g} | {:.2g} | {:.2g} | {:.0f} s ({:.0f} s CPU) |".format(
+        rows.append("| {} | {} | {:.1f} | {:.4f} | {:.3f} | {:.3f} | {:.1f} | {:.2g} | {:.2g} | {:.2g} | {:.2g} | {:.0f} s ({:.0f} s CPU) |".format(
             bed, r["seed"], float(r["height_over_dp"]), float(r["packing_fraction"]), float(r["coordination"]), float(r["a_n"]),
-            float(r["theta_f_deg"]), float(r["mean_force_ratio"]), float(r["mean_torque_ratio"]),
+            float(r["theta_f_deg"]), float(r["mean_force_ratio"]), float(r["largest_force_ratio"]), float(r["mean_torque_ratio"]),
             float(r["largest_check_move_over_dp"]), float(wall), float(user) + float(sys_)))
         cost.setdefault(bed, []).append((int(r["grains"]), float(wall), float(user) + float(sys_), int(r["steps"]), int(rss)))
 with open(f"{work}/table.md", "w") as f:
-    f.write("| bed | seed | height (D_p) | packing fraction | coordination | a_n | theta_f (deg) | mean \\|F\\|/(m g) | mean \\|tau\\|/(r m g) | check: largest move (D_p) | wall time |\n")
-    f.write("|---|---|---|---|---|---|---|---|---|---|---|\n")
+    f.write("| bed | seed | height (D_p) | packing fraction | coordination | a_n | theta_f (deg) | mean \\|F\\|/(m g) | largest \\|F\\|/(m g) | mean \\|tau\\|/(r m g) | check: largest move (D_p) | wall time |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     f.write("\n".join(rows) + "\n")
 with open(f"{work}/cost.md", "w") as f:
     f.write("| bed | grains | wall time (median of seeds) | CPU time | steps | wall time per grain | peak memory |\n|---|---|---|---|---|---|---|\n")

@@ -81,6 +81,11 @@ namespace {
 constexpr double kSettleTarget = 1e-9;
 constexpr double kFloorGain = 0.8;
 constexpr int kFloorPatience = 10;
+// The largest |F|/(m g) of a settled state: a grain still rolling off a perch (a sphere on
+// two contacts) or sliding has a net force that the mean hides; from rest a grain under
+// f m g moves 0.5 f g t^2 in the check's 10000 steps at t_col/50 (t = 0.064 s), 1e-6 D_p at
+// f = 1e-5.
+constexpr double kLargestForce = 1e-5;
 
 // Cundall local damping used while pouring and settling (0.7: falling grains still
 // accelerate at 0.3 g, ringing dies within a few periods).
@@ -141,9 +146,11 @@ double settle_force_floor(const Scene& s, const DerivedParameters& p, double h_e
 namespace {
 
 // Pouring and settling only need a stable integration, not the run's accuracy: the static
-// packing they end in does not depend on dt. So they run at about t_col/10 (a quarter of
-// Verlet's single-contact limit 2/omega, room for several contacts per grain), and the
-// run's own dt takes over for the last relaxation and the undisturbed check.
+// packing they end in does not depend on dt. So they run at min(t_col/6, dt_s/4), a quarter
+// of Verlet's single-contact limit dt_s = 2/omega (room for several contacts per grain;
+// at the study's parameters t_col/6.3, with which the 2D and 3D reference beds come to rest
+// in half the steps they took at t_col/10.5), and the run's own dt takes over for the last
+// relaxation and the undisturbed check.
 // Pouring friction ([bed] pour_mu): frictionless pouring needs no shear springs at all
 // (the engine without history), packs denser and settles without the frictional creep
 // of a loose packing; the resting bed then gets the scene's friction, which a static
@@ -154,7 +161,7 @@ struct PreparationLaw {
 };
 PreparationLaw preparation_law(const Scene& s, const DerivedParameters& p) {
   PreparationLaw l{s, p};
-  l.p.dt = std::max(p.dt, std::min(0.1 * p.t_col, 0.15 * p.dt_stable));
+  l.p.dt = std::max(p.dt, std::min(p.t_col / 6.0, 0.25 * p.dt_stable));
   if (s.bed.pour_mu) {
     l.scene.contact.mu = l.p.mu = *s.bed.pour_mu;
     if (*s.bed.pour_mu == 0) l.scene.contact.k_t = l.p.k_t = 0;
@@ -272,8 +279,13 @@ bool settles_by_fire(const Scene& s) {
 }
 
 // Relaxation of the bed in `e`, in chunks of 2000 steps, until the mean |F|/(m g) is below
-// 1e-9, or, once below the round-off floor, until it stops falling; `lowest` then holds the
-// state of the lowest value seen. Returns true in the second case.
+// 1e-9 with no grain above kLargestForce, or, once below the round-off floor, until it stops
+// falling; `lowest` then holds the best state seen (one with no grain above kLargestForce
+// before any other, the lowest mean among them). Returns true in the second case. A bed
+// under Cundall's damping goes on under FIRE from the floor on: the damping reduces every
+// force that does work by 70%, so the forces it leaves are not those at rest, and FIRE's
+// stops find lower states there (the 2D reference bed, seed 1: 5.2e-9 at rest against the
+// damping's 8.2e-9).
 bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, std::size_t n, double h_est, RunLog& log,
             CheckpointState& lowest) {
   const double weight = p.m_smallest * std::max(s.gravity, 1e-9);
@@ -285,19 +297,23 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
   // (a poured 3D bed was still at 2e-3 after 200 periods).
   const double settle_limit = s.bed.settle_time > 0 ? s.bed.settle_time : 2000.0 * (4.0 * h_est / p.grain_speed);
   const double floor_ratio = settle_force_floor(s, p, h_est);
-  log.printf("settle: %s until the mean |F|/(m g) < %.3g, or, below the round-off floor k eps H/(m g) = %.3g, until it "
-             "stops falling (no new low by a factor %.2g in %lld steps; the lowest state is kept)",
-             fire ? "FIRE" : "Cundall's local damping (0.7)", kSettleTarget, floor_ratio, kFloorGain,
-             static_cast<long long>(kFloorPatience * chunk));
+  log.printf("settle: %s until the mean |F|/(m g) < %.3g with no grain above %.3g, or, below the round-off floor k eps H/(m g) "
+             "= %.3g, until it stops falling (no better state by a factor %.2g in %lld steps; the best is kept)",
+             fire ? "FIRE" : "Cundall's local damping (0.7), FIRE from the floor on", kSettleTarget, kLargestForce,
+             floor_ratio, kFloorGain, static_cast<long long>(kFloorPatience * chunk));
   double settled = 0, best = INFINITY;
+  bool best_whole = false;
   int chunks = 0, since_best = 0;
   for (;;) {
     e.advance(chunk);
     settled += static_cast<double>(chunk) * dt;
     auto st = e.grain_motion_stats();
-    const double fr = st[1] / static_cast<double>(n) / weight;
-    if (++chunks % 10 == 0) log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest speed %.3g m/s", settled, fr, st[0]);
-    if (fr < kSettleTarget) {
+    const double fr = st[1] / static_cast<double>(n) / weight, fmax = st[3] / weight;
+    if (++chunks % 10 == 0)
+      log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest %.3g, largest speed %.3g m/s", settled, fr, fmax, st[0]);
+    // a state is whole if no grain is still on its way
+    const bool whole = fmax <= kLargestForce;
+    if (whole && fr < kSettleTarget) {
       lowest = e.checkpoint();
       return false;
     }
@@ -306,18 +322,21 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
       fire = true;
       e.set_local_damping(0.0);
       e.set_fire_relaxation(true);
-      log.printf("settle: below the floor at t = %.4g s (mean |F|/(m g) = %.3g); FIRE from here", settled, fr);
+      log.printf("settle: below the floor at t = %.4g s (mean |F|/(m g) = %.3g, largest %.3g); FIRE from here", settled, fr, fmax);
     }
-    if (fr < floor_ratio && fr < best) {
-      if (fr < kFloorGain * best) since_best = 0;
+    if (fr < floor_ratio && (whole > best_whole || (whole == best_whole && fr < best))) {
+      if (whole > best_whole || fr < kFloorGain * best) since_best = 0;
       best = fr;
+      best_whole = whole;
       lowest = e.checkpoint();
     } else if (best < floor_ratio && ++since_best >= kFloorPatience) {
-      log.printf("settle: at the round-off floor after %.4g s: mean |F|/(m g) = %.3g, lowest %.3g (kept)", settled, fr, best);
+      log.printf("settle: at the round-off floor after %.4g s: mean |F|/(m g) = %.3g (largest %.3g), best %.3g%s (kept)", settled, fr,
+                 fmax, best, best_whole ? "" : ", with a grain above the largest");
       return true;
     }
     if (settled > settle_limit) {
-      log.printf("settle: stopped at the limit t = %.4g s ([bed] settle_time) with mean |F|/(m g) = %.3g", settled, fr);
+      log.printf("settle: stopped at the limit t = %.4g s ([bed] settle_time) with mean |F|/(m g) = %.3g, largest %.3g", settled, fr,
+                 fmax);
       if (!(best < fr)) lowest = e.checkpoint();
       return false;
     }
@@ -352,7 +371,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   CheckpointState lowest = e->checkpoint();
   e->advance(2000);
   // The settled state or 2000 steps of the real law from it: the lower (the settled one in the
-  // packed test beds: 2.2e-9 against 1.4e-8 in 2D, 1.3e-9 against 8.4e-9 in 3D).
+  // packed test beds: 1.8e-9 against 1.5e-8 in 2D, 8.3e-10 against 8.2e-9 in 3D).
   if (const double after = stop_and_weigh(*e); after <= kSettleTarget || after <= relaxed) {
     lowest = e->checkpoint();
   } else {
@@ -372,6 +391,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   e->advance(check);
   e->snapshot(SnapshotFields{}, after);
   double worst = 0;
+  std::size_t worst_k = 0;
   {
     std::vector<std::size_t> pos(static_cast<std::size_t>(*std::max_element(after.id.begin(), after.id.end()) + 1));
     for (std::size_t k = 0; k < after.particle_count(); ++k) pos[static_cast<std::size_t>(after.id[k])] = k;
@@ -382,13 +402,23 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
         const double dx = before.nearest_image(d, after.position[3 * m + d] - before.position[3 * k + d]);
         d2 += dx * dx;
       }
-      worst = std::max(worst, std::sqrt(d2));
+      if (d2 > worst * worst) {
+        worst = std::sqrt(d2);
+        worst_k = k;
+      }
     }
+    rep.check_worst_id = before.id[worst_k];
+    rep.check_worst_height = before.position[3 * worst_k + dim - 1];
+    const auto at = [&](std::int32_t q) { return q >= 0 && static_cast<std::size_t>(q) == worst_k; };
+    rep.check_worst_contacts = 0;
+    for (std::size_t q = 0; q < before.contact_count(); ++q)
+      rep.check_worst_contacts += at(before.contact_i[q]) || at(before.contact_j[q]);
   }
   // the bed handed on is the one before the check (the check only verifies it)
   e = restored_scene_engine(s, p, ready, scene_needs_ledger(s));
   auto st = e->grain_motion_stats();
   rep.mean_force_ratio = st[1] / static_cast<double>(n) / weight;
+  rep.largest_force_ratio = st[3] / weight;
   rep.mean_torque_ratio = st[2] / static_cast<double>(n) / weight;
   rep.kinetic_energy = e->energy().kinetic_translation + e->energy().kinetic_rotation;
   rep.max_check_move_over_dp = worst / p.d_p;
@@ -414,13 +444,15 @@ std::string describe(const BedReport& r) {
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "bed: height %.4g D_p, packing fraction %.4f, coordination number %.3f, mean |F|/(m g) = %.3g, mean |tau|/(r m g) = %.3g "
-                "(%s), kinetic energy %.3g J\n"
-                "bed check: %lld undisturbed steps with the real law, largest move %.3g D_p (%s 1e-6)\n"
+                "(%s), largest |F|/(m g) = %.3g, kinetic energy %.3g J\n"
+                "bed check: %lld undisturbed steps with the real law, largest move %.3g D_p (%s 1e-6; grain id %lld at height %.4g m, "
+                "%d contacts)\n"
                 "bed prepared in %lld steps, %.1f s",
                 r.height_over_dp, r.packing_fraction, r.coordination, r.mean_force_ratio, r.mean_torque_ratio,
                 r.at_round_off_floor ? "settled to the round-off floor of the positions" : "settled below 1e-9",
-                r.kinetic_energy, static_cast<long long>(r.check_steps), r.max_check_move_over_dp,
-                r.max_check_move_over_dp <= 1e-6 ? "passes" : "FAILS", static_cast<long long>(r.steps), r.seconds);
+                r.largest_force_ratio, r.kinetic_energy, static_cast<long long>(r.check_steps), r.max_check_move_over_dp,
+                r.max_check_move_over_dp <= 1e-6 ? "passes" : "FAILS", static_cast<long long>(r.check_worst_id), r.check_worst_height,
+                r.check_worst_contacts, static_cast<long long>(r.steps), r.seconds);
   return buf;
 }
 

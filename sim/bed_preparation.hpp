@@ -17,12 +17,17 @@ struct BedReport {
   double height_over_dp = 0;        // mean free-surface height / D_p
   double packing_fraction = 0;      // below the free surface
   double mean_force_ratio = 0;      // mean |F_i| / (m_i g)
+  double largest_force_ratio = 0;   // largest |F_i| / (m g), m the smallest grain's mass
   double mean_torque_ratio = 0;     // mean |tau_i| / (r_i m_i g)
   bool at_round_off_floor = false;  // the settling ended at the round-off floor, above 1e-9
   double coordination = 0;          // contact ends per grain (a wall contact counts once)
   double kinetic_energy = 0;        // J
   double max_check_move_over_dp = 0;  // largest move in the undisturbed check / D_p
   std::int64_t check_steps = 0;
+  // the grain that moved most in the check: its id, height (m) and contacts (walls count once)
+  std::int64_t check_worst_id = -1;
+  double check_worst_height = 0;
+  int check_worst_contacts = 0;
   std::int64_t steps = 0;           // pour + settle steps
   double seconds = 0;               // computer time
   Snapshot bed;                     // the bed handed on, with its contacts

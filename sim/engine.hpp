@@ -78,8 +78,8 @@ class Engine {
   // turns negative every grain and spin is stopped. It ends in the same static packings as
   // damped dynamics, in far fewer steps when the bed creeps.
   virtual void set_fire_relaxation(bool on) = 0;
-  // Largest grain speed (m/s) and the sum of |F| and |torque|/r over grains (N).
-  virtual std::array<double, 3> grain_motion_stats() const = 0;
+  // Largest grain speed (m/s), the sums of |F| and |torque|/r over grains (N), the largest |F| (N).
+  virtual std::array<double, 4> grain_motion_stats() const = 0;
 
   // The exact state: restore() leaves the engine ready to advance (no setup() needed) and
   // the continued run is bitwise identical to one never stopped.

@@ -205,17 +205,18 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d) for (auto& x : v_[d]) x *= s;
     for (int d = 0; d < R; ++d) for (auto& x : w_[d]) x *= s;
   }
-  std::array<double, 3> grain_motion_stats() const override {
-    double vmax2 = 0, fsum = 0, tsum = 0;
+  std::array<double, 4> grain_motion_stats() const override {
+    double vmax2 = 0, fsum = 0, tsum = 0, fmax2 = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       double v2 = 0, f2 = 0, t2 = 0;
       for (int d = 0; d < Dim; ++d) { v2 += v_[d][i] * v_[d][i]; f2 += f_[d][i] * f_[d][i]; }
       for (int d = 0; d < R; ++d) t2 += t_[d][i] * t_[d][i];
       vmax2 = std::max(vmax2, v2);
+      fmax2 = std::max(fmax2, f2);
       fsum += std::sqrt(f2);
       tsum += std::sqrt(t2) / radius_[i];
     }
-    return {std::sqrt(vmax2), fsum, tsum};
+    return {std::sqrt(vmax2), fsum, tsum, std::sqrt(fmax2)};
   }
 
   EnergyLedger energy() const override;
@@ -1913,6 +1914,7 @@ class EngineImpl final : public Engine {
 
   void apply_local_damping() {
     const double a = local_damping_;
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       for (int d = 0; d < Dim; ++d) {
         const double fv = f_[d][i] * v_[d][i];
