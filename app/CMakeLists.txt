@@ -11,6 +11,8 @@ add_executable(crater
   cmd_sweep.cpp
   cmd_analyze.cpp
   run_sinks.cpp
+  binary_identity.cpp
+  run_resume.cpp
 )
 # `crater render`'s argument parsing is a library of its own so tests can use it.
 add_library(crater_render_cli STATIC render_arguments.cpp)

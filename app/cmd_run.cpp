@@ -9,7 +9,9 @@
 #include "app/command.hpp"
 #include "app/bed_source.hpp"
 #include "app/impact.hpp"
+#include "app/binary_identity.hpp"
 #include "app/run_directory.hpp"
+#include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
@@ -21,7 +23,7 @@ namespace crater {
 
 namespace {
 struct RunArgs {
-  std::string scene, dir;
+  std::string scene, dir, resume;
   int threads = 0;
   bool quiet = false;
 };
@@ -35,6 +37,7 @@ RunArgs parse_run_args(const std::vector<std::string>& a) {
       return a[++k];
     };
     if (s == "-o" || s == "--output") r.dir = value("-o");
+    else if (s == "--resume") r.resume = value("--resume");
     else if (s == "--threads") {
       std::string v = value("--threads");
       char* end = nullptr;
@@ -46,15 +49,47 @@ RunArgs parse_run_args(const std::vector<std::string>& a) {
     else if (r.scene.empty()) r.scene = s;
     else throw InputError("unexpected argument '" + s + "'; one scene file per run");
   }
+  if (!r.resume.empty()) {
+    if (!r.dir.empty()) throw InputError("--resume " + r.resume + " continues the run in its own directory: give no -o");
+    return r;
+  }
   if (r.scene.empty()) throw InputError("missing SCENE: crater run SCENE.toml -o DIR");
   if (r.dir.empty()) throw InputError("missing -o DIR: the run directory to write into");
   return r;
+}
+
+// crater run --resume DIR [SCENE]: the run in DIR from its checkpoint (app/run_resume.hpp).
+int resume_run(const RunArgs& a) {
+  const std::string dir = a.resume;
+  const std::string text = read_scene_text(dir + "/scene.toml");
+  if (!a.scene.empty() && read_scene_text(a.scene) != text)
+    throw InputError(a.scene + ": not the scene of the run in " + dir + " (it differs from " + dir + "/scene.toml at " +
+                     first_difference(read_scene_text(a.scene), text) + "); crater run --resume " + dir + " resumes that run");
+  CheckpointState checkpoint = read_run_checkpoint(dir, text);
+  const Scene scene = parse_scene(text, checkpoint.run.scene_path);
+  const DerivedParameters p = derive_parameters(scene);
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
+  auto engine = restored_scene_engine(scene, p, checkpoint, scene_needs_ledger(scene));
+  std::error_code ec;
+  std::filesystem::remove(dir + "/FAILED", ec);  // running again
+  RunLog log(dir + "/log.txt", a.quiet, true);
+  log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s, %d threads", dir.c_str(),
+             static_cast<long long>(checkpoint.step), checkpoint.time, crater_binary_identity().c_str(), omp_get_max_threads());
+  try {
+    run_impact(scene, p, *engine, dir, std::move(sinks), log, &checkpoint.run);
+  } catch (const RunError& e) {
+    std::fprintf(stderr, "crater run: %s\n", e.what());
+    return kExitRunFailed;
+  }
+  return kExitOk;
 }
 }  // namespace
 
 int cmd_run(const std::vector<std::string>& args) {
   install_interrupt_handlers();  // Ctrl-C / SIGTERM stop between steps, outputs closed
   RunArgs a = parse_run_args(args);
+  if (!a.resume.empty()) return resume_run(a);
   Scene scene = load_scene(a.scene);
   DerivedParameters p = derive_parameters(scene);
   if (!p.has_intruder && p.steps == 0)  // nothing would end the run: refuse it before the bed is made

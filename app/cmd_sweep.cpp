@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -14,9 +15,11 @@
 
 #include "sim/interrupt.hpp"
 #include "app/bed_source.hpp"
+#include "app/binary_identity.hpp"
 #include "app/command.hpp"
 #include "app/impact.hpp"
 #include "app/run_directory.hpp"
+#include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "sim/run_setup.hpp"
 
@@ -78,11 +81,48 @@ std::vector<double> parse_list(const std::string& opt, const std::string& text) 
   return out;
 }
 
+// DIR/sweep_plan.txt: what `crater sweep --resume DIR` needs besides DIR/scene.toml (the
+// scene file's path, which names the scene and resolves its relative paths, and the speeds).
+struct SweepPlan {
+  std::string scene_path, list_opt, list;
+};
+
+void write_sweep_plan(const std::string& dir, const SweepPlan& plan) {
+  write_text_file(dir + "/sweep_plan.txt", "# crater sweep: what crater sweep --resume DIR reads\nscene_path = " + plan.scene_path +
+                                               "\noption = " + plan.list_opt + "\nspeeds = " + plan.list + "\n");
+}
+
+SweepPlan read_sweep_plan(const std::string& dir) {
+  const std::string path = dir + "/sweep_plan.txt";
+  std::ifstream in(path);
+  if (!in) throw InputError(dir + ": not a sweep directory that can be resumed (no sweep_plan.txt of a crater sweep)");
+  SweepPlan plan;
+  for (std::string line; std::getline(in, line);) {
+    const auto eq = line.find(" = ");
+    if (line.empty() || line[0] == '#' || eq == std::string::npos) continue;
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 3);
+    if (key == "scene_path") plan.scene_path = value;
+    else if (key == "option") plan.list_opt = value;
+    else if (key == "speeds") plan.list = value;
+  }
+  if (plan.scene_path.empty() || (plan.list_opt != "--v0-over-va" && plan.list_opt != "--v0") || plan.list.empty())
+    throw InputError(path + ": needs scene_path, option (--v0-over-va or --v0) and speeds lines");
+  return plan;
+}
+
+// A run of a sweep being resumed: finished (its summary.csv row), to resume (its
+// checkpoint), or to run afresh.
+struct SweepRunState {
+  std::string summary_row;
+  std::unique_ptr<CheckpointState> checkpoint;
+  bool finished() const { return !summary_row.empty(); }
+};
+
 }  // namespace
 
 int cmd_sweep(const std::vector<std::string>& args) {
   install_interrupt_handlers();  // Ctrl-C / SIGTERM stop between steps, outputs closed
-  std::string scene_path, dir, list_opt;
+  std::string scene_path, dir, list_opt, list, resume;
   std::vector<double> speeds;
   int jobs = 0;
   for (std::size_t k = 0; k < args.size(); ++k) {
@@ -92,7 +132,8 @@ int cmd_sweep(const std::vector<std::string>& args) {
       return args[++k];
     };
     if (s == "-o") dir = value();
-    else if (s == "--v0-over-va" || s == "--v0") { list_opt = s; speeds = parse_list(s, value()); }
+    else if (s == "--resume") resume = value();
+    else if (s == "--v0-over-va" || s == "--v0") { list_opt = s; list = value(); speeds = parse_list(s, list); }
     else if (s == "--jobs") {
       std::string v = value();
       char* end = nullptr;
@@ -103,9 +144,22 @@ int cmd_sweep(const std::vector<std::string>& args) {
     else if (scene_path.empty()) scene_path = s;
     else throw InputError("unexpected argument '" + s + "'");
   }
-  if (scene_path.empty() || dir.empty() || speeds.empty())
-    throw InputError("usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR");
-  Scene base = load_scene(scene_path);
+  Scene base;
+  if (!resume.empty()) {
+    if (!scene_path.empty() || !dir.empty() || !speeds.empty())
+      throw InputError("--resume " + resume + " takes the sweep's scene, speeds and directory from " + resume + " (give only --jobs)");
+    dir = resume;
+    const SweepPlan plan = read_sweep_plan(dir);
+    scene_path = plan.scene_path;
+    list_opt = plan.list_opt;
+    list = plan.list;
+    speeds = parse_list(list_opt, list);
+    base = parse_scene(read_scene_text(dir + "/scene.toml"), scene_path);
+  } else {
+    if (scene_path.empty() || dir.empty() || speeds.empty())
+      throw InputError("usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR");
+    base = load_scene(scene_path);
+  }
   if (!base.intruder.present) throw InputError(scene_path + ": a sweep needs an [intruder] section");
   // In-situ video renders through one off-screen OpenGL context per run, and VTK's OpenGL
   // layer is not safe to drive from two threads of one process (two at once crashed).
@@ -143,20 +197,55 @@ int cmd_sweep(const std::vector<std::string>& args) {
     run_text.push_back(text);
   }
 
-  const std::size_t cleared = prepare_run_directory(dir);
-  write_text_file(dir + "/scene.toml", base.source_text);
-  RunLog log(dir + "/log.txt");
-  log.line(describe(scenes.front(), params.front()));
-  log_cleared(log, cleared, dir);
-  std::unique_ptr<Engine> bed_engine;
-  try {
-    bed_engine = obtain_bed(scenes.front(), params.front(), log);
-  } catch (const RunError& e) {
-    log.printf("sweep stopped: %s", e.what());
-    return kExitRunFailed;
+  // Resuming: each run's state, checked before anything is written.
+  std::vector<SweepRunState> state(speeds.size());
+  std::size_t finished = 0, continued = 0;
+  for (std::size_t k = 0; k < speeds.size() && !resume.empty(); ++k) {
+    const std::string sub = dir + "/" + sweep_run_name(speeds[k], ratio);
+    std::error_code ec;
+    if (!std::filesystem::exists(sub + "/scene.toml", ec)) continue;  // not started
+    if (read_scene_text(sub + "/scene.toml") != run_text[k])
+      throw InputError(sub + "/scene.toml: not the scene this sweep gives the run (it differs at " +
+                       first_difference(read_scene_text(sub + "/scene.toml"), run_text[k]) + ")");
+    if (run_finished(sub)) {
+      std::istringstream rows(read_scene_text(sub + "/summary.csv"));
+      std::string header;
+      std::getline(rows, header);
+      std::getline(rows, state[k].summary_row);
+      if (header != summary_csv_header() || state[k].summary_row.empty())
+        throw InputError(sub + "/summary.csv: not the summary of a finished run");
+      ++finished;
+    } else if (std::filesystem::exists(sub + "/checkpoint.h5", ec)) {
+      state[k].checkpoint = std::make_unique<CheckpointState>(read_run_checkpoint(sub, scenes[k].source_text));
+      ++continued;
+    }
   }
-  const CheckpointState bed = bed_engine->checkpoint();
-  bed_engine.reset();
+  if (!resume.empty() && finished == speeds.size())
+    throw InputError(dir + ": the sweep finished (every run has its summary); there is nothing to resume");
+  const bool fresh_runs = finished + continued < speeds.size();
+
+  const std::size_t cleared = resume.empty() ? prepare_run_directory(dir) : 0;
+  if (resume.empty()) {
+    write_text_file(dir + "/scene.toml", base.source_text);
+    write_sweep_plan(dir, SweepPlan{scene_path, list_opt, list});
+  }
+  RunLog log(dir + "/log.txt", false, !resume.empty());
+  if (resume.empty()) log.line(describe(scenes.front(), params.front()));
+  else
+    log.printf("sweep resumed: %zu runs finished, %zu continued from their checkpoints, %zu run afresh", finished, continued,
+               speeds.size() - finished - continued);
+  log_cleared(log, cleared, dir);
+  CheckpointState bed;
+  if (fresh_runs) {
+    std::unique_ptr<Engine> bed_engine;
+    try {
+      bed_engine = obtain_bed(scenes.front(), params.front(), log);
+    } catch (const RunError& e) {
+      log.printf("sweep stopped: %s", e.what());
+      return kExitRunFailed;
+    }
+    bed = bed_engine->checkpoint();
+  }
 
   // Small beds: one run per core, one thread each; large beds: one run at a time on all cores.
   const int cores = std::max(1, omp_get_max_threads());
@@ -175,6 +264,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
     for (;;) {
       const std::size_t k = next++;
       if (k >= speeds.size()) return;
+      if (state[k].finished()) continue;
       const std::string sub = dir + "/" + sweep_run_name(speeds[k], ratio);
       if (interrupt_signal()) {  // not started: no directory that could pass for a run
         errors[k] = "not run: the sweep was interrupted";
@@ -184,12 +274,23 @@ int cmd_sweep(const std::vector<std::string>& args) {
         continue;
       }
       try {
-        prepare_run_directory(sub);
-        write_text_file(sub + "/scene.toml", run_text[k]);
-        RunLog run_log(sub + "/log.txt", true);
-        run_log.line(describe(scenes[k], params[k]));
-        auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));
-        results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
+        if (const CheckpointState* checkpoint = state[k].checkpoint.get()) {
+          std::error_code ec;
+          std::filesystem::remove(sub + "/FAILED", ec);
+          RunLog run_log(sub + "/log.txt", true, true);
+          run_log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(),
+                         static_cast<long long>(checkpoint->step), checkpoint->time, crater_binary_identity().c_str());
+          auto e = restored_scene_engine(scenes[k], params[k], *checkpoint, scene_needs_ledger(scenes[k]));
+          results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log, &checkpoint->run);
+        } else {
+          prepare_run_directory(sub);
+          write_text_file(sub + "/scene.toml", run_text[k]);
+          RunLog run_log(sub + "/log.txt", true);
+          run_log.line(describe(scenes[k], params[k]));
+          auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));
+          results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
+        }
+        state[k].checkpoint.reset();
       } catch (const std::exception& ex) {
         errors[k] = ex.what();
       }
@@ -210,7 +311,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
   int failed = 0;
   for (std::size_t k = 0; k < speeds.size(); ++k) {
     if (!errors[k].empty()) { ++failed; continue; }
-    csv += summary_csv_row(params[k], results[k]) + "\n";
+    csv += (state[k].finished() ? state[k].summary_row : summary_csv_row(params[k], results[k])) + "\n";
   }
   write_text_file(dir + "/sweep.csv", csv);
   log.printf("wrote %s/sweep.csv (%zu runs, %d failed)", dir.c_str(), speeds.size() - static_cast<std::size_t>(failed), failed);

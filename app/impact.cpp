@@ -1,5 +1,8 @@
 #include "app/impact.hpp"
 
+#include <filesystem>
+
+#include "app/binary_identity.hpp"
 #include "app/run_directory.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
@@ -17,18 +20,33 @@ void log_overlap(RunLog& log, const Engine& e) {
 }  // namespace
 
 RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& engine, const std::string& dir,
-                      std::vector<std::unique_ptr<SnapshotSink>> sinks, RunLog& log) {
+                      std::vector<std::unique_ptr<SnapshotSink>> sinks, RunLog& log,
+                      const CheckpointState::RunProgress* resume) {
   RunPlan plan;
   plan.dir = dir;
   plan.sinks = std::move(sinks);
-  if (p.has_intruder) {
+  plan.resume = resume;
+  plan.checkpoint_interval = scene.output.checkpoint_interval;
+  const std::string checkpoint_path = dir + "/checkpoint.h5";
+  const std::string hash = bed_hash(scene, p);
+  plan.save_checkpoint = [&](const CheckpointState::RunProgress& progress) {
+    CheckpointState state = engine.checkpoint();
+    state.scene_text = scene.source_text;
+    state.bed_hash = hash;
+    state.derived_text = describe(scene, p);
+    state.run = progress;
+    state.run.crater_version = crater_binary_identity();
+    state.run.scene_path = scene.path;
+    write_checkpoint(checkpoint_path, state);
+  };
+  if (p.has_intruder && !resume) {
     Snapshot s;
     engine.snapshot(SnapshotFields{}, s);
     IntruderPlacement ip = place_intruder(scene, p, s);
     engine.set_reference();
     CheckpointState ref = engine.checkpoint();
     ref.scene_text = scene.source_text;
-    ref.bed_hash = bed_hash(scene, p);
+    ref.bed_hash = hash;
     ref.derived_text = describe(scene, p);
     write_checkpoint(dir + "/reference.h5", ref);
     engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity);
@@ -47,14 +65,16 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
     log_overlap(log, engine);
     throw;
   }
-  log.line(summary_line(sum));
+  std::error_code ec;
+  std::filesystem::remove(checkpoint_path, ec);  // finished: nothing to resume
+  if (p.has_intruder) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
+  log.line(summary_line(sum));  // marks the run finished (run_finished)
   log_overlap(log, engine);
   if (scene_needs_ledger(scene))
     log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial,
                sum.energy_final, (sum.energy_final - sum.energy_initial) / sum.energy_initial);
   else
     log.line("energy ledger: not kept ([output] energy_csv = false, no frames, no video of the dissipated energy)");
-  if (p.has_intruder) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
   return sum;
 }
 

@@ -34,7 +34,8 @@ const std::vector<Command>& commands() {
        "Exit status 1 if the check fails; 130 / 143 on Ctrl-C / SIGTERM (DIR/FAILED, no bed).\n",
        cmd_prepare},
       {"run", "run a scene into a run directory",
-       "usage: crater run SCENE.toml -o DIR [--threads N] [--quiet]\n\n"
+       "usage: crater run SCENE.toml -o DIR [--threads N] [--quiet]\n"
+       "       crater run --resume DIR [SCENE.toml] [--threads N] [--quiet]\n\n"
        "Runs SCENE for its [time] steps or duration, or, with an [intruder], until the intruder\n"
        "rests or max_time. Writes into DIR: log.txt, scene.toml, intruder.csv, wall.csv,\n"
        "energy.csv, summary.csv (see docs/run-directory.md). Progress goes to stderr: redrawn\n"
@@ -43,13 +44,22 @@ const std::vector<Command>& commands() {
        "                first, other files kept)\n"
        "  --threads N   OpenMP threads (default: OMP_NUM_THREADS or all cores); results are\n"
        "                bitwise the same for any N\n"
-       "  --quiet       nothing on the terminal (log.txt still written)\n\n"
+       "  --quiet       nothing on the terminal (log.txt still written)\n"
+       "  --resume DIR  go on with the run in DIR from its checkpoint (DIR/checkpoint.h5: taken\n"
+       "                every [output] checkpoint_interval steps and when Ctrl-C or SIGTERM\n"
+       "                stops the run), after a stop or a kill: intruder.csv, wall.csv,\n"
+       "                energy.csv, run.h5 and vtu/ end byte for byte as a run never stopped,\n"
+       "                the in-situ videos are continued. Refused, with the reason, for a run\n"
+       "                that finished, a checkpoint of another crater binary or another scene\n"
+       "                (SCENE, when given, must be DIR's), and a corrupt checkpoint\n\n"
        "Exit status 0 done, 1 a guard stopped the run (DIR/FAILED says why), 2 bad input,\n"
-       "130 / 143 stopped by Ctrl-C / SIGTERM between two steps (outputs closed, DIR/FAILED).\n",
+       "130 / 143 stopped by Ctrl-C / SIGTERM between two steps (outputs closed, DIR/FAILED,\n"
+       "a checkpoint to resume from).\n",
        cmd_run},
       {"sweep", "impacts at several speeds from one bed, with sweep.csv",
        "usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR [--jobs N]\n"
-       "       crater sweep SCENE.toml --v0 5,10,20 -o DIR\n\n"
+       "       crater sweep SCENE.toml --v0 5,10,20 -o DIR\n"
+       "       crater sweep --resume DIR [--jobs N]\n\n"
        "Prepares (or loads) the scene's bed once, then runs one impact per speed, each in\n"
        "DIR/v0va_X (or DIR/v0_X) with the files of `crater run`, and writes DIR/sweep.csv\n"
        "(v0_over_va, v0 (m/s), b_study, b_measured, f_max (N), f_max_over_knd, time_to_peak (s),\n"
@@ -58,7 +68,12 @@ const std::vector<Command>& commands() {
        "(--jobs N overrides; a scene with [[video]] runs one impact at a time, its renderer\n"
        "using both cores). For Hertz, t_col and dt are taken at the fastest speed.\n"
        "Exit status 0 all done, 1 a run failed (its FAILED says why), 2 bad input; Ctrl-C or\n"
-       "SIGTERM stops the runs between two steps, starts no new one and exits 130 / 143.\n",
+       "SIGTERM stops the runs between two steps, starts no new one and exits 130 / 143.\n\n"
+       "--resume DIR goes on with the sweep in DIR (its scene and speeds from DIR/scene.toml and\n"
+       "DIR/sweep_plan.txt): finished runs are kept, a stopped or killed run continues from its\n"
+       "checkpoint as `crater run --resume` does, a run with none (not started, or stopped\n"
+       "before its first) runs afresh; sweep.csv is written anew. A sweep whose runs all\n"
+       "finished is refused.\n",
        cmd_sweep},
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",

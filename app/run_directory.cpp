@@ -5,6 +5,8 @@
 #include <fstream>
 #include <vector>
 
+#include "sim/impact_run.hpp"
+
 namespace crater {
 
 namespace {
@@ -35,11 +37,14 @@ std::size_t clear_previous_outputs(const std::string& dir_name) {
   const fs::path dir(dir_name);
   if (!holds_crater_run(dir)) return 0;
   std::size_t removed = 0;
-  static const char* kFiles[] = {"intruder.csv", "wall.csv",     "energy.csv", "summary.csv", "FAILED",
-                                 "run.h5",       "reference.h5", "sweep.csv"};
+  static const char* kFiles[] = {"intruder.csv", "wall.csv",      "energy.csv",    "summary.csv",     "FAILED",
+                                 "run.h5",       "reference.h5",  "sweep.csv",     "checkpoint.h5",   "run.h5.resume",
+                                 "sweep_plan.txt"};
   std::error_code ec;
   for (const char* f : kFiles)
     if (fs::is_regular_file(dir / f, ec) && fs::remove(dir / f, ec)) ++removed;
+  // a checkpoint being written when the run was killed (checkpoint.h5.tmpPID)
+  clear_files(dir, [](const fs::path& p) { return p.filename().string().rfind("checkpoint.h5.tmp", 0) == 0; }, removed);
   clear_files(dir / "vtu", [](const fs::path& p) {
     const std::string n = p.filename().string();
     return (n.rfind("frame_", 0) == 0 && (has_extension(p, ".vtu") || has_extension(p, ".part"))) || n == "run.pvd" ||
@@ -50,6 +55,12 @@ std::size_t clear_previous_outputs(const std::string& dir_name) {
     return has_extension(p, ".mp4") || (has_extension(p, ".part") && p.stem().extension() == ".mp4");
   };
   clear_files(dir / "videos" / "supplemental", video, removed);
+  // an in-situ video's segments and their state.txt (render/video_sink.hpp): NAME.mp4.segments/
+  const auto segment = [&](const fs::path& p) { return video(p) || p.filename().string().rfind("state.txt", 0) == 0; };
+  std::vector<fs::path> segment_dirs;
+  for (const auto& e : fs::directory_iterator(dir / "videos", ec))
+    if (e.is_directory(ec) && e.path().extension() == ".segments") segment_dirs.push_back(e.path());
+  for (const auto& d : segment_dirs) clear_files(d, segment, removed);
   clear_files(dir / "videos", video, removed);
   clear_files(dir / "plots", [](const fs::path& p) {
     return has_extension(p, ".png") || has_extension(p, ".csv") || p.filename() == "report.txt";
@@ -81,6 +92,16 @@ std::size_t prepare_run_directory(const std::string& dir, const char* option) {
   }
   fs::remove(probe, ec);
   return clear_previous_outputs(dir);
+}
+
+bool run_finished(const std::string& dir_name) {
+  const fs::path dir(dir_name);
+  std::error_code ec;
+  if (!holds_crater_run(dir) || fs::exists(dir / "FAILED", ec)) return false;
+  std::ifstream log(dir / "log.txt");
+  for (std::string line; std::getline(log, line);)
+    if (line.rfind(kSummaryLinePrefix, 0) == 0) return true;
+  return false;
 }
 
 void write_text_file(const std::string& path, const std::string& text) {

@@ -22,6 +22,10 @@ std::size_t prepare_run_directory(const std::string& dir, const char* option = "
 std::size_t clear_previous_outputs(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);
 
+// Whether DIR holds a run that finished: no FAILED, and its log has the summary line a run
+// writes last (summary_line(), "summary: ...").
+bool run_finished(const std::string& dir);
+
 // A sweep's run directory for impact speed v: v0va_0.0300 (v = V0/V_a) or v0_12 (m/s);
 // and whether a name is one (clear_previous_outputs removes a sweep's earlier runs).
 std::string sweep_run_name(double v, bool ratio);

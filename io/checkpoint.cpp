@@ -17,7 +17,9 @@ namespace crater {
 namespace {
 
 constexpr const char* kFormat = "crater checkpoint";
-constexpr std::int64_t kFormatVersion = 1;
+// 2: periodic images, per-particle dissipation, pending dashpot work, the run's records and
+// progress (reference_position unfolded when `image` is there). 1 is still read.
+constexpr std::int64_t kFormatVersion = 2;
 
 hdf5::DatasetOptions checkpoint_options() {
   hdf5::DatasetOptions o;
@@ -33,6 +35,17 @@ void read_exact(hid_t file, const char* name, std::vector<T>& out, std::size_t r
   if (shape.rows != rows || shape.columns != columns)
     throw InputError(where + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
                      ", expected " + std::to_string(rows) + " x " + std::to_string(columns));
+}
+
+// An optional dataset: absent, 0 rows, or exactly rows x columns.
+template <class T>
+void read_optional_rows(hid_t file, const char* name, std::vector<T>& out, std::size_t rows, std::size_t columns,
+                        const std::string& where) {
+  if (!hdf5::has_link(file, name)) return;
+  const hdf5::Shape shape = hdf5::read_dataset(file, name, out, where);
+  if (shape.rows != 0 && (shape.rows != rows || shape.columns != columns))
+    throw InputError(where + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
+                     ", expected " + std::to_string(rows) + " x " + std::to_string(columns) + " or none");
 }
 
 template <class T>
@@ -88,6 +101,31 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     write_rows(f, "history_id_j", s.history_id_j, h, 1);
     write_rows(f, "history_shear", s.history_shear, h, dim);
     write_rows(f, "ledger", s.ledger, s.ledger.size(), 1);
+    write_rows(f, "image", s.image, s.image.empty() ? 0 : n, dim);
+    write_rows(f, "dissipated", s.dissipated, s.dissipated.empty() ? 0 : n, 1);
+    const std::size_t pending = s.damping_pending.size();
+    write_rows(f, "damping_id_i", s.damping_id_i, pending, 1);
+    write_rows(f, "damping_id_j", s.damping_id_j, pending, 1);
+    write_rows(f, "damping_pending", s.damping_pending, pending, 1);
+    if (s.has_records) {
+      hdf5::write_attribute(f, "peak_force", s.peak_force);
+      hdf5::write_attribute(f, "peak_time", s.peak_time);
+      hdf5::write_attribute(f, "lowest", s.lowest);
+      hdf5::write_attribute(f, "overlap_fraction", s.overlap_fraction);
+      hdf5::write_attribute(f, "overlap_step", s.overlap_step);
+      hdf5::write_attribute(f, "overlap_id_i", s.overlap_id_i);
+      hdf5::write_attribute(f, "overlap_id_j", s.overlap_id_j);
+    }
+    if (s.run.present) {
+      hdf5::write_attribute(f, "run_crater_version", s.run.crater_version);
+      hdf5::write_attribute(f, "run_scene_path", s.run.scene_path);
+      hdf5::write_attribute(f, "run_start_step", s.run.start_step);
+      hdf5::write_attribute(f, "run_start_time", s.run.start_time);
+      hdf5::write_attribute(f, "run_slow_since", s.run.slow_since);
+      hdf5::write_attribute(f, "run_energy_initial", s.run.energy_initial);
+      hdf5::write_attribute(f, "run_surface_height", s.run.surface_height);
+      write_rows(f, "run_sink_marks", s.run.sink_marks, s.run.sink_marks.size(), 1);
+    }
     hdf5::write_attribute(f, "complete", std::int64_t{1});
     if (file.close() < 0) throw std::runtime_error(temp + ": closing the checkpoint failed: " + hdf5::innermost_error());
   }
@@ -104,8 +142,10 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   const hid_t f = file.get();
   if (!hdf5::has_attribute(f, "format") || hdf5::read_text_attribute(f, "format", path) != kFormat)
     throw InputError(path + ": not a crater checkpoint (no 'format' attribute \"" + std::string(kFormat) + "\")");
-  if (const auto v = hdf5::read_int_attribute(f, "format_version", path); v != kFormatVersion)
-    throw InputError(path + ": checkpoint format version " + std::to_string(v) + ", this crater reads " + std::to_string(kFormatVersion));
+  const auto version = hdf5::read_int_attribute(f, "format_version", path);
+  if (version < 1 || version > kFormatVersion)
+    throw InputError(path + ": checkpoint format version " + std::to_string(version) + ", this crater reads 1 to " +
+                     std::to_string(kFormatVersion));
   if (!hdf5::has_attribute(f, "complete")) throw InputError(path + ": incomplete checkpoint (written by a run that stopped)");
 
   CheckpointState s;
@@ -144,6 +184,34 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   read_exact(f, "history_id_j", s.history_id_j, h, 1, path);
   read_exact(f, "history_shear", s.history_shear, h, dim, path);
   hdf5::read_dataset(f, "ledger", s.ledger, path);
+  if (version < 2) return s;
+
+  read_optional_rows(f, "image", s.image, n, dim, path);
+  read_optional_rows(f, "dissipated", s.dissipated, n, 1, path);
+  const hdf5::Shape pending = hdf5::read_dataset(f, "damping_pending", s.damping_pending, path);
+  read_exact(f, "damping_id_i", s.damping_id_i, pending.rows, 1, path);
+  read_exact(f, "damping_id_j", s.damping_id_j, pending.rows, 1, path);
+  s.has_records = hdf5::has_attribute(f, "overlap_fraction");
+  if (s.has_records) {
+    s.peak_force = hdf5::read_double_attribute(f, "peak_force", path);
+    s.peak_time = hdf5::read_double_attribute(f, "peak_time", path);
+    s.lowest = hdf5::read_double_attribute(f, "lowest", path);
+    s.overlap_fraction = hdf5::read_double_attribute(f, "overlap_fraction", path);
+    s.overlap_step = hdf5::read_int_attribute(f, "overlap_step", path);
+    s.overlap_id_i = hdf5::read_int_attribute(f, "overlap_id_i", path);
+    s.overlap_id_j = hdf5::read_int_attribute(f, "overlap_id_j", path);
+  }
+  s.run.present = hdf5::has_attribute(f, "run_start_step");
+  if (s.run.present) {
+    s.run.crater_version = hdf5::read_text_attribute(f, "run_crater_version", path);
+    s.run.scene_path = hdf5::read_text_attribute(f, "run_scene_path", path);
+    s.run.start_step = hdf5::read_int_attribute(f, "run_start_step", path);
+    s.run.start_time = hdf5::read_double_attribute(f, "run_start_time", path);
+    s.run.slow_since = hdf5::read_double_attribute(f, "run_slow_since", path);
+    s.run.energy_initial = hdf5::read_double_attribute(f, "run_energy_initial", path);
+    s.run.surface_height = hdf5::read_double_attribute(f, "run_surface_height", path);
+    hdf5::read_dataset(f, "run_sink_marks", s.run.sink_marks, path);
+  }
   return s;
 }
 

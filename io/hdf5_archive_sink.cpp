@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/derived_attributes.hpp"
+#include "io/hdf5_archive_source.hpp"
 #include "io/parallel_chunk_writer.hpp"
 #include "io/run_archive_layout.hpp"
 
@@ -95,6 +96,36 @@ void Hdf5ArchiveSink::write(const Snapshot& s) {
     file_ = hdf5::reopen_crash_safe_file(path_);
     frames_ = hdf5::open_group(file_.get(), run_archive::kFramesGroup);
   }
+}
+
+void Hdf5ArchiveSink::resume(const RunInfo& info, const ResumePoint& at) {
+  namespace fs = std::filesystem;
+  if (path_.empty() && !info.run_dir.empty()) path_ = (fs::path(info.run_dir) / "run.h5").string();
+  const std::string old = path_ + ".resume";
+  // a run.h5.resume left by an earlier resume that was stopped while rebuilding is the
+  // stopped run's archive; run.h5 beside it is a partial rebuild
+  std::error_code ec;
+  if (!fs::exists(old, ec)) {
+    if (!fs::exists(path_, ec)) throw InputError(path_ + ": missing; the run being resumed wrote it (run the scene again)");
+    fs::rename(path_, old, ec);
+    if (ec) throw InputError(path_ + ": cannot rename it to " + old + " (" + ec.message() + ")");
+  }
+  const std::int64_t keep = at.frames_kept(interval_);
+  {
+    const Hdf5ArchiveSource source(old);
+    if (static_cast<std::int64_t>(source.frame_count()) < keep)
+      throw InputError(old + ": holds " + std::to_string(source.frame_count()) + " whole frames, the checkpoint at step " +
+                       std::to_string(at.step) + " follows " + std::to_string(keep));
+    begin(info);
+    for (std::int64_t k = 0; k < keep; ++k) {
+      const Snapshot frame = source.read(static_cast<std::size_t>(k));
+      if (frame.step != at.start_step + k * interval_)
+        throw InputError(old + ": frame " + std::to_string(k) + " is of step " + std::to_string(frame.step) + ", expected " +
+                         std::to_string(at.start_step + k * interval_));
+      write(frame);
+    }
+  }
+  fs::remove(old, ec);
 }
 
 void Hdf5ArchiveSink::end() {

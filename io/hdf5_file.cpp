@@ -117,6 +117,7 @@ ChunkedDataset create_chunked_dataset(hid_t loc, const std::string& name, hid_t 
   out.chunk_rows = std::clamp<std::size_t>(rows, 1, std::max<std::size_t>(1, options.chunk_bytes / row_bytes));
   hsize_t chunk[2] = {out.chunk_rows, columns};
   Handle plist(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(plist.get(), 0);  // no timestamps: the same data gives the same file
   H5Pset_chunk(plist.get(), rank, chunk);
   if (options.checksum) H5Pset_fletcher32(plist.get());
   if (options.deflate_level > 0) {
@@ -188,7 +189,9 @@ Handle open_read_only(const std::string& path) {
 }
 
 Handle create_group(hid_t loc, const std::string& name) {
-  Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_obj_track_times(gcpl.get(), 0);  // as for datasets
+  Handle g(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT));
   if (!g.valid()) fail_write("creating group " + name);
   return g;
 }

@@ -65,6 +65,8 @@ Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);  // invalid Handle if absent
 bool has_link(hid_t loc, const std::string& name);
 
+// Groups and datasets are created without timestamps, so that the same calls with the same
+// data write the same bytes (a resumed run's run.h5 is that of a run never stopped).
 // Datasets of `rows` x `columns` (columns 1: a 1-D dataset), chunked, shuffled and
 // deflated. Empty data gives a dataset of 0 rows (chunked with unlimited rows).
 struct DatasetOptions {

@@ -9,7 +9,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
 #include <stdexcept>
+
+#include "sim/scene.hpp"
 
 #include "io/paraview_state_script.hpp"
 #include "io/vtu_grid.hpp"
@@ -48,6 +51,47 @@ void VtuSink::begin(const RunInfo& info) {
   if (dir_.empty() && !info.run_dir.empty()) dir_ = (std::filesystem::path(info.run_dir) / "vtu").string();
 }
 
+namespace {
+std::string frame_file_name(std::size_t frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06zu.vtu", frame);
+  return name;
+}
+}  // namespace
+
+void VtuSink::resume(const RunInfo& info, const ResumePoint& at) {
+  namespace fs = std::filesystem;
+  begin(info);
+  if (dir_.empty()) throw std::invalid_argument("VtuSink: no directory and no run directory");
+  const std::string pvd = (fs::path(dir_) / "run.pvd").string();
+  const auto keep = static_cast<std::size_t>(at.frames_kept(interval_));
+  std::error_code ec;
+  if (!fs::exists(pvd, ec)) throw InputError(pvd + ": missing; the run being resumed wrote it (run the scene again)");
+  std::vector<PvdEntry> listed = read_pvd(pvd);
+  if (listed.size() < keep)
+    throw InputError(pvd + ": lists " + std::to_string(listed.size()) + " frames, the checkpoint at step " + std::to_string(at.step) +
+                     " follows " + std::to_string(keep));
+  listed.resize(keep);
+  for (std::size_t k = 0; k < keep; ++k)
+    if (listed[k].file != frame_file_name(k) || !fs::is_regular_file(fs::path(dir_) / listed[k].file, ec))
+      throw InputError(pvd + ": frame " + std::to_string(k) + " (" + listed[k].file + ") is not the run's frame file " +
+                       frame_file_name(k) + " in " + dir_);
+  // the frames written after the checkpoint, whole or cut short
+  std::vector<fs::path> later;
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) != 0) continue;
+    const bool part = e.path().extension() == ".part";
+    const std::string stem = part ? e.path().stem().string() : name;
+    const std::size_t index = std::strtoull(stem.c_str() + 6, nullptr, 10);
+    if (part || index >= keep) later.push_back(e.path());
+  }
+  for (const auto& p : later) fs::remove(p, ec);
+  fs::remove(pvd + ".part", ec);
+  entries_ = std::move(listed);
+  write_pvd(pvd, entries_);
+}
+
 void VtuSink::write(const Snapshot& frame) {
   if (dir_.empty()) throw std::invalid_argument("VtuSink: no directory and no run directory");
   if (entries_.empty()) {
@@ -57,8 +101,7 @@ void VtuSink::write(const Snapshot& frame) {
       if (frame.kind[i] == ParticleKind::grain && (smallest == 0 || frame.radius[i] < smallest)) smallest = frame.radius[i];
     write_paraview_state_script(dir_, {frame.dimension, smallest > 0 ? smallest : 0.1});
   }
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06zu.vtu", entries_.size());
+  const std::string name = frame_file_name(entries_.size());
   write_vtu_file((std::filesystem::path(dir_) / name).string(), frame, compression_);
   entries_.push_back({frame.time, name});
   write_pvd((std::filesystem::path(dir_) / "run.pvd").string(), entries_);

@@ -23,6 +23,9 @@ class VtuSink : public SnapshotSink {
   std::int64_t interval() const override { return interval_; }
   void begin(const RunInfo& info) override;
   void write(const Snapshot& frame) override;
+  // Keeps the frames up to the checkpoint (listed in run.pvd; every frame file is whole or
+  // a .part), removes the later ones and rewrites run.pvd with the kept ones.
+  void resume(const RunInfo& info, const ResumePoint& at) override;
 
   const std::string& directory() const { return dir_; }
   std::size_t frames_written() const { return entries_.size(); }

@@ -22,6 +22,7 @@ add_library(crater_render STATIC
   frame_renderer.cpp
   png_still.cpp
   ffmpeg_video_writer.cpp
+  mp4_concat.cpp
   video_sink.cpp
   render_job.cpp
 )

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include <vtkTextProperty.h>
 
@@ -62,6 +63,31 @@ void FrameRenderer::build(int dimension) {
   overlay_->AddActor2D(title_);
   overlay_->AddActor2D(clock_);
   window->AddRenderer(overlay_);
+}
+
+FirstFrameFraming FrameRenderer::framing() const {
+  FirstFrameFraming f;
+  f.dimension = dimension_;
+  f.region = {options_.region_h0, options_.region_h1, options_.region_v0, options_.region_v1};
+  for (const auto& view : views_) f.views.push_back(view->camera().bed_framing());
+  return f;
+}
+
+void FrameRenderer::adopt(const FirstFrameFraming& f) {
+  if (dimension_) throw std::logic_error("FrameRenderer::adopt: a frame was drawn already");
+  if (f.dimension == 0) return;
+  if (f.views.size() != options_.views.size())
+    throw std::runtime_error("render: the saved framing has " + std::to_string(f.views.size()) + " views, the video " +
+                             std::to_string(options_.views.size()));
+  context_.make_current();
+  if (options_.bottom_fraction > 0) {
+    options_.region_h0 = f.region[0];
+    options_.region_h1 = f.region[1];
+    options_.region_v0 = f.region[2];
+    options_.region_v1 = f.region[3];
+  }
+  build(f.dimension);
+  for (std::size_t k = 0; k < views_.size(); ++k) views_[k]->camera().set_bed_framing(f.views[k]);
 }
 
 void FrameRenderer::render(const Snapshot& s) {

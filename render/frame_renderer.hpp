@@ -2,6 +2,7 @@
 // Draws a Snapshot as one picture: the chosen views side by side (one viewport each),
 // plus a full-frame overlay with the title, the time, V0/V_a and B. Owns its headless
 // context; views are built at the first frame (when the dimension is known).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -18,6 +19,15 @@
 
 namespace crater {
 
+// What a renderer fixes from the first frame it draws, so that the picture does not jump
+// later: each view's bed framing (ViewCamera) and, for a bed-bottom view, its region (m).
+// A video continued by a resumed run takes the stopped run's (VideoSink).
+struct FirstFrameFraming {
+  int dimension = 0;                          // 0: no frame drawn yet
+  std::array<double, 4> region{};             // RenderOptions region_h0, h1, v0, v1
+  std::vector<std::array<double, 5>> views;   // ViewCamera::bed_framing(), left to right
+};
+
 class FrameRenderer {
  public:
   // options must have passed validate().
@@ -32,6 +42,9 @@ class FrameRenderer {
   // The k-th view (left to right), after the first render(); for tests and tools that
   // map world points to pixels (vtkCoordinate with view(k).renderer()).
   const View& view(std::size_t k) const { return *views_.at(k); }
+  // The framing fixed at the first frame; adopt() fixes a saved one before any frame is drawn.
+  FirstFrameFraming framing() const;
+  void adopt(const FirstFrameFraming& framing);
 
  private:
   void build(int dimension);

@@ -2,9 +2,19 @@
 // In-situ rendering: a SnapshotSink that renders each frame it is given as the run goes
 // and streams it into an MP4 (FfmpegVideoWriter). The engine calls begin(), write() every
 // interval() steps, end().
+//
+// So that a resumed run continues its video, the frames between two of the run's
+// checkpoints go into one segment, PATH.segments/NNNN.mp4, finished at the checkpoint
+// (with PATH.segments/state.txt: the framing fixed at the first frame, which the resumed
+// run's renderer adopts, and the segments' frame counts);
+// end() joins the segments into PATH (frames copied, not encoded again: mp4_concat.hpp),
+// and after a finished run drop_resume_files() removes them. A resumed run drops the
+// segments after its checkpoint and PATH, and encodes the rest of the video as new
+// segments: the video is continued, every frame of it rendered once.
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/ffmpeg_video_writer.hpp"
 #include "render/frame_renderer.hpp"
@@ -26,8 +36,11 @@ class VideoSink final : public SnapshotSink {
   void begin(const RunInfo& info) override;
   void write(const Snapshot& frame) override;
   void end() override;  // throws std::runtime_error if ffmpeg failed
+  std::int64_t checkpoint() override;  // finishes the segment; returns the number of whole segments
+  void resume(const RunInfo& info, const ResumePoint& at) override;
+  void drop_resume_files() override;
 
-  std::int64_t frames() const { return writer_ ? writer_->frames() : 0; }
+  std::int64_t frames() const { return frames_; }  // written by this sink (since begin() or resume())
   const std::string& output_path() const { return resolved_path_; }
 
  private:
@@ -35,7 +48,14 @@ class VideoSink final : public SnapshotSink {
   std::string path_, resolved_path_;
   std::int64_t interval_;
   std::unique_ptr<FrameRenderer> renderer_;
-  std::unique_ptr<FfmpegVideoWriter> writer_;
+  std::unique_ptr<FfmpegVideoWriter> writer_;  // the segment being written, if any
+  std::vector<std::int64_t> segment_frames_;    // frames of each whole segment
+  std::int64_t frames_ = 0;
+
+  void prepare(const RunInfo& info);            // resolved_path_ and the renderer
+  std::string segment_directory() const { return resolved_path_ + ".segments"; }
+  std::string segment_path(std::size_t k) const;
+  void close_segment();
 };
 
 // RenderOptions for one [[video]] table of a scene (view, size, fps, magnify, quantity,

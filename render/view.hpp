@@ -30,6 +30,8 @@ class View {
   vtkLookupTable* colour_table() const;
   // Draws the frame; aspect = viewport width / height in pixels.
   void update(const Snapshot& s, const FrameGeometry& g, double aspect);
+  ViewCamera& camera() { return camera_; }
+  const ViewCamera& camera() const { return camera_; }
 
  protected:
   virtual void draw(const Snapshot& s, const FrameGeometry& g) = 0;

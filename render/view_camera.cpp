@@ -16,6 +16,15 @@ double fitting_height(const VisibleRect& r, double aspect) {
 }
 }  // namespace
 
+void ViewCamera::set_bed_framing(const std::array<double, 5>& f) {
+  bed_h0_ = f[0];
+  bed_h1_ = f[1];
+  bed_v0_ = f[2];
+  bed_v1_ = f[3];
+  bed_depth_ = f[4];
+  have_bed_ = true;
+}
+
 VisibleRect ViewCamera::place(vtkRenderer* renderer, const Snapshot& s, const FrameGeometry& g,
                               const RenderOptions& o, double aspect) {
   const int h = g.horizontal, v = g.vertical, d = g.depth;

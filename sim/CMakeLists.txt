@@ -13,5 +13,6 @@ add_library(crater_sim
   bed_preparation.cpp
   bed_hash.cpp
   interrupt.cpp
+  csv_series.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

@@ -18,6 +18,11 @@ struct CheckpointState {
   std::vector<double> position, velocity, omega;  // dimension or spin components each
   std::vector<double> force, torque;              // of the last step, so a restart is bitwise
   std::vector<double> reference_position;         // pre-impact state (may be empty)
+  // Periodic image counts, `dimension` per particle (may be empty). When present,
+  // reference_position is the reference as the engine holds it, measured on the unwrapped
+  // coordinate; when empty (checkpoints of format 1) the images are folded into it, which a
+  // restarted run's displacements round differently.
+  std::vector<std::int32_t> image;
   // The grains' positions (not the intruder's) when the grain lists were last built, in
   // the engine's order (may be empty): a restart builds the same lists from them, which
   // a bitwise continuation needs (the lists' split into near and far entries fixes the
@@ -34,6 +39,36 @@ struct CheckpointState {
   // channel's running parts (its accumulator, the shear springs' absorbed work, the
   // offset), which a restart takes instead of the folded sum.
   std::vector<double> ledger;
+
+  // For frames that continue bitwise (may be empty): the energy dissipated at each
+  // particle's contacts so far (J, the frames' `dissipated`), and the grain-grain dashpot
+  // work of the last step not yet added into it, per pair (ids as the history's, J).
+  std::vector<double> dissipated;
+  std::vector<std::int64_t> damping_id_i, damping_id_j;
+  std::vector<double> damping_pending;
+
+  // The records a run's summary reads (when has_records): the intruder's peak upward contact
+  // force (N) and its time (s), its lowest centre height (m), and the largest overlap seen
+  // (fraction of the smaller diameter, its step, the pair's ids; id_j = -1 the wall).
+  bool has_records = false;
+  double peak_force = 0, peak_time = 0, lowest = 0;
+  double overlap_fraction = 0;
+  std::int64_t overlap_step = 0, overlap_id_i = -1, overlap_id_j = -1;
+
+  // A run's own progress, in the run checkpoint DIR/checkpoint.h5 only (run.present):
+  // what `crater run --resume` needs besides the engine to continue the run's outputs as
+  // if it had never stopped.
+  struct RunProgress {
+    bool present = false;
+    std::string crater_version;       // the binary that wrote it (crater_binary_identity())
+    std::string scene_path;           // the scene file the run was started from
+    std::int64_t start_step = 0;      // the engine's step at the launch: outputs count from it
+    double start_time = 0;            // s, the engine's time then (0 with an intruder: its clock starts at the launch)
+    double slow_since = -1;           // s after launch the intruder has been slow since (-1: not slow)
+    double energy_initial = 0;        // J, the ledger's total at the launch
+    double surface_height = 0;        // m, the intruder's bottom at first touch (the penetration depth's zero)
+    std::vector<std::int64_t> sink_marks;  // per sink of the scene (scene_sinks order): SnapshotSink::checkpoint()
+  } run;
 
   std::string scene_text;          // the scene TOML that made it
   std::string bed_hash;            // content hash of the bed parameters (hex)

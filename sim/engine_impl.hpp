@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <vector>
 
@@ -105,7 +106,11 @@ class EngineImpl final : public Engine {
       ~KeepAfter() { keep = true; }
     } reset{keep_contacts_};
     for (std::int64_t k = 0; k < n; ++k) {
-      if (interrupt_signal()) throw RunError(interrupted_message(step_, time_));
+      if (interrupt_signal()) {
+        // the state must be whole for the checkpoint an interrupted run takes here
+        finish_pending_kick();
+        throw Interrupted(interrupted_message(step_, time_));
+      }
       keep_contacts_ = k + 1 == n;
       one_step(k + 1 < n);
     }
@@ -301,8 +306,10 @@ class EngineImpl final : public Engine {
     }
     compute_forces(true, gravity_in_kick);
 
-    if (more && !ledger_on() && !fire_.on) kick_pending_ = true;
-    else if (gravity_in_kick) kick<true>();
+    if (more && !ledger_on() && !fire_.on) {
+      kick_pending_ = true;
+      kick_gravity_ = gravity_in_kick;
+    } else if (gravity_in_kick) kick<true>();
     else kick<false>();
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
@@ -312,6 +319,15 @@ class EngineImpl final : public Engine {
     }
     if (ledger_on()) account_damping();
     if (fire_.on) fire_mix();
+  }
+
+  // The second half kick one_step left to the next step, done now: the same operations as
+  // in a step that ends an advance() (the intruder's kick does not depend on the grains').
+  void finish_pending_kick() {
+    if (!kick_pending_) return;
+    if (kick_gravity_) kick<true>();
+    else kick<false>();
+    kick_pending_ = false;
   }
 
   // The grains' first half kick and drift, with the box test folded in (left_box set if a
@@ -2484,6 +2500,7 @@ class EngineImpl final : public Engine {
   // order after the pair loop so that the total does not depend on the thread count
   std::vector<double> il_part_;
   bool kick_pending_ = false;  // one_step: the last step's second half kick, still to do
+  bool kick_gravity_ = false;  // ... with the grains' gravity in it (gravity_in_kick)
   // threaded pair loop's balance (set_near_bounds): each thread's share of the near
   // segment, its run of it this step, and the last step's near and far seconds per thread
   std::vector<double> near_share_;
@@ -2771,24 +2788,27 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   s.id.resize(np); s.kind.resize(np); s.radius.resize(np); s.mass.resize(np);
   s.position.resize(np * Dim); s.velocity.resize(np * Dim); s.force.resize(np * Dim);
   s.omega.resize(np * R); s.torque.resize(np * R); s.reference_position.resize(np * Dim);
+  s.image.assign(np * Dim, 0);
+  s.dissipated.resize(np);
   if (lists_built()) {
     s.list_position.resize(n_ * Dim);
     for (std::size_t i = 0; i < n_; ++i)
       for (int d = 0; d < Dim; ++d) s.list_position[i * Dim + d] = xbuild_[d][i];
   }
   for (std::size_t i = 0; i < n_; ++i) {
-    s.id[i] = id_[i]; s.kind[i] = 0; s.radius[i] = radius_[i]; s.mass[i] = mass_[i];
+    s.id[i] = id_[i]; s.kind[i] = 0; s.radius[i] = radius_[i]; s.mass[i] = mass_[i]; s.dissipated[i] = dissipated_[i];
     for (int d = 0; d < Dim; ++d) {
       s.position[i * Dim + d] = x_[d][i];
       s.velocity[i * Dim + d] = v_[d][i];
       s.force[i * Dim + d] = f_[d][i];
-      s.reference_position[i * Dim + d] = xref_[d][i] - (periodic_[d] ? static_cast<double>(image_[d][i]) * len_[d] : 0.0);
+      s.reference_position[i * Dim + d] = xref_[d][i];
+      s.image[i * Dim + d] = image_[d][i];
     }
     for (int d = 0; d < R; ++d) { s.omega[i * R + d] = w_[d][i]; s.torque[i * R + d] = t_[d][i]; }
   }
   if (body_.present) {
     const std::size_t i = n_;
-    s.id[i] = body_.id; s.kind[i] = 1; s.radius[i] = body_.radius; s.mass[i] = body_.mass;
+    s.id[i] = body_.id; s.kind[i] = 1; s.radius[i] = body_.radius; s.mass[i] = body_.mass; s.dissipated[i] = body_.dissipated;
     for (int d = 0; d < Dim; ++d) {
       s.position[i * Dim + d] = body_.x[d]; s.velocity[i * Dim + d] = body_.v[d]; s.force[i * Dim + d] = body_.f[d];
       s.reference_position[i * Dim + d] = body_.xref[d];
@@ -2809,6 +2829,22 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
       if (body_touching_[e]) put(id_[body_grain_[e]], body_.id, &body_shear_[e * H]);
     if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
   }
+  if (pair_damping_pending())
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e : row_entries(i))
+        if (pair_damp_[e] != 0.0) {
+          s.damping_id_i.push_back(id_[i]);
+          s.damping_id_j.push_back(id_[nbr_j_[e]]);
+          s.damping_pending.push_back(pair_damp_[e]);
+        }
+  s.has_records = true;
+  s.peak_force = body_.peak_force;
+  s.peak_time = body_.peak_time;
+  s.lowest = body_.lowest;
+  s.overlap_fraction = worst_.fraction;
+  s.overlap_step = worst_.step;
+  s.overlap_id_i = worst_.id_i;
+  s.overlap_id_j = worst_.id_j;
   const EnergyLedger& l = ledger_acc_;
   double sliding = l.dissipated_sliding;
   if constexpr (Friction) if (ledger_on()) sliding = sliding_before_pending(elastic_energies()[1]);
@@ -2828,6 +2864,10 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   for (auto k : s.kind) ng += k == 0;
   resize(ng);
   body_ = Body{};
+  // (a state put together by hand, as bed preparation's poured layers, may leave these out)
+  const bool images = s.image.size() == np * Dim, dissipated = s.dissipated.size() == np;
+  // the records belong to a run: a bed's checkpoint starts the run's records afresh
+  const bool records = s.has_records && s.run.present;
   // the dashpot forces of the saved step are not in the checkpoint: until the next step,
   // energy() reports the dissipation including the half of their work still to come
   dashpots_charged_ = false;
@@ -2841,13 +2881,16 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
       }
       for (int d = 0; d < R; ++d) { body_.w[d] = s.omega[k * R + d]; body_.t[d] = s.torque[k * R + d]; }
       body_.lowest = body_.x[V];
+      if (dissipated) body_.dissipated = s.dissipated[k];
+      if (records) { body_.peak_force = s.peak_force; body_.peak_time = s.peak_time; body_.lowest = s.lowest; }
       continue;
     }
     id_[g] = s.id[k]; radius_[g] = s.radius[k]; mass_[g] = s.mass[k];
+    dissipated_[g] = dissipated ? s.dissipated[k] : 0.0;
     for (int d = 0; d < Dim; ++d) {
       x_[d][g] = s.position[k * Dim + d]; v_[d][g] = s.velocity[k * Dim + d]; f_[d][g] = s.force[k * Dim + d];
       xref_[d][g] = s.reference_position.empty() ? x_[d][g] : s.reference_position[k * Dim + d];
-      image_[d][g] = 0;
+      image_[d][g] = images ? s.image[k * Dim + d] : 0;
     }
     for (int d = 0; d < R; ++d) { w_[d][g] = s.omega[k * R + d]; t_[d][g] = s.torque[k * R + d]; }
     ++g;
@@ -2857,6 +2900,8 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   step_ = s.step;
   time_ = s.time;
   clock_origin_ = s.step - std::llround(s.time / cfg_.dt);
+  worst_ = OverlapRecord{};
+  if (records) worst_ = OverlapRecord{s.overlap_fraction, s.overlap_step, s.overlap_id_i, s.overlap_id_j};
   if (s.ledger.size() >= 3) {
     ledger_acc_.dissipated_normal_damping = s.ledger[0];
     ledger_acc_.dissipated_tangential_damping = s.ledger[1];
@@ -2887,6 +2932,15 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
     x_ = std::move(now);
   } else {
     build_lists();
+  }
+  if (!s.damping_pending.empty() && pair_damping_pending()) {
+    // the lists are built as the saved run's were: its pending dashpot work goes back into
+    // the same entries, so the next gather adds it into the grains in the same order
+    std::map<std::pair<std::int64_t, std::int64_t>, double> pending;
+    for (std::size_t k = 0; k < s.damping_pending.size(); ++k) pending[{s.damping_id_i[k], s.damping_id_j[k]}] = s.damping_pending[k];
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t e : row_entries(i))
+        if (const auto it = pending.find({id_[i], id_[nbr_j_[e]]}); it != pending.end()) pair_damp_[e] = it->second;
   }
   refresh_spring_cache();
   if constexpr (Friction) {

@@ -15,13 +15,25 @@ namespace {
 double speed(const BodyState& b) {
   return std::sqrt(b.velocity[0] * b.velocity[0] + b.velocity[1] * b.velocity[1] + b.velocity[2] * b.velocity[2]);
 }
+
+// Every output closed after a stop, whatever the others do: the first error is the one to report.
+void close_after_stop(RunPlan& plan) {
+  for (auto& sink : plan.sinks) {
+    try {
+      sink->end();
+    } catch (...) {
+    }
+  }
+}
 }  // namespace
 
 RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, RunPlan& plan, RunLog& log) {
   RunSummary out;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::int64_t start = e.step();
-  const double t_start = e.time();
+  const CheckpointState::RunProgress* resumed = plan.resume;
+  const std::int64_t start = resumed ? resumed->start_step : e.step();
+  const double t_start = resumed ? resumed->start_time : e.time();
+  if (resumed) plan.surface_height = resumed->surface_height;
   const BodyState b0 = e.intruder();
   out.intruder = b0.present;
   const int v = s.dimension - 1;
@@ -43,19 +55,29 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
   }
 
   CsvSeries intruder_csv, wall_csv, energy_csv;
+  // a new series, or a resumed run's cut back to its checkpoint
+  auto series = [&](const char* name, const char* header) {
+    const std::string path = plan.dir + "/" + name;
+    return resumed ? CsvSeries::continued(path, header, e.step()) : CsvSeries(path, header);
+  };
   if (!plan.dir.empty() && plan.write_csv) {
-    if (out.intruder && s.output.intruder_csv)
-      intruder_csv = CsvSeries(plan.dir + "/intruder.csv", "step,time,x,y,z,vx,vy,vz,fx,fy,fz");
-    wall_csv = CsvSeries(plan.dir + "/wall.csv", "step,time,fx,fy,fz");
+    if (out.intruder && s.output.intruder_csv) intruder_csv = series("intruder.csv", "step,time,x,y,z,vx,vy,vz,fx,fy,fz");
+    wall_csv = series("wall.csv", "step,time,fx,fy,fz");
     if (s.output.energy_csv)
-      energy_csv = CsvSeries(plan.dir + "/energy.csv",
-                             "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,elastic_tangential,"
-                             "dissipated_normal_damping,dissipated_tangential_damping,dissipated_sliding,verlet_kinetic_correction,"
-                             "integration_loss,total");
+      energy_csv = series("energy.csv",
+                          "step,time,kinetic_translation,kinetic_rotation,gravitational,elastic_normal,elastic_tangential,"
+                          "dissipated_normal_damping,dissipated_tangential_damping,dissipated_sliding,verlet_kinetic_correction,"
+                          "integration_loss,total");
   }
   RunInfo info{&s, &p, plan.dir};
-  for (auto& sink : plan.sinks) sink->begin(info);
-  out.energy_initial = e.energy().total();
+  if (resumed && resumed->sink_marks.size() != plan.sinks.size())
+    throw InputError("the checkpoint holds the state of " + std::to_string(resumed->sink_marks.size()) +
+                     " outputs (run.h5, vtu/, videos), the scene asks for " + std::to_string(plan.sinks.size()));
+  for (std::size_t k = 0; k < plan.sinks.size(); ++k) {
+    if (resumed) plan.sinks[k]->resume(info, ResumePoint{start, e.step(), resumed->sink_marks[k]});
+    else plan.sinks[k]->begin(info);
+  }
+  out.energy_initial = resumed ? resumed->energy_initial : e.energy().total();
 
   auto write_rows = [&]() {
     const double t = e.time();
@@ -93,16 +115,38 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
   for (auto& sink : plan.sinks) chunk = std::gcd(chunk, sink->interval());
   if (rest_time > 0) chunk = std::max<std::int64_t>(1, std::min<std::int64_t>(chunk, static_cast<std::int64_t>(rest_time / p.dt / 10)));
 
-  write_rows();
-  feed_sinks();
-  double slow_since = -1;
+  // (a resumed run's rows and frames up to its checkpoint are written)
+  if (!resumed) {
+    write_rows();
+    feed_sinks();
+  }
+  double slow_since = resumed ? resumed->slow_since : -1;
+  const std::int64_t every = plan.save_checkpoint ? plan.checkpoint_interval : 0;
+  auto take_checkpoint = [&]() {
+    CheckpointState::RunProgress progress;
+    progress.present = true;
+    progress.start_step = start;
+    progress.start_time = t_start;
+    progress.slow_since = slow_since;
+    progress.energy_initial = out.energy_initial;
+    progress.surface_height = plan.surface_height;
+    for (auto& sink : plan.sinks) progress.sink_marks.push_back(sink->checkpoint());
+    plan.save_checkpoint(progress);
+  };
+  if (every > 0)
+    log.printf("checkpoints every %lld steps (%.6g s) into %s/checkpoint.h5", static_cast<long long>(every),
+               static_cast<double>(every) * p.dt, plan.dir.c_str());
+  bool advancing = false;
   try {
     for (;;) {
       const std::int64_t done = e.step() - start;
       if (total > 0 && done >= total) break;
       std::int64_t n = chunk - done % chunk;
       if (total > 0) n = std::min(n, total - done);
+      if (every > 0) n = std::min(n, every - done % every);
+      advancing = true;
       e.advance(n);
+      advancing = false;
       const std::int64_t now = e.step() - start;
       if (now % s.output.interval == 0) write_rows();
       feed_sinks();
@@ -119,16 +163,26 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
         }
         if (t >= time_limit) break;
       }
+      if (every > 0 && now % every == 0 && !(total > 0 && now >= total)) take_checkpoint();
     }
-  } catch (...) {
+  } catch (const Interrupted&) {
+    // Stopped by a signal between two steps, the outputs written up to the last event
+    // before: the run can go on from here.
     log.end_progress();
-    // Every output closed, whatever the others do: the first error is the one to report.
-    for (auto& sink : plan.sinks) {
+    if (advancing && plan.save_checkpoint) {
       try {
-        sink->end();
-      } catch (...) {
+        take_checkpoint();
+        log.printf("checkpoint at step %lld (t = %.6g s): crater run --resume %s continues the run", static_cast<long long>(e.step()),
+                   e.time(), plan.dir.c_str());
+      } catch (const std::exception& x) {
+        log.printf("no checkpoint at the stop: %s", x.what());
       }
     }
+    close_after_stop(plan);
+    throw;
+  } catch (...) {
+    log.end_progress();
+    close_after_stop(plan);
     // An output failing because the signal reached its helper too (ffmpeg in a terminal's
     // process group) is still the interruption.
     if (interrupt_signal()) throw RunError(interrupted_message(e.step(), e.time()));
@@ -136,6 +190,7 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
   }
   log.end_progress();
   for (auto& sink : plan.sinks) sink->end();
+  for (auto& sink : plan.sinks) sink->drop_resume_files();
   if ((e.step() - start) % s.output.interval != 0) write_rows();
 
   out.steps = e.step() - start;
@@ -158,11 +213,11 @@ std::string summary_line(const RunSummary& s) {
   char buf[512];
   if (s.intruder)
     std::snprintf(buf, sizeof buf,
-                  "summary: F_max = %.6g N at %.6g s, penetration %.6g m, %s at %.6g s, largest overlap %.4g D, %lld steps in %.4g s",
-                  s.f_max, s.time_to_peak, s.penetration_depth, s.rested ? "at rest" : "stopped (limit)", s.stop_time,
+                  "%sF_max = %.6g N at %.6g s, penetration %.6g m, %s at %.6g s, largest overlap %.4g D, %lld steps in %.4g s",
+                  kSummaryLinePrefix, s.f_max, s.time_to_peak, s.penetration_depth, s.rested ? "at rest" : "stopped (limit)", s.stop_time,
                   s.max_overlap, static_cast<long long>(s.steps), s.wall_seconds);
   else
-    std::snprintf(buf, sizeof buf, "summary: %lld steps (%.6g s) in %.4g s, largest overlap %.4g D", static_cast<long long>(s.steps),
+    std::snprintf(buf, sizeof buf, "%s%lld steps (%.6g s) in %.4g s, largest overlap %.4g D", kSummaryLinePrefix, static_cast<long long>(s.steps),
                   s.sim_time, s.wall_seconds, s.max_overlap);
   return buf;
 }

@@ -2,6 +2,7 @@
 // The run protocol of `crater run`: advance an engine to the end of the scene (its steps,
 // or until the intruder rests, or a time limit), writing intruder.csv, wall.csv and
 // energy.csv at the output interval and streaming snapshots to the sinks.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,11 +34,22 @@ struct RunPlan {
   std::vector<std::unique_ptr<SnapshotSink>> sinks;
   double surface_height = 0;                        // intruder bottom at first touch, m
   bool write_csv = true;
+  // Checkpoints: every checkpoint_interval steps after the launch (0: none), and at the
+  // step where Ctrl-C or SIGTERM stops the run, once the outputs are written up to there,
+  // save_checkpoint gets the run's progress to save with the engine's state (none is
+  // taken without it).
+  std::int64_t checkpoint_interval = 0;
+  std::function<void(const CheckpointState::RunProgress&)> save_checkpoint;
+  // A resumed run: the progress of the checkpoint the engine was restored from. The CSV
+  // series and the sinks then continue their files from its step instead of starting them.
+  const CheckpointState::RunProgress* resume = nullptr;
 };
 
 RunSummary run_to_end(const Scene& scene, const DerivedParameters& p, Engine& engine, RunPlan& plan, RunLog& log);
 
-// The one-line summary, and the summary.csv header/row.
+// The one-line summary, and the summary.csv header/row. The summary line is the last a
+// finished run writes into its log, and starts with kSummaryLinePrefix (run_finished()).
+inline constexpr const char* kSummaryLinePrefix = "summary: ";
 std::string summary_line(const RunSummary& s);
 std::string summary_csv_header();
 std::string summary_csv_row(const DerivedParameters& p, const RunSummary& s);

@@ -8,7 +8,15 @@
 #include <cstdint>
 #include <string>
 
+#include "sim/engine_config.hpp"
+
 namespace crater {
+
+// What the engine throws at the step boundary where it sees the signal: its state is then
+// whole, so the run can take a checkpoint there (a guard's RunError leaves a step half done).
+struct Interrupted : RunError {
+  using RunError::RunError;
+};
 
 void install_interrupt_handlers();  // SIGINT and SIGTERM; idempotent
 int interrupt_signal();             // 0, or the first signal received

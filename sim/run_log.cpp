@@ -6,8 +6,8 @@
 
 namespace crater {
 
-RunLog::RunLog(const std::string& path, bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {
-  if (!path.empty()) file_ = std::fopen(path.c_str(), "w");
+RunLog::RunLog(const std::string& path, bool quiet, bool append) : quiet_(quiet), tty_(isatty(fileno(stderr)) != 0) {
+  if (!path.empty()) file_ = std::fopen(path.c_str(), append ? "a" : "w");
 }
 
 RunLog::~RunLog() {

@@ -11,7 +11,8 @@ namespace crater {
 class RunLog {
  public:
   RunLog() = default;
-  explicit RunLog(const std::string& path, bool quiet = false);
+  // append: a resumed run's log goes on after the stopped run's lines.
+  explicit RunLog(const std::string& path, bool quiet = false, bool append = false);
   ~RunLog();
   RunLog(const RunLog&) = delete;
   RunLog& operator=(const RunLog&) = delete;

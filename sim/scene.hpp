@@ -92,6 +92,7 @@ struct OutputSpec {
   bool energy_csv = true;
   std::int64_t hdf5_interval = 0;     // steps, 0 = no run.h5
   std::int64_t vtu_interval = 0;      // steps, 0 = no vtu/
+  std::int64_t checkpoint_interval = 0;  // steps between run checkpoints (crater run --resume), 0 = only at a stop by a signal
 };
 
 // The x264 presets a video may be encoded with, fastest (largest file) first, as the

@@ -370,6 +370,7 @@ void read_scene(Reader& r, Scene& s) {
     s.output.energy_csv = r.boolean(o, "energy_csv").value_or(true);
     if (auto v = r.integer(o, "hdf5_interval")) { if (*v < 0) c.fail("output", "hdf5_interval", std::to_string(*v), "must be >= 0"); s.output.hdf5_interval = *v; }
     if (auto v = r.integer(o, "vtu_interval")) { if (*v < 0) c.fail("output", "vtu_interval", std::to_string(*v), "must be >= 0"); s.output.vtu_interval = *v; }
+    if (auto v = r.integer(o, "checkpoint_interval")) { if (*v < 0) c.fail("output", "checkpoint_interval", std::to_string(*v), "must be >= 0"); s.output.checkpoint_interval = *v; }
   }
 
   if (auto* gd = r.section("guards")) {

@@ -70,6 +70,7 @@ constexpr SceneKey kKeys[] = {
   {"output", "energy_csv", K::boolean, "", "true", "true or false", "Write energy.csv. With it false, no frames (run.h5, vtu/) and no video of the dissipated energy, the energy ledger is not kept at all, which makes each step cheaper."},
   {"output", "hdf5_interval", K::integer, "steps", "0", ">= 0", "Frame interval of run.h5; 0 writes none."},
   {"output", "vtu_interval", K::integer, "steps", "0", ">= 0", "Frame interval of vtu/; 0 writes none."},
+  {"output", "checkpoint_interval", K::integer, "steps", "0", ">= 0", "Steps between the run's checkpoints (DIR/checkpoint.h5), from which crater run --resume DIR continues a run killed (even by SIGKILL) as if it had never stopped; 0 takes one only when Ctrl-C or SIGTERM stops the run."},
 
   {"guards", "max_overlap", K::number, "", "0.5", "(0, 1]", "Stop when an overlap exceeds this fraction of the smaller diameter."},
 

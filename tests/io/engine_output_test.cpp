@@ -1,6 +1,6 @@
 // The outputs with the real engine: a checkpoint taken mid-run, written, read back and
-// restored continues bitwise like the run never stopped (2D and 3D); engine frames go
-// through run.h5 and the VTU series unchanged.
+// restored continues bitwise like the run never stopped (2D and 3D, every frame field);
+// engine frames go through run.h5 and the VTU series unchanged.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,11 +118,11 @@ TEST_P(CheckpointRestart, ThroughTheFileIsBitwise) {
   EXPECT_EQ(r.saved.list_position.size(), (r.a.particle_count() - 1) * static_cast<std::size_t>(dim));
   EXPECT_EQ(r.read.list_position, r.saved.list_position);
   ASSERT_GT(r.a.contact_count(), 10u);
-  // CheckpointState has no per-grain dissipated energy (sim/checkpoint_state.hpp), so the
-  // restarted engine counts it from the restart on; everything else must be identical.
-  EXPECT_NE(r.a.dissipated, r.b.dissipated);
-  r.a.dissipated.clear();
-  r.b.dissipated.clear();
+  // everything, the per-grain dissipated energy too (the checkpoint holds it, and the
+  // dashpot work of the saved step not yet added into it)
+  ASSERT_FALSE(r.a.dissipated.empty());
+  EXPECT_TRUE(std::any_of(r.b.dissipated.begin(), r.b.dissipated.end(), [](double d) { return d > 0; }));
+  EXPECT_FALSE(r.saved.damping_pending.empty());
   crater::testing::expect_same_frame(r.a, r.b);
   const EnergyLedger ea = r.unbroken->energy(), eb = r.restarted->energy();
   EXPECT_EQ(ea.kinetic_translation, eb.kinetic_translation);
@@ -147,6 +147,36 @@ TEST_P(CheckpointRestart, WithoutListPositionsRestartsWithinRoundOff) {
   for (std::size_t k = 0; k < r.a.position.size(); ++k) worst = std::max(worst, std::fabs(r.a.position[k] - r.b.position[k]));
   EXPECT_LT(worst, 1e-9);  // m; grains of 0.1 m radius
   std::printf("  %dD: largest position difference after the restart %.3g m\n", dim, worst);
+}
+
+// Grains that crossed a periodic side before the checkpoint (wrapped into the box at the
+// 1000-step sort, their image counts changed): the displacements after the restart are
+// the unbroken run's bit for bit, which they are only when the checkpoint keeps the
+// image counts and the unwrapped reference (format 2) instead of folding them together.
+TEST_P(CheckpointRestart, AcrossPeriodicSidesDisplacementsAreBitwise) {
+  const int dim = GetParam();
+  ScratchDir dir;
+  SmallBed bed = make_bed(dim);
+  for (std::size_t k = 0; k < bed.particles.size(); ++k)
+    if (bed.particles.kind[k] == ParticleKind::grain) bed.particles.velocity[3 * k] += 6.0;  // m/s, the whole bed drifts along x
+  auto unbroken = make_engine(dim, ContactLaw::hooke, true, bed.config, bed.particles);
+  unbroken->setup();
+  unbroken->set_reference();
+  unbroken->advance(1100);  // past the sort at step 1000
+  CheckpointState saved = unbroken->checkpoint();
+  saved.bed_hash = "0123456789abcdef";
+  ASSERT_EQ(saved.image.size(), saved.id.size() * static_cast<std::size_t>(dim));
+  EXPECT_TRUE(std::any_of(saved.image.begin(), saved.image.end(), [](std::int32_t i) { return i != 0; }))
+      << "no grain crossed a periodic side: the test tests nothing";
+  write_checkpoint(dir / "drift.h5", saved);
+  auto restarted = make_engine(dim, ContactLaw::hooke, true, bed.config, bed.particles);
+  restarted->restore(read_checkpoint(dir / "drift.h5", saved.bed_hash));
+  unbroken->advance(300);
+  restarted->advance(300);
+  Snapshot a, b;
+  unbroken->snapshot(all_fields(), a);
+  restarted->snapshot(all_fields(), b);
+  crater::testing::expect_same_frame(a, b);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, CheckpointRestart, ::testing::Values(2, 3),
