@@ -49,6 +49,22 @@ if(CRATER_EMULATED_GATHERS)
   endif()
 endif()
 
+# Sanitizer builds (scripts/sanitize.sh): -DCRATER_SANITIZE=address,undefined (GCC or
+# clang) or thread (clang with its libomp, so that TSan sees OpenMP's synchronisation);
+# -DCRATER_FUZZ=ON (clang) builds the libFuzzer harnesses of tests/fuzz instead of the
+# suite, with AddressSanitizer and UndefinedBehaviorSanitizer.
+set(CRATER_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), e.g. address,undefined")
+option(CRATER_FUZZ "Build the libFuzzer harnesses only (clang)" OFF)
+if(CRATER_FUZZ)
+  set(CRATER_SANITIZE "address,undefined" CACHE STRING "" FORCE)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(CRATER_SANITIZE)
+  # every report is an error (no recovery), with frames to read it by
+  add_compile_options(-fsanitize=${CRATER_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${CRATER_SANITIZE})
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -63,6 +79,10 @@ include_directories(${CMAKE_SOURCE_DIR})
 configure_file(${CMAKE_SOURCE_DIR}/app/version.hpp.in ${CMAKE_BINARY_DIR}/generated/crater_version.hpp)
 include_directories(${CMAKE_BINARY_DIR}/generated)
 
+if(CRATER_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(render)

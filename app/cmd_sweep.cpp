@@ -257,7 +257,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
   std::vector<RunSummary> results(speeds.size());
   std::vector<std::string> errors(speeds.size());
   std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
+  std::atomic<int> done{static_cast<int>(finished)};  // (a resumed sweep counts its finished runs)
   std::mutex log_mutex;
   auto worker = [&]() {
     omp_set_num_threads(threads_per_run);

@@ -16,6 +16,7 @@ add_library(crater_io
   lammps_snapshot_source.cpp
   output_sinks.cpp
   parallel_chunk_writer.cpp
+  chunk_filters.cpp
 )
 find_package(ZLIB REQUIRED)   # chunks are deflated by crater itself (parallel_chunk_writer.cpp)
 target_link_libraries(crater_io PUBLIC crater_sim HDF5::HDF5 VTK::CommonCore VTK::CommonDataModel VTK::IOXML PRIVATE ZLIB::ZLIB OpenMP::OpenMP_CXX)

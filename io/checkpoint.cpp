@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <vector>
 #include <stdexcept>
 
 #include "io/hdf5_file.hpp"
@@ -56,6 +58,70 @@ void write_rows(hid_t file, const char* name, const std::vector<T>& values, std:
   hdf5::write_dataset(file, name, values.data(), rows, columns, checkpoint_options());
 }
 
+// The seal: from format 2 on the file begins with a 512-byte HDF5 user block holding the
+// length of the file and an FNV-1a 64 checksum of every byte after the block, so that any
+// change to a checkpoint after it was written (a flipped bit, a copy cut short) is refused
+// before HDF5 reads it (HDF5 checksums none of the metadata of the files crater writes).
+constexpr std::size_t kSealBytes = 512;
+constexpr const char* kSealMagic = "crater checkpoint seal 1\n";
+
+struct Seal {
+  std::uint64_t length = 0, checksum = 0;
+};
+
+// The length and checksum of the file's bytes from kSealBytes on.
+Seal measure(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path + ": cannot read");
+  Seal s;
+  s.checksum = 1469598103934665603ull;
+  std::vector<unsigned char> buffer(1 << 20);
+  std::size_t at = 0;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0;) {
+    for (std::size_t k = at < kSealBytes ? kSealBytes - at : 0; k < n; ++k) {
+      s.checksum ^= buffer[k];
+      s.checksum *= 1099511628211ull;
+    }
+    at += n;
+  }
+  std::fclose(f);
+  s.length = at;
+  return s;
+}
+
+void write_seal(const std::string& path) {
+  const Seal s = measure(path);
+  char block[kSealBytes] = {};
+  std::snprintf(block, sizeof block, "%slength %llu\nfnv1a64 %016llx\n", kSealMagic, static_cast<unsigned long long>(s.length),
+                static_cast<unsigned long long>(s.checksum));
+  std::FILE* f = std::fopen(path.c_str(), "r+b");
+  if (!f) throw std::runtime_error(path + ": cannot reopen to seal");
+  const bool ok = std::fwrite(block, 1, sizeof block, f) == sizeof block;
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": writing the seal failed");
+}
+
+// Whether the file is sealed; throws InputError when the seal does not match its bytes.
+bool check_seal(const std::string& path) {
+  char block[kSealBytes + 1] = {};
+  {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InputError(path + ": cannot read");
+    const std::size_t n = std::fread(block, 1, kSealBytes, f);
+    std::fclose(f);
+    if (n < std::strlen(kSealMagic) || std::memcmp(block, kSealMagic, std::strlen(kSealMagic)) != 0) return false;
+  }
+  unsigned long long length = 0, checksum = 0;
+  if (std::sscanf(block + std::strlen(kSealMagic), "length %llu\nfnv1a64 %16llx", &length, &checksum) != 2)
+    throw InputError(path + ": corrupt checkpoint (its seal, the first 512 bytes, is unreadable)");
+  const Seal s = measure(path);
+  if (s.length != length)
+    throw InputError(path + ": " + (s.length < length ? "truncated" : "corrupt") + " checkpoint (" + std::to_string(s.length) +
+                     " bytes, it was written with " + std::to_string(length) + ")");
+  if (s.checksum != checksum)
+    throw InputError(path + ": corrupt checkpoint (its bytes changed after it was written: checksum mismatch)");
+  return true;
+}
+
 void sync_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) throw std::runtime_error(path + ": cannot reopen to sync");
@@ -73,7 +139,9 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
   const std::string temp = path + ".tmp" + std::to_string(::getpid());
   {
     hdf5::QuietErrors quiet;
-    hdf5::Handle file(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    hdf5::Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+    H5Pset_userblock(fcpl.get(), kSealBytes);  // the seal's room
+    hdf5::Handle file(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
     if (!file.valid()) throw std::runtime_error(temp + ": cannot create checkpoint: " + hdf5::innermost_error());
     const hid_t f = file.get();
     hdf5::write_attribute(f, "format", std::string(kFormat));
@@ -129,15 +197,29 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     hdf5::write_attribute(f, "complete", std::int64_t{1});
     if (file.close() < 0) throw std::runtime_error(temp + ": closing the checkpoint failed: " + hdf5::innermost_error());
   }
+  write_seal(temp);
   sync_file(temp);
   std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) throw std::runtime_error(path + ": cannot move the checkpoint into place: " + ec.message());
 }
 
+namespace {
+CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed);
+}  // namespace
+
 CheckpointState read_checkpoint(const std::string& path, const std::string& expected_hash) {
-  hdf5::QuietErrors quiet;
   if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint file");
+  const bool sealed = check_seal(path);
+  // first in a child (hdf5_file.hpp): a file with a seal that matches was written by crater,
+  // but one without is anybody's
+  hdf5::probe_in_child(path, [&] { (void)read_sealed_or_not(path, expected_hash, sealed); });
+  return read_sealed_or_not(path, expected_hash, sealed);
+}
+
+namespace {
+CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed) {
+  hdf5::QuietErrors quiet;
   hdf5::Handle file = hdf5::open_read_only(path);
   const hid_t f = file.get();
   if (!hdf5::has_attribute(f, "format") || hdf5::read_text_attribute(f, "format", path) != kFormat)
@@ -147,6 +229,7 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
     throw InputError(path + ": checkpoint format version " + std::to_string(version) + ", this crater reads 1 to " +
                      std::to_string(kFormatVersion));
   if (!hdf5::has_attribute(f, "complete")) throw InputError(path + ": incomplete checkpoint (written by a run that stopped)");
+  if (version >= 2 && !sealed) throw InputError(path + ": corrupt checkpoint (format 2 without its seal, the first 512 bytes)");
 
   CheckpointState s;
   s.bed_hash = hdf5::read_text_attribute(f, "bed_hash", path);
@@ -214,5 +297,6 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   }
   return s;
 }
+}  // namespace
 
 }  // namespace crater

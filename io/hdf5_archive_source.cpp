@@ -32,6 +32,14 @@ void read_optional(hid_t g, const char* name, std::vector<T>& out, std::size_t r
 }  // namespace
 
 Hdf5ArchiveSource::Hdf5ArchiveSource(const std::string& path) : path_(path) {
+  // everything a reader may ask of the archive, first in a child (hdf5_file.hpp)
+  if (!hdf5::metadata_only())
+    hdf5::probe_in_child(path_, [&] {
+      const Hdf5ArchiveSource source(path_);
+      for (std::size_t f = 0; f < source.frame_count(); ++f) (void)source.read(f);
+      (void)source.scene_text();
+      if (source.has_derived()) (void)source.derived();
+    });
   hdf5::QuietErrors quiet;
   file_ = hdf5::open_read_only(path_);
   if (!hdf5::has_attribute(file_.get(), "format") ||

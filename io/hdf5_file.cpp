@@ -1,8 +1,21 @@
 // HDF5 C API helpers: see hdf5_file.hpp for why each file option is set.
 #include "io/hdf5_file.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
+#include <thread>
+
+#include "io/chunk_filters.hpp"
 
 #include "sim/scene.hpp"
 
@@ -53,12 +66,98 @@ template <> hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <> hid_t native_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 template <> hid_t native_type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 
+template <class T> H5T_class_t type_class();
+template <> H5T_class_t type_class<double>() { return H5T_FLOAT; }
+template <> H5T_class_t type_class<std::int64_t>() { return H5T_INTEGER; }
+template <> H5T_class_t type_class<std::int32_t>() { return H5T_INTEGER; }
+template <> H5T_class_t type_class<std::uint8_t>() { return H5T_INTEGER; }
+
+// The size of the file holding loc, in bytes (0 if unknown).
+hsize_t file_bytes(hid_t loc) {
+  Handle file(H5Iget_file_id(loc));
+  hsize_t size = 0;
+  if (!file.valid() || H5Fget_filesize(file.get(), &size) < 0) return 0;
+  return size;
+}
+
+// An attribute read as T has T's class and size (HDF5 would convert anything else, and
+// a converted text is no number).
+template <class T>
+void check_attribute_type(hid_t attr, const std::string& name, const std::string& where) {
+  Handle type(H5Aget_type(attr));
+  if (!type.valid() || H5Tget_class(type.get()) != type_class<T>() || H5Tget_size(type.get()) != sizeof(T))
+    fail_read(where, "attribute '" + name + "' has another type than crater writes (" + std::to_string(sizeof(T)) + "-byte " +
+                         (type_class<T>() == H5T_FLOAT ? "float" : "integer") + ")");
+}
+
+
 template <class T>
 void write_dataset_of(hid_t loc, const std::string& name, const T* data, std::size_t rows, std::size_t columns,
                       const DatasetOptions& options) {
   const ChunkedDataset set = create_chunked_dataset(loc, name, native_type<T>(), sizeof(T), rows, columns, options);
   if (rows > 0 && H5Dwrite(set.set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail_write("writing dataset " + name);
+}
+
+// How much data a file of `bytes` can hold: deflate packs at most 1032 bytes into one, so a
+// dataset (or a text) larger than this is a corrupt size, which must not reach an
+// allocation or HDF5's reading.
+hsize_t largest_content(hsize_t bytes) { return 1100 * bytes + (1 << 20); }
+
+// A dataset of a crater file is stored as crater writes it: chunked in whole rows
+// (write_dataset, ParallelChunkWriter), of the type read, with no filter but fletcher32,
+// shuffle and deflate, in that order. Its chunks are then read raw (H5Dread_chunk) and
+// decoded here with every size checked (chunk_filters.hpp): HDF5 1.10's own read path
+// copied a malformed chunk out of bounds (found by fuzz_run_archive; docs/reliability.md).
+template <class T>
+void read_chunks(hid_t set, const std::string& name, int rank, const Shape& shape, std::vector<T>& out, const std::string& where) {
+  Handle type(H5Dget_type(set));
+  if (!type.valid() || H5Tget_class(type.get()) != type_class<T>() || H5Tget_size(type.get()) != sizeof(T))
+    fail_read(where, "dataset '" + name + "' has another type than crater writes (" + std::to_string(sizeof(T)) + "-byte " +
+                         (type_class<T>() == H5T_FLOAT ? "floats" : "integers") + ")");
+  Handle dcpl(H5Dget_create_plist(set));
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED)
+    fail_read(where, "dataset '" + name + "' is not stored in chunks, as crater writes it");
+  hsize_t chunk[2] = {0, 1};
+  if (shape.columns < 1 || H5Pget_chunk(dcpl.get(), 2, chunk) != rank || chunk[0] < 1 || (rank == 2 && chunk[1] != shape.columns))
+    fail_read(where, "dataset '" + name + "' is not stored in chunks of whole rows, as crater writes it");
+  ChunkFilters filters;
+  int last = 0;  // position of the last filter in fletcher32, shuffle, deflate
+  const int count = H5Pget_nfilters(dcpl.get());
+  for (int k = 0; k < count; ++k) {
+    unsigned flags = 0;
+    std::size_t values = 0;
+    const H5Z_filter_t f = H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &values, nullptr, 0, nullptr, nullptr);
+    const int at = f == H5Z_FILTER_FLETCHER32 ? 1 : f == H5Z_FILTER_SHUFFLE ? 2 : f == H5Z_FILTER_DEFLATE ? 3 : 0;
+    if (at <= last) fail_read(where, "dataset '" + name + "' has filters crater does not write (id " + std::to_string(f) + ")");
+    last = at;
+    (at == 1 ? filters.fletcher32 : at == 2 ? filters.shuffle : filters.deflate) = true;
+  }
+  const hsize_t limit = largest_content(file_bytes(set));
+  if (chunk[0] > limit / (shape.columns * sizeof(T)))
+    fail_read(where, "dataset '" + name + "' claims chunks larger than the file can hold (corrupt)");
+  const std::size_t row_bytes = shape.columns * sizeof(T), chunk_bytes = chunk[0] * row_bytes;
+  out.resize(shape.rows * shape.columns);
+  std::vector<unsigned char> stored, plain;
+  for (hsize_t first = 0; first < shape.rows; first += chunk[0]) {
+    const hsize_t offset[2] = {first, 0};
+    hsize_t bytes = 0;
+    if (H5Dget_chunk_storage_size(set, offset, &bytes) < 0 || bytes == 0 || bytes > file_bytes(set))
+      fail_read(where, "dataset '" + name + "': the chunk of row " + std::to_string(first) + " is missing (corrupt or truncated)");
+    if (metadata_only()) continue;  // a probe: the chunk is there, its data is not read
+    stored.resize(bytes);
+    std::uint32_t mask = 0;
+    if (H5Dread_chunk(set, H5P_DEFAULT, offset, &mask, stored.data()) < 0)
+      fail_read(where, "dataset '" + name + "': the chunk of row " + std::to_string(first) + " is unreadable (corrupt or truncated): " +
+                           innermost_error());
+    filters.skipped = mask;
+    if (!decode_chunk(stored, filters, chunk_bytes, sizeof(T), plain))
+      fail_read(where, "dataset '" + name + "' is unreadable (corrupt or truncated): the chunk of row " + std::to_string(first) +
+                           " does not decode to " + std::to_string(chunk_bytes) + " bytes" +
+                           (filters.fletcher32 ? " with its Fletcher32 checksum" : ""));
+    const std::size_t rows = static_cast<std::size_t>(std::min<hsize_t>(chunk[0], shape.rows - first));
+    std::memcpy(out.data() + first * shape.columns, plain.data(), rows * row_bytes);
+  }
 }
 
 template <class T>
@@ -72,9 +171,11 @@ Shape read_dataset_of(hid_t loc, const std::string& name, std::vector<T>& out, c
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   Shape shape{dims[0], rank == 2 ? dims[1] : 1};
-  out.resize(shape.rows * shape.columns);
-  if (!out.empty() && H5Dread(set.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    fail_read(where, "dataset '" + name + "' is unreadable (corrupt or truncated): " + innermost_error());
+  const hsize_t limit = largest_content(file_bytes(loc)) / sizeof(T);
+  if (shape.rows > limit || shape.columns > limit || (shape.columns > 0 && shape.rows > limit / shape.columns))
+    fail_read(where, "dataset '" + name + "' claims " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
+                         " values, more than the file can hold (corrupt)");
+  read_chunks<T>(set.get(), name, rank, shape, out, where);
   return shape;
 }
 
@@ -95,6 +196,7 @@ void write_scalar_attribute(hid_t loc, const std::string& name, T value) {
 template <class T>
 T read_scalar_attribute(hid_t loc, const std::string& name, const std::string& where) {
   Handle attr = open_attribute(loc, name, where);
+  check_attribute_type<T>(attr.get(), name, where);
   Handle space(H5Aget_space(attr.get()));
   if (H5Sget_simple_extent_npoints(space.get()) != 1) fail_read(where, "attribute '" + name + "' is not a scalar");
   T value{};
@@ -176,6 +278,58 @@ bool metadata_cache_full(hid_t file) {
   std::size_t max_size = 0, min_clean = 0, current = 0;
   int entries = 0;
   return H5Fget_mdc_size(file, &max_size, &min_clean, &current, &entries) >= 0 && current > max_size;
+}
+
+namespace {
+bool g_metadata_only = false;  // set in a probe's child only
+}  // namespace
+
+bool metadata_only() { return g_metadata_only; }
+
+void probe_in_child(const std::string& path, const std::function<void()>& read) {
+  std::fflush(nullptr);  // nothing buffered is written twice
+  const pid_t pid = fork();
+  if (pid < 0) return;  // no probe: the reading goes on unguarded, as it did before
+  if (pid == 0) {
+    // The child: quiet (a sanitizer's report of HDF5's own error goes nowhere), its exit
+    // status the verdict; _exit, so that nothing the parent has open (an HDF5 file being
+    // written) is flushed or closed from here.
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    if (null_fd >= 0) { dup2(null_fd, STDOUT_FILENO); dup2(null_fd, STDERR_FILENO); }
+    g_metadata_only = true;
+    int status = 0;
+    try {
+      QuietErrors quiet;
+      read();
+    } catch (...) {
+      status = 3;  // a clean refusal: the reader gives it again, with its message
+    }
+    _exit(status);
+  }
+  // A hang counts as a crash: HDF5 walks the metadata of a few thousand objects per second
+  // at the least, so 30 s plus 10 s per GB of file is ample for any file crater writes.
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  const double limit = 30.0 + (ec ? 0.0 : 10.0 * static_cast<double>(bytes) / 1e9);
+  const auto start = std::chrono::steady_clock::now();
+  int status = 0;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) return;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit) {
+      kill(pid, SIGKILL);
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+      fail_read(path, "malformed HDF5 file: the HDF5 library did not finish reading its metadata in " +
+                          std::to_string(static_cast<int>(limit)) + " s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0 && WEXITSTATUS(status) != 3))
+    fail_read(path, "malformed HDF5 file: the HDF5 library failed on its metadata (" +
+                        (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                             : "a memory error, exit status " + std::to_string(WEXITSTATUS(status))) +
+                        "); not a file as crater writes it");
 }
 
 Handle open_read_only(const std::string& path) {
@@ -261,8 +415,12 @@ std::int64_t read_int_attribute(hid_t loc, const std::string& name, const std::s
 
 std::vector<double> read_double_array_attribute(hid_t loc, const std::string& name, const std::string& where) {
   Handle attr = open_attribute(loc, name, where);
+  check_attribute_type<double>(attr.get(), name, where);
   Handle space(H5Aget_space(attr.get()));
-  std::vector<double> values(static_cast<std::size_t>(std::max<hssize_t>(0, H5Sget_simple_extent_npoints(space.get()))));
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0 || static_cast<hsize_t>(n) > file_bytes(loc) / sizeof(double))
+    fail_read(where, "attribute '" + name + "' claims more values than the file holds (corrupt)");
+  std::vector<double> values(static_cast<std::size_t>(n));
   if (!values.empty() && H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()) < 0)
     fail_read(where, "attribute '" + name + "' is unreadable: " + innermost_error());
   return values;
@@ -273,6 +431,10 @@ std::string read_text_attribute(hid_t loc, const std::string& name, const std::s
   Handle type(H5Aget_type(attr.get()));
   if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
     fail_read(where, "attribute '" + name + "' is not fixed-length text");
+  Handle space(H5Aget_space(attr.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) fail_read(where, "attribute '" + name + "' is not one text");
+  if (H5Tget_size(type.get()) > file_bytes(loc))
+    fail_read(where, "attribute '" + name + "' claims more text than the file holds (corrupt)");
   std::string text(H5Tget_size(type.get()), '\0');
   Handle memtype(H5Tcopy(type.get()));
   if (H5Aread(attr.get(), memtype.get(), text.data()) < 0)

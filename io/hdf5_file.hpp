@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,6 +62,18 @@ Handle reopen_crash_safe_file(const std::string& path);
 // its nominal size the writer closes and reopens the file to empty it.
 bool metadata_cache_full(hid_t file);
 Handle open_read_only(const std::string& path);  // throws InputError naming the file
+
+// Files from elsewhere: HDF5 1.10.8 has memory errors in the code that decodes metadata
+// (object headers and their attribute messages), which a malformed file reaches (the
+// fuzzers found use-after-free reads there; docs/reliability.md). So a reader runs its
+// reading first in a child process with the chunks' data left out (metadata_only()), and
+// reads in its own process only once the child came through: a crash or a hang in HDF5
+// then becomes one InputError naming the file, never the death of crater. `read` throws
+// as the reader does; its InputError is left for the reader's own reading to report.
+void probe_in_child(const std::string& path, const std::function<void()>& read);
+// True in that child: read_dataset() checks each dataset and finds its chunks, but reads no
+// data (the values are zeros).
+bool metadata_only();
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);  // invalid Handle if absent
 bool has_link(hid_t loc, const std::string& name);

@@ -5,6 +5,8 @@
 // HDF5 stores them.
 #include "io/parallel_chunk_writer.hpp"
 
+#include "io/chunk_filters.hpp"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -12,18 +14,6 @@
 #include <stdexcept>
 
 namespace crater::hdf5 {
-
-namespace {
-
-void shuffle_bytes(const unsigned char* in, unsigned char* out, std::size_t bytes, std::size_t element_bytes) {
-  const std::size_t count = bytes / element_bytes;
-  for (std::size_t k = 0; k < element_bytes; ++k) {
-    unsigned char* plane = out + k * count;
-    for (std::size_t i = 0; i < count; ++i) plane[i] = in[i * element_bytes + k];
-  }
-}
-
-}  // namespace
 
 void ParallelChunkWriter::add(hid_t loc, const std::string& name, const double* data, std::size_t rows, std::size_t columns) {
   add_bytes(loc, name, H5T_NATIVE_DOUBLE, sizeof(double), data, rows, columns);

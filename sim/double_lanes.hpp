@@ -30,9 +30,24 @@ inline constexpr int kKernelLanes = 4;
 // {a, b}[m[0]], ..., {a, b}[m[W-1]] (lanes of a, then of b). In functions of their own
 // because __builtin_shuffle does not take a template's dependent vector types; the masks
 // below are constants once inlined, so each is one permute instruction (or a few on AVX2).
+// Clang (the sanitizer and fuzzing builds, scripts/sanitize.sh) has no __builtin_shuffle
+// with a mask vector: lane by lane there, the same values.
+#ifdef __clang__
+template <class Vec, class Mask, int W>
+[[gnu::always_inline]] inline Vec shuffle_lanes(Vec a, Vec b, Mask m) {
+  Vec out;
+  for (int l = 0; l < W; ++l) out[l] = m[l] < W ? a[m[l]] : b[m[l] - W];
+  return out;
+}
+[[gnu::always_inline]] inline V4 shuffle(V4 a, V4 b, Mask4 m) { return shuffle_lanes<V4, Mask4, 4>(a, b, m); }
+#ifdef __AVX512F__
+[[gnu::always_inline]] inline V8 shuffle(V8 a, V8 b, Mask8 m) { return shuffle_lanes<V8, Mask8, 8>(a, b, m); }
+#endif
+#else
 [[gnu::always_inline]] inline V4 shuffle(V4 a, V4 b, Mask4 m) { return __builtin_shuffle(a, b, m); }
 #ifdef __AVX512F__
 [[gnu::always_inline]] inline V8 shuffle(V8 a, V8 b, Mask8 m) { return __builtin_shuffle(a, b, m); }
+#endif
 #endif
 
 // a vector of any of these types from p[0 ..), and back (no alignment asked)
@@ -114,8 +129,12 @@ struct Lanes {
 #endif
     } else {
 #ifdef __AVX512F__
+#ifdef __clang__
+      return reinterpret_cast<V>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(x)));
+#else
       // (_mm512_sqrt_pd's undefined pass-through makes GCC 12 warn; every lane is written)
       return __builtin_ia32_sqrtpd512_mask(x, x, static_cast<__mmask8>(-1), _MM_FROUND_CUR_DIRECTION);
+#endif
 #endif
     }
   }

@@ -56,6 +56,31 @@ CheckpointState make_state(int dimension, std::size_t n, std::size_t h) {
     for (std::size_t a = 0; a < dim; ++a) s.history_shear.push_back(1e-6 * x(rng));
   }
   s.ledger = {1.5, 2.25, -3.0, 1e-300, 0.0, 7.0, 8.0, 9.0};
+  // format 2: images, dissipation, pending dashpot work, records, a run's progress
+  for (std::size_t i = 0; i < n * dim; ++i) s.image.push_back(static_cast<std::int32_t>(i % 7) - 3);
+  for (std::size_t i = 0; i < n; ++i) s.dissipated.push_back(std::fabs(x(rng)));
+  for (std::size_t c = 0; c < h / 2; ++c) {
+    s.damping_id_i.push_back(s.history_id_i[c]);
+    s.damping_id_j.push_back(s.history_id_j[c]);
+    s.damping_pending.push_back(1e-9 * x(rng));
+  }
+  s.has_records = true;
+  s.peak_force = 1234.5;
+  s.peak_time = 0.0125;
+  s.lowest = -0.0;
+  s.overlap_fraction = 0.0375;
+  s.overlap_step = 99;
+  s.overlap_id_i = 8;
+  s.overlap_id_j = -1;
+  s.run.present = true;
+  s.run.crater_version = "crater 0.1.0, executable 0123456789abcdef";
+  s.run.scene_path = "scenes/x.toml";
+  s.run.start_step = 1000;
+  s.run.start_time = 0;
+  s.run.slow_since = -1;
+  s.run.energy_initial = 2350.5511489;
+  s.run.surface_height = 2.75;
+  s.run.sink_marks = {0, 3, 0};
   s.scene_text = "[scene]\ndimension = " + std::to_string(dimension) + "\n";
   s.bed_hash = "9f86d081884c7d65";
   s.derived_text = "dt  1e-05 s\n";
@@ -87,6 +112,24 @@ void expect_same_state(const CheckpointState& a, const CheckpointState& b) {
   EXPECT_EQ(a.scene_text, b.scene_text);
   EXPECT_EQ(a.bed_hash, b.bed_hash);
   EXPECT_EQ(a.derived_text, b.derived_text);
+  EXPECT_EQ(a.image, b.image);
+  EXPECT_TRUE(bitwise_equal(a.dissipated, b.dissipated));
+  EXPECT_EQ(a.damping_id_i, b.damping_id_i);
+  EXPECT_EQ(a.damping_id_j, b.damping_id_j);
+  EXPECT_TRUE(bitwise_equal(a.damping_pending, b.damping_pending));
+  EXPECT_EQ(a.has_records, b.has_records);
+  EXPECT_TRUE(bitwise_equal({a.peak_force, a.peak_time, a.lowest, a.overlap_fraction},
+                            {b.peak_force, b.peak_time, b.lowest, b.overlap_fraction}));
+  EXPECT_EQ(a.overlap_step, b.overlap_step);
+  EXPECT_EQ(a.overlap_id_i, b.overlap_id_i);
+  EXPECT_EQ(a.overlap_id_j, b.overlap_id_j);
+  EXPECT_EQ(a.run.present, b.run.present);
+  EXPECT_EQ(a.run.crater_version, b.run.crater_version);
+  EXPECT_EQ(a.run.scene_path, b.run.scene_path);
+  EXPECT_EQ(a.run.start_step, b.run.start_step);
+  EXPECT_TRUE(bitwise_equal({a.run.start_time, a.run.slow_since, a.run.energy_initial, a.run.surface_height},
+                            {b.run.start_time, b.run.slow_since, b.run.energy_initial, b.run.surface_height}));
+  EXPECT_EQ(a.run.sink_marks, b.run.sink_marks);
 }
 
 }  // namespace
@@ -165,7 +208,39 @@ TEST(Checkpoint, CorruptedChunkIsRefused) {
   f.seekp(static_cast<std::streamoff>(offset + size / 2));
   f.write(&byte, 1);
   f.close();
-  expect_input_error([&] { read_checkpoint(path); }, {path, "position"});
+  // the seal sees it first; without the seal, the chunk's Fletcher32 checksum would
+  expect_input_error([&] { read_checkpoint(path); }, {path, "corrupt checkpoint"});
+}
+
+// Any byte changed after the checkpoint was written, metadata included (which HDF5 does not
+// checksum), is refused by the seal of its first 512 bytes; so is a seal removed.
+TEST(Checkpoint, SealRefusesAnyChangedByte) {
+  ScratchDir dir;
+  const std::string path = dir / "bed.h5";
+  write_checkpoint(path, make_state(3, 50, 40));
+  const auto size = fs::file_size(path);
+  ASSERT_GT(size, 2048u);
+  auto flip = [&](std::uintmax_t at) {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(at));
+    char byte = 0;
+    f.read(&byte, 1);
+    byte = static_cast<char>(byte ^ 0x01);
+    f.seekp(static_cast<std::streamoff>(at));
+    f.write(&byte, 1);
+  };
+  for (const std::uintmax_t at : {std::uintmax_t{600}, size / 3, size / 2, size - 1}) {
+    flip(at);
+    expect_input_error([&] { read_checkpoint(path); }, {path, "corrupt checkpoint"});
+    flip(at);
+  }
+  expect_same_state(read_checkpoint(path), make_state(3, 50, 40));  // flipped back: whole again
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    const std::string zeros(512, '\0');
+    f.write(zeros.data(), 512);
+  }
+  expect_input_error([&] { read_checkpoint(path); }, {path, "without its seal"});
 }
 
 TEST(Checkpoint, ForeignFilesAreRefused) {
