@@ -61,6 +61,7 @@ RunArgs parse_run_args(const std::vector<std::string>& a) {
 // crater run --resume DIR [SCENE]: the run in DIR from its checkpoint (app/run_resume.hpp).
 int resume_run(const RunArgs& a) {
   const std::string dir = a.resume;
+  require_run_directory(dir);
   const std::string text = read_scene_text(dir + "/scene.toml");
   if (!a.scene.empty() && read_scene_text(a.scene) != text)
     throw InputError(a.scene + ": not the scene of the run in " + dir + " (it differs from " + dir + "/scene.toml at " +

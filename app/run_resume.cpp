@@ -23,11 +23,17 @@ std::string first_difference(const std::string& a, const std::string& b) {
   return "line " + std::to_string(line);
 }
 
-CheckpointState read_run_checkpoint(const std::string& dir, const std::string& scene_text) {
+void require_run_directory(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_regular_file(fs::path(dir) / "scene.toml", ec) || !fs::is_regular_file(fs::path(dir) / "log.txt", ec))
     throw InputError(dir + ": not a run directory (no scene.toml and log.txt of a crater run)");
+}
+
+CheckpointState read_run_checkpoint(const std::string& dir, const std::string& scene_text) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  require_run_directory(dir);
   if (run_finished(dir)) throw InputError(dir + ": the run finished (its log.txt ends with the summary); there is nothing to resume");
   const std::string path = (fs::path(dir) / "checkpoint.h5").string();
   if (!fs::exists(path, ec))

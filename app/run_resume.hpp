@@ -11,6 +11,8 @@
 
 namespace crater {
 
+// Throws InputError unless DIR holds a crater run (its scene.toml and log.txt).
+void require_run_directory(const std::string& dir);
 // The checkpoint of the run in DIR, written with the scene whose text is scene_text.
 CheckpointState read_run_checkpoint(const std::string& dir, const std::string& scene_text);
 

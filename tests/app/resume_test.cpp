@@ -54,6 +54,7 @@ struct Result {
 
 // crater ARGS with the test's bed cache, stderr to a file; returns its pid.
 pid_t start(const fs::path& dir, const std::vector<std::string>& args, const std::string& binary = CRATER_BINARY) {
+  std::fflush(nullptr);  // what the test printed, not again from the child
   const pid_t pid = fork();
   if (pid == 0) {
     setenv("CRATER_BED_CACHE", (dir / "cache").c_str(), 1);
@@ -311,7 +312,8 @@ TEST(Resume, SweepKeepsFinishedRunsAndContinuesTheKilledOne) {
   ASSERT_TRUE(killed);
   ASSERT_TRUE(fs::exists(dir / "killed" / "v0va_0.0200" / "summary.csv"));
   const Result resumed = run(dir, {"sweep", "--resume", (dir / "killed").string()});
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  ASSERT_EQ(resumed.status, 0) << resumed.err << crater::test::read_text(dir / "killed" / "log.txt")
+                               << crater::test::read_text(second / "log.txt");
   EXPECT_NE(crater::test::read_text(dir / "killed" / "log.txt").find("sweep resumed: 1 runs finished, 1 continued"),
             std::string::npos);
   for (const char* r : {"v0va_0.0200", "v0va_0.0300", "v0va_0.0400"})
