@@ -133,6 +133,7 @@ void sync_file(const std::string& path) {
 }  // namespace
 
 void write_checkpoint(const std::string& path, const CheckpointState& s) {
+  const hdf5::ConcurrentUse use;
   if (s.dimension != 2 && s.dimension != 3) throw std::invalid_argument("write_checkpoint: dimension must be 2 or 3");
   const std::size_t n = s.id.size(), h = s.history_id_i.size();
   const std::size_t dim = static_cast<std::size_t>(s.dimension), spin = s.dimension == 2 ? 1 : 3;
@@ -219,6 +220,7 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
 
 namespace {
 CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed) {
+  const hdf5::ConcurrentUse use;
   hdf5::QuietErrors quiet;
   hdf5::Handle file = hdf5::open_read_only(path);
   const hid_t f = file.get();

@@ -52,6 +52,7 @@ void Hdf5ArchiveSink::open_file() {
 }
 
 void Hdf5ArchiveSink::begin(const RunInfo& info) {
+  const hdf5::ConcurrentUse use;
   if (path_.empty() && !info.run_dir.empty()) path_ = (std::filesystem::path(info.run_dir) / "run.h5").string();
   open_file();
   hdf5::QuietErrors quiet;
@@ -65,6 +66,7 @@ void Hdf5ArchiveSink::begin(const RunInfo& info) {
 }
 
 void Hdf5ArchiveSink::write(const Snapshot& s) {
+  const hdf5::ConcurrentUse use;
   if (!file_.valid()) open_file();
   hdf5::QuietErrors quiet;
   const std::size_t n = s.particle_count(), m = s.contact_count();
@@ -92,7 +94,8 @@ void Hdf5ArchiveSink::write(const Snapshot& s) {
     throw std::runtime_error(path_ + ": HDF5 flush failed: " + hdf5::innermost_error());
   ++frames_written_;
   if (hdf5::metadata_cache_full(file_.get())) {
-    end();
+    frames_.close();
+    file_.close();
     file_ = hdf5::reopen_crash_safe_file(path_);
     frames_ = hdf5::open_group(file_.get(), run_archive::kFramesGroup);
   }
@@ -129,6 +132,7 @@ void Hdf5ArchiveSink::resume(const RunInfo& info, const ResumePoint& at) {
 }
 
 void Hdf5ArchiveSink::end() {
+  const hdf5::ConcurrentUse use;
   frames_.close();
   file_.close();
 }

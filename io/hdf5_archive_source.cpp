@@ -40,6 +40,7 @@ Hdf5ArchiveSource::Hdf5ArchiveSource(const std::string& path) : path_(path) {
       (void)source.scene_text();
       if (source.has_derived()) (void)source.derived();
     });
+  const hdf5::ConcurrentUse use;
   hdf5::QuietErrors quiet;
   file_ = hdf5::open_read_only(path_);
   if (!hdf5::has_attribute(file_.get(), "format") ||
@@ -59,7 +60,13 @@ Hdf5ArchiveSource::Hdf5ArchiveSource(const std::string& path) : path_(path) {
   }
 }
 
+Hdf5ArchiveSource::~Hdf5ArchiveSource() {
+  const hdf5::ConcurrentUse use;
+  file_.close();
+}
+
 Snapshot Hdf5ArchiveSource::read(std::size_t frame) const {
+  const hdf5::ConcurrentUse use;
   if (frame >= frame_names_.size())
     throw InputError(path_ + ": frame " + std::to_string(frame) + " requested, the archive has " +
                      std::to_string(frame_names_.size()));
@@ -98,6 +105,7 @@ Snapshot Hdf5ArchiveSource::read(std::size_t frame) const {
 }
 
 std::string Hdf5ArchiveSource::scene_text() const {
+  const hdf5::ConcurrentUse use;
   hdf5::QuietErrors quiet;
   std::string text;
   if (hdf5::has_attribute(file_.get(), "scene_toml")) text = hdf5::read_text_attribute(file_.get(), "scene_toml", path_);
@@ -109,9 +117,13 @@ std::string Hdf5ArchiveSource::scene_text() const {
   return text;
 }
 
-bool Hdf5ArchiveSource::has_derived() const { return hdf5::has_attribute(file_.get(), "v_a"); }
+bool Hdf5ArchiveSource::has_derived() const {
+  const hdf5::ConcurrentUse use;
+  return hdf5::has_attribute(file_.get(), "v_a");
+}
 
 DerivedParameters Hdf5ArchiveSource::derived() const {
+  const hdf5::ConcurrentUse use;
   hdf5::QuietErrors quiet;
   return read_derived_attributes(file_.get(), path_);
 }

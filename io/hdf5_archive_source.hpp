@@ -14,6 +14,7 @@ class Hdf5ArchiveSource : public SnapshotSource {
  public:
   // Throws InputError naming the file: not HDF5, truncated, not a crater run archive.
   explicit Hdf5ArchiveSource(const std::string& path);
+  ~Hdf5ArchiveSource() override;
 
   std::size_t frame_count() const override { return frame_names_.size(); }
   Snapshot read(std::size_t frame) const override;

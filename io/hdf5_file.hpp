@@ -74,6 +74,22 @@ void probe_in_child(const std::string& path, const std::function<void()>& read);
 // True in that child: read_dataset() checks each dataset and finds its chunks, but reads no
 // data (the values are zeros).
 bool metadata_only();
+
+// A thread inside HDF5 (which locks itself, Debian's build being thread-safe) while another
+// forks a probe would leave the child waiting for HDF5's lock forever (a sweep's runs write
+// their archives in threads). So crater's HDF5 work runs inside a ConcurrentUse (the archive
+// sink and source, the checkpoint writer and reader), and probe_in_child forks only when no
+// thread is in one. Not held across a probe; a no-op in the probe's child.
+class ConcurrentUse {
+ public:
+  ConcurrentUse();
+  ~ConcurrentUse();
+  ConcurrentUse(const ConcurrentUse&) = delete;
+  ConcurrentUse& operator=(const ConcurrentUse&) = delete;
+
+ private:
+  bool held_ = false;
+};
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);  // invalid Handle if absent
 bool has_link(hid_t loc, const std::string& name);

@@ -11,6 +11,10 @@ PACKAGES=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev
   libgtest-dev libgmock-dev libtomlplusplus-dev
   lammps openmpi-bin libopenmpi-dev
+  # the sanitizer and fuzzing builds (scripts/sanitize.sh, scripts/fuzz.sh; CI's fuzzing
+  # smoke run): clang with its sanitizer and libFuzzer runtimes, LLVM's OpenMP runtime and
+  # its Archer tool for ThreadSanitizer, llvm-symbolizer for the reports' stacks
+  clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
 )
 
 missing=()

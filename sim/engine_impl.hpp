@@ -1182,7 +1182,7 @@ class EngineImpl final : public Engine {
         if (touching_[e]) {
           double wi[R], wj[R];
           for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
-          pair_diss_[e] = broken_shear_energy(&shear_[e * H], in.del, radi, radj, vr, wi, wj);
+          pair_diss_[e] = broken_shear_energy(shear_.data() + e * H, in.del, radi, radj, vr, wi, wj);
         }
       }
       touching_[e] = 0;
@@ -2296,7 +2296,7 @@ class EngineImpl final : public Engine {
             if (body_touching_[e]) {
               double wi[R];
               for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-              const double eb = broken_shear_energy(&body_shear_[e * H], in.del, radius_[i], body_.radius, vr, wi, body_.w);
+              const double eb = broken_shear_energy(body_shear_.data() + e * H, in.del, radius_[i], body_.radius, vr, wi, body_.w);
               dissipated_[i] += 0.5 * eb;
               body_.dissipated += 0.5 * eb;
             }
@@ -2411,7 +2411,7 @@ class EngineImpl final : public Engine {
               double wi[R];
               const double zero[R] = {};
               for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-              dissipated_[i] += broken_shear_energy(&wall_shear_[e * H], in.del, rad, 0.0, vr, wi, zero);
+              dissipated_[i] += broken_shear_energy(wall_shear_.data() + e * H, in.del, rad, 0.0, vr, wi, zero);
             }
           }
         }

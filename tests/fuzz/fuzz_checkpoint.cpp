@@ -15,7 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const crater::CheckpointState state = crater::read_checkpoint(path);
     (void)state;
-  } catch (const crater::InputError&) {
+    crater::fuzz::report("accepted");
+  } catch (const crater::InputError& e) {
+    crater::fuzz::report(e.what());
   }
   return 0;
 }

@@ -5,10 +5,18 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 namespace crater::fuzz {
+
+// With CRATER_FUZZ_REPORT set, what the reader said of an input (its error line, or
+// "accepted"), for the table of bad inputs in docs/reliability.md.
+inline void report(const char* outcome) {
+  static const bool on = std::getenv("CRATER_FUZZ_REPORT") != nullptr;
+  if (on) std::printf("  -> %s\n", outcome);
+}
 
 // The file, removed when the process exits.
 class InputFile {
@@ -25,7 +33,7 @@ class InputFile {
   bool write(const void* data, std::size_t size) const {
     FILE* f = std::fopen(path_.c_str(), "wb");
     if (!f) return false;
-    const bool ok = std::fwrite(data, 1, size, f) == size;
+    const bool ok = size == 0 || std::fwrite(data, 1, size, f) == size;  // (an empty input's data may be null)
     return std::fclose(f) == 0 && ok;
   }
 

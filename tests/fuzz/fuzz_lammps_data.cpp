@@ -17,7 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const crater::LammpsData bed = crater::read_lammps_data(path, dimension, model);
     (void)bed;
-  } catch (const crater::InputError&) {
+    crater::fuzz::report("accepted");
+  } catch (const crater::InputError& e) {
+    crater::fuzz::report(e.what());
   }
   return 0;
 }

@@ -23,7 +23,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const crater::LammpsSnapshotSource source(custom.path(), split == std::string::npos ? "" : local.path());
     for (std::size_t f = 0; f < source.frame_count(); ++f) (void)source.read(f);
-  } catch (const crater::InputError&) {
+    crater::fuzz::report("accepted");
+  } catch (const crater::InputError& e) {
+    crater::fuzz::report(e.what());
   }
   return 0;
 }

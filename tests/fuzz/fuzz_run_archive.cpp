@@ -18,7 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t f = 0; f < source.frame_count(); ++f) (void)source.read(f);
     (void)source.scene_text();
     if (source.has_derived()) (void)source.derived();
-  } catch (const crater::InputError&) {
+    crater::fuzz::report("accepted");
+  } catch (const crater::InputError& e) {
+    crater::fuzz::report(e.what());
   }
   return 0;
 }

@@ -13,7 +13,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
-// CRATER_FUZZ_INPUTS=DIR replays DIR instead (a fuzzer's findings, to sort them out).
+// CRATER_FUZZ_INPUTS=DIR replays DIR instead (a fuzzer's findings, to sort them out);
+// CRATER_FUZZ_REPORT=1 prints what the reader said of each input.
 TEST(FuzzCorpus, EveryKeptInputIsHandled) {
   namespace fs = std::filesystem;
   const char* other = std::getenv("CRATER_FUZZ_INPUTS");
@@ -25,6 +26,7 @@ TEST(FuzzCorpus, EveryKeptInputIsHandled) {
   ASSERT_FALSE(inputs.empty()) << corpus << " holds no input";
   for (const fs::path& p : inputs) {
     SCOPED_TRACE(p.filename().string());
+    if (std::getenv("CRATER_FUZZ_REPORT")) std::printf("%s\n", p.filename().c_str());
     std::ifstream in(p, std::ios::binary);
     const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NO_THROW(LLVMFuzzerTestOneInput(bytes.data(), bytes.size()));
