@@ -20,13 +20,14 @@ std::string bed_cache_dir() {
 std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log) {
   const std::string hash = bed_hash(s, p);
   if (s.bed.source == BedSource::lammps_data) {
-    auto e = make_scene_engine(s, p, bed_from_lammps_data(s, p));
+    const LammpsBed bed = bed_from_lammps_data(s, p);
+    for (const std::string& note : bed.notes) log.line(note);
+    auto e = make_scene_engine(s, p, bed.grains);
     e->setup();
-    log.printf("bed: %s (LAMMPS data file; no contact history)", s.bed.file.c_str());
     return e;
   }
   std::string path = s.bed.file;
-  if (s.bed.source == BedSource::pour) {
+  if (s.bed.source == BedSource::pour || s.bed.source == BedSource::pack) {
     path = bed_cache_dir() + "/" + hash + ".h5";
     if (!std::filesystem::exists(path)) {
       log.printf("bed: not in the cache (%s); preparing it", path.c_str());

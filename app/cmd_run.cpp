@@ -63,11 +63,15 @@ int resume_run(const RunArgs& a) {
   const std::string dir = a.resume;
   require_run_directory(dir);
   const std::string text = read_scene_text(dir + "/scene.toml");
-  if (!a.scene.empty() && read_scene_text(a.scene) != text)
-    throw InputError(a.scene + ": not the scene of the run in " + dir + " (it differs from " + dir + "/scene.toml at " +
-                     first_difference(read_scene_text(a.scene), text) + "); crater run --resume " + dir + " resumes that run");
-  CheckpointState checkpoint = read_run_checkpoint(dir, text);
-  const Scene scene = parse_scene(text, checkpoint.run.scene_path);
+  if (!a.scene.empty()) {  // (compared as DIR keeps it: the [bed] file made absolute)
+    const std::string given = resolved_scene_text(load_scene(a.scene));
+    if (given != text)
+      throw InputError(a.scene + ": not the scene of the run in " + dir + " (it differs from " + dir + "/scene.toml at " +
+                       first_difference(given, text) + "); crater run --resume " + dir + " resumes that run");
+  }
+  CheckpointState checkpoint = read_run_checkpoint(dir);
+  const Scene scene = scene_as_begun(text, checkpoint.scene_text, checkpoint.run.scene_path,
+                                     dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
   const DerivedParameters p = derive_parameters(scene);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
@@ -101,7 +105,7 @@ int cmd_run(const std::vector<std::string>& args) {
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
 
   const std::size_t cleared = prepare_run_directory(a.dir);
-  write_text_file(a.dir + "/scene.toml", scene.source_text);
+  write_text_file(a.dir + "/scene.toml", resolved_scene_text(scene));
   RunLog log(a.dir + "/log.txt", a.quiet);
   log.line(describe(scene, p));
   log_cleared(log, cleared, a.dir);

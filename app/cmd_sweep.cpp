@@ -27,38 +27,6 @@ namespace crater {
 
 namespace {
 
-// The scene text with `key = value` in [section], replacing any of the keys in `drop`
-// there (a run directory's scene.toml must reproduce that run on its own).
-std::string with_key(const std::string& text, const std::string& section, const std::string& key, const std::string& value,
-                     const std::vector<std::string>& drop) {
-  std::istringstream in(text);
-  std::ostringstream out;
-  std::string line, current;
-  bool placed = false;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line[first] == '[') {
-      const auto close = line.find(']', first);
-      current = close == std::string::npos ? "" : line.substr(first + 1, close - first - 1);
-      out << line << '\n';
-      if (current == section && !placed) {
-        out << key << " = " << value << "   # set by crater sweep\n";
-        placed = true;
-      }
-      continue;
-    }
-    if (current == section && first != std::string::npos) {
-      const auto eq = line.find('=');
-      std::string k = eq == std::string::npos ? "" : line.substr(first, eq - first);
-      while (!k.empty() && (k.back() == ' ' || k.back() == '\t')) k.pop_back();
-      if (std::find(drop.begin(), drop.end(), k) != drop.end()) continue;
-    }
-    out << line << '\n';
-  }
-  if (!placed) out << "\n[" << section << "]\n" << key << " = " << value << "   # set by crater sweep\n";
-  return out.str();
-}
-
 std::string number_text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -82,31 +50,41 @@ std::vector<double> parse_list(const std::string& opt, const std::string& text) 
 }
 
 // DIR/sweep_plan.txt: what `crater sweep --resume DIR` needs besides DIR/scene.toml (the
-// scene file's path, which names the scene and resolves its relative paths, and the speeds).
+// scene file's path, which names the scene, the speeds, and the text the scene file held,
+// which DIR/scene.toml holds with its [bed] file made absolute; the runs' run.h5 carry it).
 struct SweepPlan {
-  std::string scene_path, list_opt, list;
+  std::string scene_path, list_opt, list, scene_text;
 };
+constexpr const char* kSceneTextFollows = "scene_text follows:";
 
 void write_sweep_plan(const std::string& dir, const SweepPlan& plan) {
   write_text_file(dir + "/sweep_plan.txt", "# crater sweep: what crater sweep --resume DIR reads\nscene_path = " + plan.scene_path +
-                                               "\noption = " + plan.list_opt + "\nspeeds = " + plan.list + "\n");
+                                               "\noption = " + plan.list_opt + "\nspeeds = " + plan.list + "\n" +
+                                               kSceneTextFollows + "\n" + plan.scene_text);
 }
 
 SweepPlan read_sweep_plan(const std::string& dir) {
   const std::string path = dir + "/sweep_plan.txt";
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(dir + ": not a sweep directory that can be resumed (no sweep_plan.txt of a crater sweep)");
   SweepPlan plan;
-  for (std::string line; std::getline(in, line);) {
+  bool text = false;
+  for (std::string line; !text && std::getline(in, line);) {
     const auto eq = line.find(" = ");
+    if (line == kSceneTextFollows) text = true;
     if (line.empty() || line[0] == '#' || eq == std::string::npos) continue;
     const std::string key = line.substr(0, eq), value = line.substr(eq + 3);
     if (key == "scene_path") plan.scene_path = value;
     else if (key == "option") plan.list_opt = value;
     else if (key == "speeds") plan.list = value;
   }
-  if (plan.scene_path.empty() || (plan.list_opt != "--v0-over-va" && plan.list_opt != "--v0") || plan.list.empty())
-    throw InputError(path + ": needs scene_path, option (--v0-over-va or --v0) and speeds lines");
+  if (text) {
+    std::stringstream rest;
+    rest << in.rdbuf();
+    plan.scene_text = rest.str();
+  }
+  if (plan.scene_path.empty() || (plan.list_opt != "--v0-over-va" && plan.list_opt != "--v0") || plan.list.empty() || !text)
+    throw InputError(path + ": needs scene_path, option (--v0-over-va or --v0) and speeds lines, then the scene's text");
   return plan;
 }
 
@@ -154,13 +132,18 @@ int cmd_sweep(const std::vector<std::string>& args) {
     list_opt = plan.list_opt;
     list = plan.list;
     speeds = parse_list(list_opt, list);
-    base = parse_scene(read_scene_text(dir + "/scene.toml"), scene_path);
+    base = scene_as_begun(read_scene_text(dir + "/scene.toml"), plan.scene_text, scene_path,
+                          dir + "/scene.toml: not the scene the sweep began with");
   } else {
     if (scene_path.empty() || dir.empty() || speeds.empty())
       throw InputError("usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR");
     base = load_scene(scene_path);
   }
   if (!base.intruder.present) throw InputError(scene_path + ": a sweep needs an [intruder] section");
+  if (base.intruder.velocity)  // [intruder] velocity, or the data file's intruder atom
+    throw InputError((base.intruder.from_data_file ? base.where("bed", "intruder_type") : base.where("intruder", "velocity")) +
+                     ": the intruder is launched with its own velocity; a sweep sets the speed (straight down), so "
+                     "run these speeds one by one with crater run");
   // In-situ video renders through one off-screen OpenGL context per run, and VTK's OpenGL
   // layer is not safe to drive from two threads of one process (two at once crashed).
   if (!base.videos.empty() && jobs > 1)
@@ -191,9 +174,11 @@ int cmd_sweep(const std::vector<std::string>& args) {
   for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
   std::vector<std::string> run_text;
   for (double v : speeds) {
-    std::string text = with_key(base.source_text, "intruder", ratio ? "v0_over_va" : "v0", number_text(v), {"v0", "v0_over_va"});
+    std::string text = scene_text_with_key(resolved_scene_text(base), "intruder", ratio ? "v0_over_va" : "v0", number_text(v),
+                                           {"v0", "v0_over_va"}, "crater sweep");
     if (base.time.reference_speed)
-      text = with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"});
+      text = scene_text_with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"},
+                                 "crater sweep");
     run_text.push_back(text);
   }
 
@@ -226,8 +211,8 @@ int cmd_sweep(const std::vector<std::string>& args) {
 
   const std::size_t cleared = resume.empty() ? prepare_run_directory(dir) : 0;
   if (resume.empty()) {
-    write_text_file(dir + "/scene.toml", base.source_text);
-    write_sweep_plan(dir, SweepPlan{scene_path, list_opt, list});
+    write_text_file(dir + "/scene.toml", resolved_scene_text(base));
+    write_sweep_plan(dir, SweepPlan{scene_path, list_opt, list, base.source_text});
   }
   RunLog log(dir + "/log.txt", false, !resume.empty());
   if (resume.empty()) log.line(describe(scenes.front(), params.front()));

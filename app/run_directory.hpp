@@ -2,6 +2,7 @@
 // The run directory of `crater run` / `crater sweep`: created (or reused) before any work,
 // checked writable, and given the resolved scene.
 #include <string>
+#include <vector>
 
 #include "sim/run_log.hpp"
 #include "sim/scene.hpp"
@@ -25,6 +26,14 @@ void write_text_file(const std::string& path, const std::string& text);
 // Whether DIR holds a run that finished: no FAILED, and its log has the summary line a run
 // writes last (summary_line(), "summary: ...").
 bool run_finished(const std::string& dir);
+// The scene text with `key = value` in [section] (a comment says it was set by `who`),
+// replacing any of the keys in `drop` there.
+std::string scene_text_with_key(const std::string& text, const std::string& section, const std::string& key,
+                                const std::string& value, const std::vector<std::string>& drop, const std::string& who);
+// The scene as a run directory keeps it (DIR/scene.toml): the text as read, with [bed] file
+// made absolute, so that the directory reproduces its run on its own (and crater analyze
+// reads it) wherever it is opened from.
+std::string resolved_scene_text(const Scene& scene);
 
 // A sweep's run directory for impact speed v: v0va_0.0300 (v = V0/V_a) or v0_12 (m/s);
 // and whether a name is one (clear_previous_outputs removes a sweep's earlier runs).

@@ -31,6 +31,14 @@ void require_run_directory(const std::string& dir) {
 }
 
 CheckpointState read_run_checkpoint(const std::string& dir, const std::string& scene_text) {
+  CheckpointState state = read_run_checkpoint(dir);
+  if (state.scene_text != scene_text)
+    throw InputError(dir + "/checkpoint.h5: written for another scene (its scene differs from this run's at " +
+                     first_difference(state.scene_text, scene_text) + ")");
+  return state;
+}
+
+CheckpointState read_run_checkpoint(const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   require_run_directory(dir);
@@ -44,10 +52,16 @@ CheckpointState read_run_checkpoint(const std::string& dir, const std::string& s
   if (state.run.crater_version != crater_binary_identity())
     throw InputError(path + ": written by " + state.run.crater_version + ", this is " + crater_binary_identity() +
                      "; a run continues bitwise only on the binary that began it (resume with that one, or run the scene again)");
-  if (state.scene_text != scene_text)
-    throw InputError(path + ": written for another scene (its scene differs from this run's at " +
-                     first_difference(state.scene_text, scene_text) + ")");
   return state;
+}
+
+Scene scene_as_begun(const std::string& dir_text, const std::string& source_text, const std::string& scene_path,
+                     const std::string& refusal) {
+  Scene scene = parse_scene(dir_text, scene_path);
+  scene.source_text = source_text;
+  const std::string resolved = resolved_scene_text(scene);
+  if (resolved != dir_text) throw InputError(refusal + " (it differs at " + first_difference(resolved, dir_text) + ")");
+  return scene;
 }
 
 }  // namespace crater

@@ -7,10 +7,13 @@ add_library(crater_sim
   engine_2d.cpp
   engine_3d.cpp
   lammps_data.cpp
+  data_file_intruder.cpp
+  lammps_input_script.cpp
   run_setup.cpp
   run_log.cpp
   impact_run.cpp
   bed_preparation.cpp
+  random_packing.cpp
   bed_hash.cpp
   interrupt.cpp
   csv_series.cpp

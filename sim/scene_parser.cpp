@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "sim/data_file_intruder.hpp"
 #include "sim/scene.hpp"
 #include "sim/scene_schema.hpp"
 
@@ -177,6 +178,22 @@ struct Checker {
   }
 };
 
+// [intruder] position or velocity: [x, y] in 2D, [x, y, z] in 3D (z = 0 in 2D).
+std::optional<std::array<double, 3>> launch_vector(const Reader& r, const Checker& c, const toml::table* t, const char* key) {
+  const std::vector<double> v = r.numbers(t, key);
+  if (v.empty()) return std::nullopt;
+  const int dim = c.s.dimension;
+  if (static_cast<int>(v.size()) != dim)
+    c.fail("intruder", key, std::to_string(v.size()) + " values", std::string("must have ") + (dim == 2 ? "2 (x, y)" : "3 (x, y, z)") +
+                                                                      " in a " + std::to_string(dim) + "D scene");
+  std::array<double, 3> out{0, 0, 0};
+  for (int d = 0; d < dim; ++d) {
+    if (!std::isfinite(v[d])) c.fail("intruder", key, fmt_num(v[d]), "must be finite");
+    out[d] = v[d];
+  }
+  return out;
+}
+
 void read_scene(Reader& r, Scene& s) {
   Checker c{s};
   auto* sc = r.section("scene");
@@ -212,12 +229,19 @@ void read_scene(Reader& r, Scene& s) {
   if (std::abs(fsum - 1.0) > 1e-9) c.fail("grains", "fractions", "sum " + fmt_num(fsum), "fractions must sum to 1");
   s.grains.density = r.number(g, "density", "grains", "density");
   s.grains.mass_smallest = r.number(g, "mass_smallest", "grains", "mass_smallest");
-  if (s.grains.density && s.grains.mass_smallest)
-    throw InputError(s.where("grains", "mass_smallest") + ": give density or mass_smallest, not both");
-  if (!s.grains.density && !s.grains.mass_smallest)
-    throw InputError(s.where("grains", "") + ": [grains] needs density (kg/m^3) or mass_smallest (kg)");
+  s.grains.mass_per_area_smallest = r.number(g, "mass_per_area_smallest", "grains", "mass_per_area_smallest");
+  {
+    const int given = !!s.grains.density + !!s.grains.mass_smallest + !!s.grains.mass_per_area_smallest;
+    if (given > 1)
+      throw InputError(s.where("grains", s.grains.mass_per_area_smallest ? "mass_per_area_smallest" : "mass_smallest") +
+                       ": give one of density, mass_smallest and mass_per_area_smallest, not several");
+    if (given == 0)
+      throw InputError(s.where("grains", "") +
+                       ": [grains] needs density (kg/m^3), mass_smallest (kg) or mass_per_area_smallest (kg/m^2, the study's m_g)");
+  }
   if (s.grains.density) c.positive("grains", "density", *s.grains.density);
   if (s.grains.mass_smallest) c.positive("grains", "mass_smallest", *s.grains.mass_smallest);
+  if (s.grains.mass_per_area_smallest) c.positive("grains", "mass_per_area_smallest", *s.grains.mass_per_area_smallest);
   if (auto mm = r.string(g, "mass_model")) {
     if (*mm == "sphere") s.grains.mass_model = MassModel::sphere;
     else if (*mm == "disc") s.grains.mass_model = MassModel::disc;
@@ -327,7 +351,26 @@ void read_scene(Reader& r, Scene& s) {
     s.intruder.v0 = r.number(in, "v0", "intruder", "v0");
     s.intruder.v0_over_va = r.number(in, "v0_over_va", "intruder", "v0_over_va");
     if (s.intruder.v0 && s.intruder.v0_over_va) throw InputError(s.where("intruder", "v0_over_va") + ": give v0 or v0_over_va, not both");
-    if (!s.intruder.v0 && !s.intruder.v0_over_va) throw InputError(s.where("intruder", "") + ": [intruder] needs v0 (m/s) or v0_over_va");
+    if (auto v = launch_vector(r, c, in, "velocity")) {
+      if (s.intruder.v0 || s.intruder.v0_over_va)
+        throw InputError(s.where("intruder", "velocity") + ": give velocity or " + (s.intruder.v0 ? "v0" : "v0_over_va") + ", not both");
+      s.intruder.v0 = std::sqrt((*v)[0] * (*v)[0] + (*v)[1] * (*v)[1] + (*v)[2] * (*v)[2]);
+      if (!(*s.intruder.v0 > 0)) c.fail("intruder", "velocity", "[0, ...]", "must not be all 0 (V0 = |velocity|)");
+      s.intruder.velocity = v;
+    }
+    if (auto x = launch_vector(r, c, in, "position")) {
+      if (s.lines.count("intruder.gap_over_dp"))
+        throw InputError(s.where("intruder", "gap_over_dp") + ": give position or gap_over_dp, not both");
+      const double extent[3] = {s.box.width, s.dimension == 3 ? s.box.depth : s.box.height, s.box.height};
+      for (int d = 0; d < s.dimension; ++d)
+        if (!((*x)[d] >= 0 && (*x)[d] <= extent[d]))
+          c.fail("intruder", "position", fmt_num((*x)[d]) + " (" + "xyz"[d] + ")",
+                 "must lie inside the box, 0 to " + fmt_num(extent[d]) + " m");
+      s.intruder.position = x;
+    }
+    const bool from_data_file = r.section("bed") && r.section("bed")->contains("intruder_type");
+    if (!s.intruder.v0 && !s.intruder.v0_over_va && !from_data_file)
+      throw InputError(s.where("intruder", "") + ": [intruder] needs v0 (m/s), v0_over_va or velocity");
     if (s.intruder.v0) c.positive("intruder", "v0", *s.intruder.v0);
     if (s.intruder.v0_over_va) c.positive("intruder", "v0_over_va", *s.intruder.v0_over_va);
     s.intruder.gap_over_dp = r.number(in, "gap_over_dp", "intruder", "gap_over_dp").value_or(0.05);
@@ -342,18 +385,20 @@ void read_scene(Reader& r, Scene& s) {
   if (auto* bd = r.section("bed")) {
     if (auto src = r.string(bd, "source")) {
       if (*src == "pour") s.bed.source = BedSource::pour;
+      else if (*src == "pack") s.bed.source = BedSource::pack;
       else if (*src == "lammps_data") s.bed.source = BedSource::lammps_data;
       else if (*src == "checkpoint") s.bed.source = BedSource::checkpoint;
-      else c.fail("bed", "source", "\"" + *src + "\"", "must be \"pour\", \"lammps_data\" or \"checkpoint\"");
+      else c.fail("bed", "source", "\"" + *src + "\"", "must be \"pour\", \"pack\", \"lammps_data\" or \"checkpoint\"");
     }
+    const bool prepared = s.bed.source == BedSource::pour || s.bed.source == BedSource::pack;
     if (auto f = r.string(bd, "file")) {
       std::filesystem::path p(*f);
       if (p.is_relative()) p = std::filesystem::path(s.path).parent_path() / p;
       s.bed.file = p.lexically_normal().string();
     }
-    if (s.bed.source != BedSource::pour && s.bed.file.empty())
+    if (!prepared && s.bed.file.empty())
       throw InputError(s.where("bed", "source") + ": source needs [bed] file = \"PATH\"");
-    if (s.bed.source != BedSource::pour && !std::filesystem::exists(s.bed.file))
+    if (!prepared && !std::filesystem::exists(s.bed.file))
       c.fail("bed", "file", "\"" + s.bed.file + "\"", "no such file");
     if (auto l = r.integer(bd, "layers")) {
       if (*l < 1 || *l > 10000) c.fail("bed", "layers", std::to_string(*l), "must be in 1 to 10000");
@@ -361,6 +406,26 @@ void read_scene(Reader& r, Scene& s) {
     }
     if (auto st = r.number(bd, "settle_time", "bed", "settle_time")) { c.non_negative("bed", "settle_time", *st); s.bed.settle_time = *st; }
     if (auto pm = r.number(bd, "pour_mu", "bed", "pour_mu")) { c.non_negative("bed", "pour_mu", *pm); s.bed.pour_mu = *pm; }
+    const auto pf = r.number(bd, "packing_fraction", "bed", "packing_fraction");
+    const double pf_max = s.dimension == 2 ? 0.9 : 0.7;  // about the densest random packings, and below order
+    if (s.bed.source == BedSource::pack) {
+      if (!pf) throw InputError(s.where("bed", "source") + ": source = \"pack\" needs [bed] packing_fraction (2D 0.75 to 0.86, 3D 0.55 to 0.635)");
+      if (*pf <= 0.1 || *pf >= pf_max)
+        c.fail("bed", "packing_fraction", fmt_num(*pf), std::string("must be in (0.1, ") + (s.dimension == 2 ? "0.9" : "0.7") + ")");
+      s.bed.packing_fraction = *pf;
+    } else if (pf) {
+      throw InputError(s.where("bed", "packing_fraction") + ": packing_fraction is for source = \"pack\"");
+    }
+    if (auto t = r.integer(bd, "intruder_type")) {
+      if (s.bed.source != BedSource::lammps_data) c.fail("bed", "intruder_type", std::to_string(*t), "is for [bed] source = \"lammps_data\"");
+      if (*t < 1 || *t > 1000000) c.fail("bed", "intruder_type", std::to_string(*t), "must be an atom type, 1 or more");
+      s.bed.intruder_type = static_cast<int>(*t);
+      for (const char* key : {"diameter", "diameter_over_dp", "density", "v0", "v0_over_va", "gap_over_dp", "position", "velocity"})
+        if (s.lines.count(std::string("intruder.") + key))
+          throw InputError(s.where("intruder", key) + ": the intruder is the data file's atom of type " + std::to_string(*t) +
+                           " ([bed] intruder_type), taken as it is (diameter, mass, position, velocity); remove " + key);
+      take_intruder_from_data_file(s);
+    }
   }
 
   // output

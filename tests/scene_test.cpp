@@ -110,7 +110,12 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"negative diameter", edit("diameters = [0.2, 0.28]", "diameters = [0.2, -0.28]"), R"(\[grains\] diameters = -0\.28: every diameter must be > 0)"},
       {"fractions sum", edit("mass_smallest = 0.133", "mass_smallest = 0.133\nfractions = [0.5, 0.6]"), R"(fractions must sum to 1)"},
       {"dimension", edit("dimension = 2", "dimension = 4"), R"(\[scene\] dimension = 4: must be 2 or 3)"},
-      {"no mass", edit("mass_smallest = 0.133", ""), R"(needs density \(kg/m\^3\) or mass_smallest)"},
+      {"no mass", edit("mass_smallest = 0.133", ""), R"(needs density \(kg/m\^3\), mass_smallest \(kg\) or mass_per_area_smallest \(kg/m\^2, the study's m_g\))"},
+      {"two masses", edit("mass_smallest = 0.133", "mass_smallest = 0.133\nmass_per_area_smallest = 0.1333"), R"(bad\.toml:\d+: \[grains\] mass_per_area_smallest: give one of density, mass_smallest and mass_per_area_smallest, not several)"},
+      {"negative areal mass", edit("mass_smallest = 0.133", "mass_per_area_smallest = -1"), R"(\[grains\] mass_per_area_smallest = -1: must be > 0)"},
+      {"pack without fraction", edit("", "[bed]\nsource = \"pack\""), R"(\[bed\] source: source = "pack" needs \[bed\] packing_fraction)"},
+      {"packing fraction range", edit("", "[bed]\nsource = \"pack\"\npacking_fraction = 0.95"), R"(\[bed\] packing_fraction = 0\.95: must be in \(0\.1, 0\.9\))"},
+      {"packing fraction for pour", edit("", "[bed]\npacking_fraction = 0.8"), R"(\[bed\] packing_fraction: packing_fraction is for source = "pack")"},
       {"box narrower than grain", edit("width = 4.0", "width = 0.1"), R"(\[box\] width = 0\.1: must exceed the largest grain diameter)"},
       {"bad law", edit("k_n = 2e5", "k_n = 2e5\nlaw = \"linear\""), R"(\[contact\] law = "linear": must be "hooke" or "hertz")"},
       {"bad dashpot", edit("k_n = 2e5", "k_n = 2e5\ndashpot = \"midpoint\""), R"(\[contact\] dashpot = "midpoint": must be "half_step" \(LAMMPS\) or "full_step")"},
@@ -127,6 +132,12 @@ TEST(Scene, BadScenesFailWithOneLineNamingTheKey) {
       {"video file not mp4", edit("", "[[video]]\nview = \"force-chains\"\nfile = \"a.avi\""), R"(\[\[video\]\] file = "a\.avi": must be a file name ending in \.mp4)"},
       {"two videos one file", edit("", "[[video]]\nview = \"force-chains\"\n[[video]]\nview = \"force-chains\"\nwidth = 640"), R"(bad\.toml:\d+: \[\[video\]\] file = "force-chains\.mp4": another \[\[video\]\] already writes this file)"},
       {"v0 and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nv0 = 3.0"), R"(give v0 or v0_over_va, not both)"},
+      {"velocity and ratio", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nvelocity = [0.0, -3.0]"), R"(bad\.toml:\d+: \[intruder\] velocity: give velocity or v0_over_va, not both)"},
+      {"velocity zero", edit("v0_over_va = 0.03", "velocity = [0, 0]"), R"(\[intruder\] velocity = \[0, \.\.\.\]: must not be all 0)"},
+      {"position of 3D in 2D", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nposition = [1.0, 2.0, 0.0]"), R"(\[intruder\] position = 3 values: must have 2 \(x, y\) in a 2D scene)"},
+      {"position outside", edit("v0_over_va = 0.03", "v0_over_va = 0.03\nposition = [5.0, 2.0]"), R"(\[intruder\] position = 5 \(x\): must lie inside the box, 0 to 4 m)"},
+      {"position and gap", edit("v0_over_va = 0.03", "v0_over_va = 0.03\ngap_over_dp = 1\nposition = [2.0, 2.0]"), R"(\[intruder\] gap_over_dp: give position or gap_over_dp, not both)"},
+      {"intruder type of a pour", edit("", "[bed]\nintruder_type = 3"), R"(\[bed\] intruder_type = 3: is for \[bed\] source = "lammps_data")"},
   };
   EXPECT_GE(cases.size(), 15u);
   for (const auto& c : cases) {

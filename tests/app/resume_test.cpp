@@ -52,11 +52,14 @@ struct Result {
   std::string err;   // stderr
 };
 
-// crater ARGS with the test's bed cache, stderr to a file; returns its pid.
-pid_t start(const fs::path& dir, const std::vector<std::string>& args, const std::string& binary = CRATER_BINARY) {
+// crater ARGS with the test's bed cache, stderr to a file, in directory cwd (default: the
+// test's); returns its pid.
+pid_t start(const fs::path& dir, const std::vector<std::string>& args, const std::string& binary = CRATER_BINARY,
+            const fs::path& cwd = {}) {
   std::fflush(nullptr);  // what the test printed, not again from the child
   const pid_t pid = fork();
   if (pid == 0) {
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
     setenv("CRATER_BED_CACHE", (dir / "cache").c_str(), 1);
     unsetenv("DISPLAY");
     if (!freopen((dir / "err.txt").c_str(), "w", stderr)) _exit(126);
@@ -76,8 +79,9 @@ Result wait_for(const fs::path& dir, pid_t pid) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, crater::test::read_text(dir / "err.txt")};
 }
 
-Result run(const fs::path& dir, const std::vector<std::string>& args, const std::string& binary = CRATER_BINARY) {
-  return wait_for(dir, start(dir, args, binary));
+Result run(const fs::path& dir, const std::vector<std::string>& args, const std::string& binary = CRATER_BINARY,
+           const fs::path& cwd = {}) {
+  return wait_for(dir, start(dir, args, binary, cwd));
 }
 
 // Starts `crater run SCENE -o RUN`, waits until its first checkpoint is on disk (or, with
@@ -327,4 +331,38 @@ TEST(Resume, SweepKeepsFinishedRunsAndContinuesTheKilledOne) {
   const Result again = run(dir, {"sweep", "--resume", (dir / "killed").string()});
   EXPECT_EQ(again.status, 2);
   EXPECT_NE(again.err.find("the sweep finished"), std::string::npos) << again.err;
+}
+
+// A scene whose [bed] file is relative: DIR/scene.toml holds it made absolute, the run itself
+// (run.h5, its checkpoints) the scene file's text. Started as `crater run c.toml` in the
+// scene's directory, killed, and resumed from another directory: the same outputs.
+TEST(Resume, SceneWithARelativeBedFileResumesFromAnotherDirectory) {
+  const fs::path dir = fs::temp_directory_path() / "crater_resume_bed_file_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "elsewhere");
+  std::string scene = crater::test::read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
+  std::ofstream(dir / "pour.toml") << scene;
+  ASSERT_EQ(run(dir, {"prepare", "pour.toml", "-o", "bed"}, CRATER_BINARY, dir).status, 0);
+  const std::string bed = "[bed]\n";
+  scene.insert(scene.find(bed) + bed.size(), "source = \"checkpoint\"\nfile = \"bed/bed.h5\"\n");
+  scene += "hdf5_interval = 100\ncheckpoint_interval = 300\n";
+  std::ofstream(dir / "c.toml") << scene;
+  ASSERT_EQ(run(dir, {"run", "c.toml", "-o", "whole", "-q"}, CRATER_BINARY, dir).status, 0);
+  bool killed = false;
+  for (int attempt = 0; attempt < 3 && !killed; ++attempt) {
+    fs::remove_all(dir / "killed");
+    const pid_t pid = start(dir, {"run", "c.toml", "-o", "killed", "-q"}, CRATER_BINARY, dir);
+    while (!fs::exists(dir / "killed" / "checkpoint.h5") && waitpid(pid, nullptr, WNOHANG) == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    kill(pid, SIGKILL);
+    wait_for(dir, pid);
+    killed = fs::exists(dir / "killed" / "checkpoint.h5") && !fs::exists(dir / "killed" / "summary.csv");
+  }
+  ASSERT_TRUE(killed);
+  // the scene file given again is DIR's, compared as DIR keeps it
+  const Result resumed = run(dir, {"run", "--resume", "../killed", "../c.toml", "-q"}, CRATER_BINARY, dir / "elsewhere");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  for (const char* f : {"intruder.csv", "wall.csv", "energy.csv", "run.h5"})
+    EXPECT_TRUE(binary_bytes(dir / "whole" / f) == binary_bytes(dir / "killed" / f)) << f;
+  EXPECT_TRUE(fs::exists(dir / "killed" / "summary.csv"));
 }
