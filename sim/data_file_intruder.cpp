@@ -30,12 +30,13 @@ void take_intruder_from_data_file(Scene& s) {
   // periodic coordinates into the scene's box, as LAMMPS's read_data remaps them
   const double length[2] = {s.box.width, s.box.depth};
   const bool periodic[2] = {s.box.periodic_x, dim == 3 && s.box.periodic_y};
+  const std::string atom = s.bed.file + ":" + std::to_string(d.line[k]) + ": the intruder (atom id " + std::to_string(d.id[k]) + ")";
   for (int c = 0; c < v; ++c) {
     int image = 0;
-    if (periodic[c]) remap_periodic(x[c], 0.0, length[c], image);
+    if (periodic[c] && !remap_periodic(x[c], 0.0, length[c], image))
+      throw InputError(atom + ": " + far_from_periodic_box("xyz"[c], x[c], length[c]));
   }
   const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  const std::string atom = s.bed.file + ":" + std::to_string(d.line[k]) + ": the intruder (atom id " + std::to_string(d.id[k]) + ")";
   if (!(speed > 0))
     throw InputError(atom + " does not move (its Velocities row is 0 or absent); crater's impact needs it launched");
   IntruderSpec& in = s.intruder;

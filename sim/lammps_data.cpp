@@ -54,6 +54,13 @@ std::string exact_text(double v) {
   return ec == std::errc() ? std::string(buf, end) : std::string("nan");
 }
 
+std::string far_from_periodic_box(char axis, double x, double length) {
+  char b[160];
+  std::snprintf(b, sizeof b, "%c = %.10g lies more than %.0f periods (%.10g m) from the periodic box", axis, x, kMaxRemapPeriods,
+                length);
+  return b;
+}
+
 double lammps_mass(double density, double radius) {
   double m = density;
   m *= 4.0 * M_PI / 3.0 * radius * radius * radius;  // LAMMPS: rmass *= 4.0*MY_PI/3.0 * r*r*r

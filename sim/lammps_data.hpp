@@ -13,6 +13,7 @@
 // decides the moment of inertia only, never the mass. Image flags and velocities are
 // read when present (absent: 0). Units are the input script's (crater: SI).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,12 +59,20 @@ double lammps_density(double mass, double radius);
 std::string exact_text(double v);
 
 // A periodic coordinate brought into [lo, lo + length) as LAMMPS's Domain::remap does,
-// counting the image: x + image length is unchanged.
-inline void remap_periodic(double& x, double lo, double length, int& image) {
+// counting the image: x + image length is unchanged. False, x unchanged, for a coordinate
+// more than kMaxRemapPeriods periods away: the loop would turn |x| / length times (forever
+// once adding a period no longer changes x: x = 1e300 in a data file hung crater run); the
+// caller refuses the atom (far_from_periodic_box).
+constexpr double kMaxRemapPeriods = 1 << 20;
+[[nodiscard]] inline bool remap_periodic(double& x, double lo, double length, int& image) {
+  if (!(std::fabs(x - lo) <= kMaxRemapPeriods * length)) return false;
   while (x < lo) { x += length; --image; }
   while (x >= lo + length) { x -= length; ++image; }
   if (x < lo) x = lo;
+  return true;
 }
+// "x = X lies more than 1048576 periods (L m) from the periodic box", for that refusal.
+std::string far_from_periodic_box(char axis, double x, double length);
 
 // Writes `particles` with one atom type per grain diameter (ascending: type 1 the
 // smallest) and the intruder, if any, as the type after them; positions, image flags

@@ -106,7 +106,8 @@ LammpsBed bed_from_lammps_data(const Scene& s, const DerivedParameters& p) {
     for (int c = 0; c < 3; ++c) {
       if (c < v && periodic[c]) {
         const double before = x[c];
-        remap_periodic(x[c], 0.0, length[c], image[c]);
+        if (!remap_periodic(x[c], 0.0, length[c], image[c]))
+          throw InputError(atom(k) + ": " + far_from_periodic_box(axis[c], x[c], length[c]));
         wrapped += x[c] != before;
       } else if (image[c] != 0) {
         image[c] = 0;

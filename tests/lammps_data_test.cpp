@@ -142,6 +142,25 @@ TEST(LammpsData, MassesThatAreNotTheScenesAreRefused) {
       << msg;
 }
 
+// Remapping counts periods one by one, as LAMMPS does: x = 1e300 would never come back
+// into the box (1e300 - 2 == 1e300) and crater run hung there, deaf to SIGTERM.
+TEST(LammpsData, AnAtomFarOutsideThePeriodicBoxIsRefusedNotLoopedOn) {
+  DataDir dir;
+  std::string text = disc_file();
+  text.replace(text.find("2 1 0.2 31.75125 2.5"), 20, "2 1 0.2 31.75125 1e300");
+  text.replace(text.find("4 3 0.8 7.9378125 1.0"), 21, "4 3 0.8 7.9378125 -3e6");
+  const fs::path data = dir.write("bed.data", text);
+  const std::string intruder = crater::testing::input_error_message([&] {
+    parse_scene(disc_scene(data, "intruder_type = 3\n"), (dir.path() / "a.toml").string());
+  });
+  EXPECT_TRUE(std::regex_search(intruder, std::regex(R"(bed\.data:15: the intruder \(atom id 4\): x = -3000000 lies more than 1048576 periods \(2 m\) from the periodic box$)")))
+      << intruder;
+  const Scene s = parse_scene(disc_scene(data, ""), (dir.path() / "b.toml").string());
+  const std::string grain = crater::testing::input_error_message([&] { bed_from_lammps_data(s, derive_parameters(s)); });
+  EXPECT_TRUE(std::regex_search(grain, std::regex(R"(bed\.data:13: atom id 2 \(type 1\): x = 1e\+300 lies more than 1048576 periods \(2 m\) from the periodic box$)")))
+      << grain;
+}
+
 TEST(LammpsData, WriterRoundTripsMassesToTheBitOrTheNearestDouble) {
   DataDir dir;
   ParticleInit p;
