@@ -20,8 +20,11 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(scene lammps_data lammps_dump run_archive checkpoint)
 
 bash scripts/install-deps.sh
+# (ccache when there is one: the engine's sources take minutes under the sanitizers)
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCRATER_FUZZ=ON >/dev/null
+  -DCRATER_FUZZ=ON "${launcher[@]}" >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)"
 
 export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp"

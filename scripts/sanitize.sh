@@ -17,9 +17,12 @@ mode=${1:-all}
 jobs=$(nproc)
 bash scripts/install-deps.sh
 unset DISPLAY   # rendering must work with no X server
+# (ccache when there is one: the engine's sources take minutes under the sanitizers)
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 
 if [ "$mode" = asan ] || [ "$mode" = all ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRATER_SANITIZE=address,undefined >/dev/null
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCRATER_SANITIZE=address,undefined "${launcher[@]}" >/dev/null
   cmake --build build-asan --parallel "$jobs"
   # LeakSanitizer: the suppressions name third-party libraries only (tests/fuzz/lsan.supp)
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
@@ -34,7 +37,7 @@ fi
 
 if [ "$mode" = tsan ] || [ "$mode" = all ]; then
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCRATER_SANITIZE=thread >/dev/null
+    -DCRATER_SANITIZE=thread "${launcher[@]}" >/dev/null
   cmake --build build-tsan --parallel "$jobs" --target test_physics_threads
   export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
   export ARCHER_OPTIONS="verbose=1"

@@ -6,14 +6,22 @@
 set(CRATER_FUZZ_TARGETS scene lammps_data lammps_dump run_archive checkpoint)
 
 if(CRATER_FUZZ)
-  # the readers alone, instrumented (not the engine: no reader runs it)
+  # the readers, instrumented, and what they call
   set(S ${CMAKE_SOURCE_DIR})
   add_library(crater_fuzz_readers STATIC
     ${S}/sim/scene_schema.cpp ${S}/sim/scene_parser.cpp ${S}/sim/derived_parameters.cpp ${S}/sim/two_grain_collision.cpp
-    ${S}/sim/lammps_data.cpp ${S}/io/hdf5_file.cpp ${S}/io/derived_attributes.cpp ${S}/io/hdf5_archive_source.cpp
+    ${S}/sim/lammps_data.cpp ${S}/sim/data_file_intruder.cpp ${S}/sim/run_setup.cpp
+    ${S}/io/hdf5_file.cpp ${S}/io/derived_attributes.cpp ${S}/io/hdf5_archive_source.cpp
     ${S}/io/checkpoint.cpp ${S}/io/chunk_filters.cpp ${S}/io/lammps_dump_file.cpp ${S}/io/lammps_snapshot_source.cpp)
+  # The engine only links: run_setup.cpp, which checks a data file's bed against the scene,
+  # also makes engines, which no reader runs. Uninstrumented at -O0: under the sanitizers
+  # and libFuzzer's coverage engine_2d.cpp and engine_3d.cpp took 13 and 15 min to compile
+  # on 2 cores, without them 7 s each.
+  add_library(crater_fuzz_engine STATIC ${S}/sim/engine.cpp ${S}/sim/engine_2d.cpp ${S}/sim/engine_3d.cpp ${S}/sim/interrupt.cpp)
+  target_compile_options(crater_fuzz_engine PRIVATE -O0 -g0 -fno-sanitize=all)
+  target_link_libraries(crater_fuzz_engine PUBLIC OpenMP::OpenMP_CXX)
   find_package(ZLIB REQUIRED)
-  target_link_libraries(crater_fuzz_readers PUBLIC tomlplusplus::tomlplusplus HDF5::HDF5 ZLIB::ZLIB)
+  target_link_libraries(crater_fuzz_readers PUBLIC tomlplusplus::tomlplusplus HDF5::HDF5 ZLIB::ZLIB crater_fuzz_engine)
 endif()
 
 foreach(t ${CRATER_FUZZ_TARGETS})
