@@ -8,6 +8,7 @@
 #include "app/command.hpp"
 #include "app/render_arguments.hpp"
 #include "crater_version.hpp"
+#include "io/hdf5_file.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/scene.hpp"
 
@@ -123,6 +124,7 @@ void usage(FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  crater::hdf5::no_shutdown_at_exit();  // before any HDF5 call (io/hdf5_file.hpp says why)
   if (argc < 2) { usage(stderr); return crater::kExitBadInput; }
   std::string first = argv[1];
   if (first == "--help" || first == "-h" || first == "help") { usage(stdout); return 0; }

@@ -292,6 +292,8 @@ std::shared_mutex& fork_lock() {
 
 bool metadata_only() { return g_metadata_only; }
 
+void no_shutdown_at_exit() { H5dont_atexit(); }
+
 ConcurrentUse::ConcurrentUse() {
   if (g_metadata_only) return;
   fork_lock().lock_shared();

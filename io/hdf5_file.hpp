@@ -75,6 +75,13 @@ void probe_in_child(const std::string& path, const std::function<void()>& read);
 // data (the values are zeros).
 bool metadata_only();
 
+// Called first in main: HDF5 then does not shut itself down at exit. crater closes every
+// file it opens (Handle), but HDF5 1.10.8 loses objects inside itself on some malformed
+// files (found by fuzz_run_archive: tests/fuzz/corpus/run_archive/leak_hdf5_error_path.h5),
+// and its shutdown then printed "HDF5: infinite loop closing library" and a line of codes
+// after crater's one-line error.
+void no_shutdown_at_exit();
+
 // A thread inside HDF5 (which locks itself, Debian's build being thread-safe) while another
 // forks a probe would leave the child waiting for HDF5's lock forever (a sweep's runs write
 // their archives in threads). So crater's HDF5 work runs inside a ConcurrentUse (the archive

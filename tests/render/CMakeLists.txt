@@ -18,7 +18,7 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DI
 # The command line: bad options -> exit 2 (runs the crater binary).
 add_executable(test_render_command render_command_test.cpp)
 target_link_libraries(test_render_command PRIVATE GTest::gtest_main)
-target_compile_definitions(test_render_command PRIVATE CRATER_BINARY="$<TARGET_FILE:crater>")
+target_compile_definitions(test_render_command PRIVATE CRATER_BINARY="$<TARGET_FILE:crater>" CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_render_command crater)
 gtest_discover_tests(test_render_command DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "DISPLAY=")
 

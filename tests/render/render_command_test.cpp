@@ -1,5 +1,5 @@
-// `crater render` with bad options: exit status 2 and one line naming the option, before
-// any work.
+// `crater render` with bad options or a malformed input: exit status 2 and one line naming
+// the option or the file, before any work.
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -69,4 +69,14 @@ TEST(RenderCommand, AViewTheInputCannotFeedStopsBeforeAnyFrame) {
   EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_FALSE(std::filesystem::exists(out + ".part"));
   std::filesystem::remove_all(dir);
+}
+
+TEST(RenderCommand, AMalformedArchiveGetsOneLineAndNothingAfter) {
+  // A run.h5 on which HDF5 1.10.8 loses objects inside itself (found by fuzzing): HDF5's own
+  // shutdown at exit added "HDF5: infinite loop closing library" and a line of codes.
+  const std::string file = std::string(CRATER_SOURCE_DIR) + "/tests/fuzz/corpus/run_archive/leak_hdf5_error_path.h5";
+  const Result r = run(file + " --view force-chains -o /tmp/crater-render-malformed.mp4");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(lines(r.output), 1) << r.output;
+  EXPECT_EQ(r.output.find("HDF5"), std::string::npos) << r.output;
 }
