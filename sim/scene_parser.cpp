@@ -124,7 +124,7 @@ class Reader {
     const auto* n = t->get(key);
     if (!n) return std::nullopt;
     double v = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
-    if (!std::isfinite(v)) fail(scene_.where(sec, key), std::string("[").append(sec).append("] ").append(key).append(" must be finite"));
+    if (!std::isfinite(v)) fail(scene_.where(sec, key) + " = " + fmt_num(v), "must be finite");
     return v;
   }
   std::optional<std::int64_t> integer(const toml::table* t, const char* key) const {
