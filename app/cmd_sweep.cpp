@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim/fork_guard.hpp"
 #include "sim/interrupt.hpp"
 #include "app/bed_source.hpp"
 #include "app/binary_identity.hpp"
@@ -259,6 +260,9 @@ int cmd_sweep(const std::vector<std::string>& args) {
         continue;
       }
       try {
+        // (the run may hold the allocator's lock whenever it is not between two steps:
+        // another run's probe of a file forks only then, sim/fork_guard.hpp)
+        const fork_guard::Busy busy;
         if (const CheckpointState* checkpoint = state[k].checkpoint.get()) {
           std::error_code ec;
           std::filesystem::remove(sub + "/FAILED", ec);

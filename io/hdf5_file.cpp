@@ -12,8 +12,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <mutex>
-#include <shared_mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -284,30 +282,18 @@ bool metadata_cache_full(hid_t file) {
 
 namespace {
 bool g_metadata_only = false;  // set in a probe's child only
-std::shared_mutex& fork_lock() {
-  static std::shared_mutex lock;
-  return lock;
-}
 }  // namespace
 
 bool metadata_only() { return g_metadata_only; }
 
 void no_shutdown_at_exit() { H5dont_atexit(); }
 
-ConcurrentUse::ConcurrentUse() {
-  if (g_metadata_only) return;
-  fork_lock().lock_shared();
-  held_ = true;
-}
-ConcurrentUse::~ConcurrentUse() {
-  if (held_) fork_lock().unlock_shared();
-}
-
 void probe_in_child(const std::string& path, const std::function<void()>& read) {
   std::fflush(nullptr);  // nothing buffered is written twice
-  fork_lock().lock();  // no other thread in HDF5
+  fork_guard::Forking forking;  // no other thread in HDF5, each at a safe point
   const pid_t pid = fork();
-  if (pid != 0) fork_lock().unlock();  // (the child never takes it: ConcurrentUse is a no-op there)
+  if (pid == 0) fork_guard::in_child();  // (the child _exits below, never through forking's end)
+  else forking.end();
   if (pid < 0) return;  // no probe: the reading goes on unguarded, as it did before
   if (pid == 0) {
     // The child: quiet (a sanitizer's report of HDF5's own error goes nowhere), its exit

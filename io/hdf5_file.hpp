@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/fork_guard.hpp"
+
 namespace crater::hdf5 {
 
 // An owned HDF5 identifier closed with the right H5?close for its type.
@@ -85,17 +87,17 @@ void no_shutdown_at_exit();
 // A thread inside HDF5 (which locks itself, Debian's build being thread-safe) while another
 // forks a probe would leave the child waiting for HDF5's lock forever (a sweep's runs write
 // their archives in threads). So crater's HDF5 work runs inside a ConcurrentUse (the archive
-// sink and source, the checkpoint writer and reader), and probe_in_child forks only when no
-// thread is in one. Not held across a probe; a no-op in the probe's child.
+// sink and source, the checkpoint writer and reader): a fork_guard::Busy
+// (sim/fork_guard.hpp), through which probe_in_child forks only when no other thread is in
+// one or at a safe point. Not held across a probe; a no-op in the probe's child.
 class ConcurrentUse {
  public:
-  ConcurrentUse();
-  ~ConcurrentUse();
+  ConcurrentUse() = default;
   ConcurrentUse(const ConcurrentUse&) = delete;
   ConcurrentUse& operator=(const ConcurrentUse&) = delete;
 
  private:
-  bool held_ = false;
+  fork_guard::Busy busy_;
 };
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);  // invalid Handle if absent

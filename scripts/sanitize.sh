@@ -3,7 +3,8 @@
 #
 #   scripts/sanitize.sh asan    GCC, AddressSanitizer + UndefinedBehaviorSanitizer (every
 #                               report an error), the whole test suite, in build-asan/
-#   scripts/sanitize.sh tsan    ThreadSanitizer on the threaded engine tests, in build-tsan/:
+#   scripts/sanitize.sh tsan    ThreadSanitizer on the threaded engine tests and the fork
+#                               guard's, in build-tsan/:
 #                               clang with LLVM's OpenMP runtime (libomp) and its Archer
 #                               tool, which tells TSan about OpenMP's barriers and locks
 #                               (GCC's libgomp is not instrumented: TSan would take its
@@ -38,12 +39,14 @@ fi
 if [ "$mode" = tsan ] || [ "$mode" = all ]; then
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DCRATER_SANITIZE=thread "${launcher[@]}" >/dev/null
-  cmake --build build-tsan --parallel "$jobs" --target test_physics_threads
+  cmake --build build-tsan --parallel "$jobs" --target test_physics_threads test_fork_guard
   export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
   export ARCHER_OPTIONS="verbose=1"
   export TSAN_OPTIONS="halt_on_error=1:ignore_noninstrumented_modules=1:second_deadlock_stack=1"
   # every engine loop goes parallel above 4000 grains: the tests' beds are larger; 2 threads
   build-tsan/tests/physics/test_physics_threads 2>&1 | tee build-tsan/threads.log
+  # and the guard that lets a sweep's threads fork a file's probe (sim/fork_guard.hpp)
+  build-tsan/tests/test_fork_guard 2>&1 | tee -a build-tsan/threads.log
   if grep -E "WARNING: ThreadSanitizer|ERROR: ThreadSanitizer" build-tsan/threads.log; then
     echo "sanitize.sh: a ThreadSanitizer report (build-tsan/threads.log)"; exit 1
   fi

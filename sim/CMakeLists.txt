@@ -16,6 +16,7 @@ add_library(crater_sim
   random_packing.cpp
   bed_hash.cpp
   interrupt.cpp
+  fork_guard.cpp
   csv_series.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "sim/csv_series.hpp"
+#include "sim/fork_guard.hpp"
 #include "sim/interrupt.hpp"
 
 namespace crater {
@@ -150,6 +151,7 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
       advancing = true;
       e.advance(n);
       advancing = false;
+      fork_guard::safe_point();  // between two steps: another thread's probe may fork now
       const std::int64_t now = e.step() - start;
       if (now % s.output.interval == 0) write_rows();
       feed_sinks();

@@ -4,6 +4,11 @@ target_link_libraries(test_scene PRIVATE crater_sim GTest::gtest_main)
 target_compile_definitions(test_scene PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
 gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)
 
+# The fork guard (sim/fork_guard.hpp) with threads; also run under ThreadSanitizer
+# (scripts/sanitize.sh tsan).
+add_executable(test_fork_guard fork_guard_test.cpp)
+target_link_libraries(test_fork_guard PRIVATE crater_sim GTest::gtest_main)
+gtest_discover_tests(test_fork_guard DISCOVERY_TIMEOUT 60)
 
 add_executable(test_lammps_parity lammps_parity_test.cpp)
 target_link_libraries(test_lammps_parity PRIVATE crater_sim crater_lammps_reference GTest::gtest_main)

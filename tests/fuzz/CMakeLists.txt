@@ -10,7 +10,7 @@ if(CRATER_FUZZ)
   set(S ${CMAKE_SOURCE_DIR})
   add_library(crater_fuzz_readers STATIC
     ${S}/sim/scene_schema.cpp ${S}/sim/scene_parser.cpp ${S}/sim/derived_parameters.cpp ${S}/sim/two_grain_collision.cpp
-    ${S}/sim/lammps_data.cpp ${S}/sim/data_file_intruder.cpp ${S}/sim/run_setup.cpp
+    ${S}/sim/lammps_data.cpp ${S}/sim/data_file_intruder.cpp ${S}/sim/run_setup.cpp ${S}/sim/fork_guard.cpp
     ${S}/io/hdf5_file.cpp ${S}/io/derived_attributes.cpp ${S}/io/hdf5_archive_source.cpp
     ${S}/io/checkpoint.cpp ${S}/io/chunk_filters.cpp ${S}/io/lammps_dump_file.cpp ${S}/io/lammps_snapshot_source.cpp)
   # The engine only links: run_setup.cpp, which checks a data file's bed against the scene,
