@@ -23,6 +23,9 @@ std::size_t prepare_run_directory(const std::string& dir, const char* option = "
 std::size_t clear_previous_outputs(const std::string& dir);
 void write_text_file(const std::string& path, const std::string& text);
 
+// Whether DIR holds a run that finished: no FAILED, and its log has the summary line a run
+// writes last (summary_line(), "summary: ...").
+bool run_finished(const std::string& dir);
 // The scene text with `key = value` in [section] (a comment says it was set by `who`),
 // replacing any of the keys in `drop` there.
 std::string scene_text_with_key(const std::string& text, const std::string& section, const std::string& key,

@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <vector>
 #include <stdexcept>
 
 #include "io/hdf5_file.hpp"
@@ -17,7 +19,9 @@ namespace crater {
 namespace {
 
 constexpr const char* kFormat = "crater checkpoint";
-constexpr std::int64_t kFormatVersion = 1;
+// 2: periodic images, per-particle dissipation, pending dashpot work, the run's records and
+// progress (reference_position unfolded when `image` is there). 1 is still read.
+constexpr std::int64_t kFormatVersion = 2;
 
 hdf5::DatasetOptions checkpoint_options() {
   hdf5::DatasetOptions o;
@@ -35,12 +39,87 @@ void read_exact(hid_t file, const char* name, std::vector<T>& out, std::size_t r
                      ", expected " + std::to_string(rows) + " x " + std::to_string(columns));
 }
 
+// An optional dataset: absent, 0 rows, or exactly rows x columns.
+template <class T>
+void read_optional_rows(hid_t file, const char* name, std::vector<T>& out, std::size_t rows, std::size_t columns,
+                        const std::string& where) {
+  if (!hdf5::has_link(file, name)) return;
+  const hdf5::Shape shape = hdf5::read_dataset(file, name, out, where);
+  if (shape.rows != 0 && (shape.rows != rows || shape.columns != columns))
+    throw InputError(where + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
+                     ", expected " + std::to_string(rows) + " x " + std::to_string(columns) + " or none");
+}
+
 template <class T>
 void write_rows(hid_t file, const char* name, const std::vector<T>& values, std::size_t rows, std::size_t columns) {
   if (values.size() != rows * columns)
     throw std::invalid_argument(std::string("write_checkpoint: '") + name + "' has " + std::to_string(values.size()) +
                                 " values, expected " + std::to_string(rows) + " x " + std::to_string(columns));
   hdf5::write_dataset(file, name, values.data(), rows, columns, checkpoint_options());
+}
+
+// The seal: from format 2 on the file begins with a 512-byte HDF5 user block holding the
+// length of the file and an FNV-1a 64 checksum of every byte after the block, so that any
+// change to a checkpoint after it was written (a flipped bit, a copy cut short) is refused
+// before HDF5 reads it (HDF5 checksums none of the metadata of the files crater writes).
+constexpr std::size_t kSealBytes = 512;
+constexpr const char* kSealMagic = "crater checkpoint seal 1\n";
+
+struct Seal {
+  std::uint64_t length = 0, checksum = 0;
+};
+
+// The length and checksum of the file's bytes from kSealBytes on.
+Seal measure(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw InputError(path + ": cannot read");
+  Seal s;
+  s.checksum = 1469598103934665603ull;
+  std::vector<unsigned char> buffer(1 << 20);
+  std::size_t at = 0;
+  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), f)) > 0;) {
+    for (std::size_t k = at < kSealBytes ? kSealBytes - at : 0; k < n; ++k) {
+      s.checksum ^= buffer[k];
+      s.checksum *= 1099511628211ull;
+    }
+    at += n;
+  }
+  std::fclose(f);
+  s.length = at;
+  return s;
+}
+
+void write_seal(const std::string& path) {
+  const Seal s = measure(path);
+  char block[kSealBytes] = {};
+  std::snprintf(block, sizeof block, "%slength %llu\nfnv1a64 %016llx\n", kSealMagic, static_cast<unsigned long long>(s.length),
+                static_cast<unsigned long long>(s.checksum));
+  std::FILE* f = std::fopen(path.c_str(), "r+b");
+  if (!f) throw std::runtime_error(path + ": cannot reopen to seal");
+  const bool ok = std::fwrite(block, 1, sizeof block, f) == sizeof block;
+  if (std::fclose(f) != 0 || !ok) throw std::runtime_error(path + ": writing the seal failed");
+}
+
+// Whether the file is sealed; throws InputError when the seal does not match its bytes.
+bool check_seal(const std::string& path) {
+  char block[kSealBytes + 1] = {};
+  {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InputError(path + ": cannot read");
+    const std::size_t n = std::fread(block, 1, kSealBytes, f);
+    std::fclose(f);
+    if (n < std::strlen(kSealMagic) || std::memcmp(block, kSealMagic, std::strlen(kSealMagic)) != 0) return false;
+  }
+  unsigned long long length = 0, checksum = 0;
+  if (std::sscanf(block + std::strlen(kSealMagic), "length %llu\nfnv1a64 %16llx", &length, &checksum) != 2)
+    throw InputError(path + ": corrupt checkpoint (its seal, the first 512 bytes, is unreadable)");
+  const Seal s = measure(path);
+  if (s.length != length)
+    throw InputError(path + ": " + (s.length < length ? "truncated" : "corrupt") + " checkpoint (" + std::to_string(s.length) +
+                     " bytes, it was written with " + std::to_string(length) + ")");
+  if (s.checksum != checksum)
+    throw InputError(path + ": corrupt checkpoint (its bytes changed after it was written: checksum mismatch)");
+  return true;
 }
 
 void sync_file(const std::string& path) {
@@ -54,13 +133,16 @@ void sync_file(const std::string& path) {
 }  // namespace
 
 void write_checkpoint(const std::string& path, const CheckpointState& s) {
+  const hdf5::ConcurrentUse use;
   if (s.dimension != 2 && s.dimension != 3) throw std::invalid_argument("write_checkpoint: dimension must be 2 or 3");
   const std::size_t n = s.id.size(), h = s.history_id_i.size();
   const std::size_t dim = static_cast<std::size_t>(s.dimension), spin = s.dimension == 2 ? 1 : 3;
   const std::string temp = path + ".tmp" + std::to_string(::getpid());
   {
     hdf5::QuietErrors quiet;
-    hdf5::Handle file(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    hdf5::Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+    H5Pset_userblock(fcpl.get(), kSealBytes);  // the seal's room
+    hdf5::Handle file(H5Fcreate(temp.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
     if (!file.valid()) throw std::runtime_error(temp + ": cannot create checkpoint: " + hdf5::innermost_error());
     const hid_t f = file.get();
     hdf5::write_attribute(f, "format", std::string(kFormat));
@@ -88,25 +170,68 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
     write_rows(f, "history_id_j", s.history_id_j, h, 1);
     write_rows(f, "history_shear", s.history_shear, h, dim);
     write_rows(f, "ledger", s.ledger, s.ledger.size(), 1);
+    write_rows(f, "image", s.image, s.image.empty() ? 0 : n, dim);
+    write_rows(f, "dissipated", s.dissipated, s.dissipated.empty() ? 0 : n, 1);
+    const std::size_t pending = s.damping_pending.size();
+    write_rows(f, "damping_id_i", s.damping_id_i, pending, 1);
+    write_rows(f, "damping_id_j", s.damping_id_j, pending, 1);
+    write_rows(f, "damping_pending", s.damping_pending, pending, 1);
+    if (s.has_records) {
+      hdf5::write_attribute(f, "peak_force", s.peak_force);
+      hdf5::write_attribute(f, "peak_time", s.peak_time);
+      hdf5::write_attribute(f, "lowest", s.lowest);
+      hdf5::write_attribute(f, "overlap_fraction", s.overlap_fraction);
+      hdf5::write_attribute(f, "overlap_step", s.overlap_step);
+      hdf5::write_attribute(f, "overlap_id_i", s.overlap_id_i);
+      hdf5::write_attribute(f, "overlap_id_j", s.overlap_id_j);
+    }
+    if (s.run.present) {
+      hdf5::write_attribute(f, "run_crater_version", s.run.crater_version);
+      hdf5::write_attribute(f, "run_scene_path", s.run.scene_path);
+      hdf5::write_attribute(f, "run_start_step", s.run.start_step);
+      hdf5::write_attribute(f, "run_start_time", s.run.start_time);
+      hdf5::write_attribute(f, "run_slow_since", s.run.slow_since);
+      hdf5::write_attribute(f, "run_energy_initial", s.run.energy_initial);
+      hdf5::write_attribute(f, "run_surface_height", s.run.surface_height);
+      write_rows(f, "run_sink_marks", s.run.sink_marks, s.run.sink_marks.size(), 1);
+    }
     hdf5::write_attribute(f, "complete", std::int64_t{1});
     if (file.close() < 0) throw std::runtime_error(temp + ": closing the checkpoint failed: " + hdf5::innermost_error());
   }
+  write_seal(temp);
   sync_file(temp);
   std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) throw std::runtime_error(path + ": cannot move the checkpoint into place: " + ec.message());
 }
 
+namespace {
+CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed);
+}  // namespace
+
 CheckpointState read_checkpoint(const std::string& path, const std::string& expected_hash) {
-  hdf5::QuietErrors quiet;
   if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint file");
+  const bool sealed = check_seal(path);
+  // first in a child (hdf5_file.hpp): a file with a seal that matches was written by crater,
+  // but one without is anybody's
+  hdf5::probe_in_child(path, [&] { (void)read_sealed_or_not(path, expected_hash, sealed); });
+  return read_sealed_or_not(path, expected_hash, sealed);
+}
+
+namespace {
+CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed) {
+  const hdf5::ConcurrentUse use;
+  hdf5::QuietErrors quiet;
   hdf5::Handle file = hdf5::open_read_only(path);
   const hid_t f = file.get();
   if (!hdf5::has_attribute(f, "format") || hdf5::read_text_attribute(f, "format", path) != kFormat)
     throw InputError(path + ": not a crater checkpoint (no 'format' attribute \"" + std::string(kFormat) + "\")");
-  if (const auto v = hdf5::read_int_attribute(f, "format_version", path); v != kFormatVersion)
-    throw InputError(path + ": checkpoint format version " + std::to_string(v) + ", this crater reads " + std::to_string(kFormatVersion));
+  const auto version = hdf5::read_int_attribute(f, "format_version", path);
+  if (version < 1 || version > kFormatVersion)
+    throw InputError(path + ": checkpoint format version " + std::to_string(version) + ", this crater reads 1 to " +
+                     std::to_string(kFormatVersion));
   if (!hdf5::has_attribute(f, "complete")) throw InputError(path + ": incomplete checkpoint (written by a run that stopped)");
+  if (version >= 2 && !sealed) throw InputError(path + ": corrupt checkpoint (format 2 without its seal, the first 512 bytes)");
 
   CheckpointState s;
   s.bed_hash = hdf5::read_text_attribute(f, "bed_hash", path);
@@ -144,7 +269,36 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   read_exact(f, "history_id_j", s.history_id_j, h, 1, path);
   read_exact(f, "history_shear", s.history_shear, h, dim, path);
   hdf5::read_dataset(f, "ledger", s.ledger, path);
+  if (version < 2) return s;
+
+  read_optional_rows(f, "image", s.image, n, dim, path);
+  read_optional_rows(f, "dissipated", s.dissipated, n, 1, path);
+  const hdf5::Shape pending = hdf5::read_dataset(f, "damping_pending", s.damping_pending, path);
+  read_exact(f, "damping_id_i", s.damping_id_i, pending.rows, 1, path);
+  read_exact(f, "damping_id_j", s.damping_id_j, pending.rows, 1, path);
+  s.has_records = hdf5::has_attribute(f, "overlap_fraction");
+  if (s.has_records) {
+    s.peak_force = hdf5::read_double_attribute(f, "peak_force", path);
+    s.peak_time = hdf5::read_double_attribute(f, "peak_time", path);
+    s.lowest = hdf5::read_double_attribute(f, "lowest", path);
+    s.overlap_fraction = hdf5::read_double_attribute(f, "overlap_fraction", path);
+    s.overlap_step = hdf5::read_int_attribute(f, "overlap_step", path);
+    s.overlap_id_i = hdf5::read_int_attribute(f, "overlap_id_i", path);
+    s.overlap_id_j = hdf5::read_int_attribute(f, "overlap_id_j", path);
+  }
+  s.run.present = hdf5::has_attribute(f, "run_start_step");
+  if (s.run.present) {
+    s.run.crater_version = hdf5::read_text_attribute(f, "run_crater_version", path);
+    s.run.scene_path = hdf5::read_text_attribute(f, "run_scene_path", path);
+    s.run.start_step = hdf5::read_int_attribute(f, "run_start_step", path);
+    s.run.start_time = hdf5::read_double_attribute(f, "run_start_time", path);
+    s.run.slow_since = hdf5::read_double_attribute(f, "run_slow_since", path);
+    s.run.energy_initial = hdf5::read_double_attribute(f, "run_energy_initial", path);
+    s.run.surface_height = hdf5::read_double_attribute(f, "run_surface_height", path);
+    hdf5::read_dataset(f, "run_sink_marks", s.run.sink_marks, path);
+  }
   return s;
 }
+}  // namespace
 
 }  // namespace crater

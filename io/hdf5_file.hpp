@@ -5,9 +5,12 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "sim/fork_guard.hpp"
 
 namespace crater::hdf5 {
 
@@ -61,10 +64,47 @@ Handle reopen_crash_safe_file(const std::string& path);
 // its nominal size the writer closes and reopens the file to empty it.
 bool metadata_cache_full(hid_t file);
 Handle open_read_only(const std::string& path);  // throws InputError naming the file
+
+// Files from elsewhere: HDF5 1.10.8 has memory errors in the code that decodes metadata
+// (object headers and their attribute messages), which a malformed file reaches (the
+// fuzzers found use-after-free reads there; docs/reliability.md). So a reader runs its
+// reading first in a child process with the chunks' data left out (metadata_only()), and
+// reads in its own process only once the child came through: a crash or a hang in HDF5
+// then becomes one InputError naming the file, never the death of crater. `read` throws
+// as the reader does; its InputError is left for the reader's own reading to report.
+void probe_in_child(const std::string& path, const std::function<void()>& read);
+// True in that child: read_dataset() checks each dataset and finds its chunks, but reads no
+// data (the values are zeros).
+bool metadata_only();
+
+// Called first in main: HDF5 then does not shut itself down at exit. crater closes every
+// file it opens (Handle), but HDF5 1.10.8 loses objects inside itself on some malformed
+// files (found by fuzz_run_archive: tests/fuzz/corpus/run_archive/leak_hdf5_error_path.h5),
+// and its shutdown then printed "HDF5: infinite loop closing library" and a line of codes
+// after crater's one-line error.
+void no_shutdown_at_exit();
+
+// A thread inside HDF5 (which locks itself, Debian's build being thread-safe) while another
+// forks a probe would leave the child waiting for HDF5's lock forever (a sweep's runs write
+// their archives in threads). So crater's HDF5 work runs inside a ConcurrentUse (the archive
+// sink and source, the checkpoint writer and reader): a fork_guard::Busy
+// (sim/fork_guard.hpp), through which probe_in_child forks only when no other thread is in
+// one or at a safe point. Not held across a probe; a no-op in the probe's child.
+class ConcurrentUse {
+ public:
+  ConcurrentUse() = default;
+  ConcurrentUse(const ConcurrentUse&) = delete;
+  ConcurrentUse& operator=(const ConcurrentUse&) = delete;
+
+ private:
+  fork_guard::Busy busy_;
+};
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);  // invalid Handle if absent
 bool has_link(hid_t loc, const std::string& name);
 
+// Groups and datasets are created without timestamps, so that the same calls with the same
+// data write the same bytes (a resumed run's run.h5 is that of a run never stopped).
 // Datasets of `rows` x `columns` (columns 1: a 1-D dataset), chunked, shuffled and
 // deflated. Empty data gives a dataset of 0 rows (chunked with unlimited rows).
 struct DatasetOptions {

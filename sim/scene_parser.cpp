@@ -124,7 +124,7 @@ class Reader {
     const auto* n = t->get(key);
     if (!n) return std::nullopt;
     double v = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
-    if (!std::isfinite(v)) fail(scene_.where(sec, key), std::string("[").append(sec).append("] ").append(key).append(" must be finite"));
+    if (!std::isfinite(v)) fail(scene_.where(sec, key) + " = " + fmt_num(v), "must be finite");
     return v;
   }
   std::optional<std::int64_t> integer(const toml::table* t, const char* key) const {
@@ -435,6 +435,7 @@ void read_scene(Reader& r, Scene& s) {
     s.output.energy_csv = r.boolean(o, "energy_csv").value_or(true);
     if (auto v = r.integer(o, "hdf5_interval")) { if (*v < 0) c.fail("output", "hdf5_interval", std::to_string(*v), "must be >= 0"); s.output.hdf5_interval = *v; }
     if (auto v = r.integer(o, "vtu_interval")) { if (*v < 0) c.fail("output", "vtu_interval", std::to_string(*v), "must be >= 0"); s.output.vtu_interval = *v; }
+    if (auto v = r.integer(o, "checkpoint_interval")) { if (*v < 0) c.fail("output", "checkpoint_interval", std::to_string(*v), "must be >= 0"); s.output.checkpoint_interval = *v; }
   }
 
   if (auto* gd = r.section("guards")) {

@@ -4,6 +4,11 @@ target_link_libraries(test_scene PRIVATE crater_sim GTest::gtest_main)
 target_compile_definitions(test_scene PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
 gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)
 
+# The fork guard (sim/fork_guard.hpp) with threads; also run under ThreadSanitizer
+# (scripts/sanitize.sh tsan).
+add_executable(test_fork_guard fork_guard_test.cpp)
+target_link_libraries(test_fork_guard PRIVATE crater_sim GTest::gtest_main)
+gtest_discover_tests(test_fork_guard DISCOVERY_TIMEOUT 60)
 
 add_executable(test_lammps_parity lammps_parity_test.cpp)
 target_link_libraries(test_lammps_parity PRIVATE crater_sim crater_lammps_reference GTest::gtest_main)
@@ -19,7 +24,7 @@ gtest_discover_tests(test_lammps_files DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 6
 
 add_subdirectory(io)
 
-add_executable(test_app app/sweep_test.cpp app/run_guard_test.cpp app/prepare_test.cpp app/interrupt_test.cpp app/rerun_test.cpp)
+add_executable(test_app app/sweep_test.cpp app/run_guard_test.cpp app/prepare_test.cpp app/interrupt_test.cpp app/rerun_test.cpp app/resume_test.cpp)
 target_link_libraries(test_app PRIVATE GTest::gtest_main)
 target_compile_definitions(test_app PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>")
 add_dependencies(test_app crater)
@@ -27,3 +32,4 @@ gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 add_subdirectory(render)
 add_subdirectory(analysis)
 add_subdirectory(physics)
+add_subdirectory(fuzz)

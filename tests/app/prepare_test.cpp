@@ -94,6 +94,15 @@ TEST(Prepare, PackedBedsReachTheirPackingFractionAndAreStatic) {
     EXPECT_LT(p.torque_ratio, 5e-9) << p.out;
     EXPECT_GT(p.coordination, 3.0) << p.out;
     EXPECT_NE(p.out.find("packed at random to packing fraction"), std::string::npos) << p.out;
+    // crater run of the scene takes the bed from the cache; its scene.toml is the scene as given
+    // (a packed bed has no [bed] file to make absolute)
+    const fs::path dir = root / file;
+    { std::ofstream(dir / "run.toml") << scene << "\n[time]\nsteps = 10\n"; }
+    const std::string run = "CRATER_BED_CACHE='" + (dir / "cache").string() + "' " + CRATER_BINARY + " run '" +
+                            (dir / "run.toml").string() + "' -o '" + (dir / "run").string() + "' -q > '" +
+                            (dir / "run.txt").string() + "' 2>&1";
+    EXPECT_EQ(WEXITSTATUS(std::system(run.c_str())), 0) << crater::test::read_text(dir / "run.txt");
+    EXPECT_EQ(crater::test::read_text(dir / "run" / "scene.toml"), crater::test::read_text(dir / "run.toml"));
   }
   fs::remove_all(root);
 }
