@@ -12,9 +12,9 @@ PACKAGES=(
   libgtest-dev libgmock-dev libtomlplusplus-dev
   lammps openmpi-bin libopenmpi-dev
   paraview xvfb xauth
-  # the sanitizer and fuzzing builds (scripts/sanitize.sh, scripts/fuzz.sh; CI's fuzzing
-  # smoke run): clang with its sanitizer and libFuzzer runtimes, LLVM's OpenMP runtime and
-  # its Archer tool for ThreadSanitizer, llvm-symbolizer for the reports' stacks
+  # the sanitizer and fuzzing builds (scripts/sanitize.sh, scripts/fuzz.sh, which
+  # scripts/test.sh runs for 20 s): clang with its sanitizer and libFuzzer runtimes, LLVM's
+  # OpenMP runtime and its Archer tool for ThreadSanitizer, llvm-symbolizer for the stacks
   clang-14 libclang-rt-14-dev libomp-14-dev llvm-14
 )
 
