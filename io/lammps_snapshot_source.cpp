@@ -5,6 +5,7 @@
 #include "io/lammps_snapshot_source.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 #include "sim/scene.hpp"
@@ -78,6 +79,19 @@ Snapshot LammpsSnapshotSource::read(std::size_t frame) const {
   return s;
 }
 
+namespace {
+// A dump's id column as LAMMPS writes it: a positive integer (a double holds every one up to 2^53).
+std::int64_t atom_id(double v, const std::string& path, std::size_t line) {
+  if (!(v >= 1 && v <= 9007199254740992.0 && v == std::floor(v)))
+  {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    throw InputError(path + ": line " + std::to_string(line) + ": atom id " + buf + " is not a positive integer");
+  }
+  return static_cast<std::int64_t>(v);
+}
+}  // namespace
+
 Snapshot LammpsSnapshotSource::read_frame(std::size_t f, std::ptrdiff_t local) const {
   const LammpsDumpFrameHeader& h = custom_.header(f);
   auto col = [&](const char* name) { return custom_.column(f, name, kCustomColumns); };
@@ -106,7 +120,7 @@ Snapshot LammpsSnapshotSource::read_frame(std::size_t f, std::ptrdiff_t local) c
   double smallest = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double* row = &table[i * width];
-    s.id[i] = static_cast<std::int64_t>(row[c_id]);
+    s.id[i] = atom_id(row[c_id], custom_.path(), h.data_line + i);
     s.radius[i] = row[c_radius];
     const double p[3] = {row[c_x], row[c_y], row[c_z]}, v[3] = {row[c_vx], row[c_vy], row[c_vz]};
     for (int a = 0; a < 3; ++a) {
@@ -145,7 +159,7 @@ void LammpsSnapshotSource::read_contacts(std::size_t lf, Snapshot& s) const {
   index_of.reserve(s.id.size());
   for (std::size_t i = 0; i < s.id.size(); ++i) index_of.emplace(s.id[i], static_cast<std::int32_t>(i));
   auto index = [&](double id, std::size_t row) {
-    const auto it = index_of.find(static_cast<std::int64_t>(id));
+    const auto it = index_of.find(atom_id(id, local_->path(), h.data_line + row));
     if (it == index_of.end())
       throw InputError(local_->path() + ": line " + std::to_string(h.data_line + row) + ": atom id " + std::to_string(static_cast<long long>(id)) +
                        " is not in the dump custom frame of timestep " + std::to_string(h.timestep));
