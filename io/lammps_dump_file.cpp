@@ -68,13 +68,15 @@ LammpsDumpFile::LammpsDumpFile(std::string path) : path_(std::move(path)) {
     } else if (starts_with(line, "ITEM: TIMESTEP")) {
       double step = 0;
       const std::string& value = next_line("the timestep");
-      if (!parse_numbers(value.data(), value.data() + value.size(), &step, 1)) throw fail("the timestep is not a number");
+      if (!parse_numbers(value.data(), value.data() + value.size(), &step, 1) || !whole_number_at_least(step, 0))
+        throw fail("the timestep \"" + value.substr(0, 40) + "\" is not a whole number from 0 to 2^53");
       frame.timestep = static_cast<std::int64_t>(step);
       have_timestep = true;
     } else if (starts_with(line, "ITEM: NUMBER OF")) {
       double rows = 0;
       const std::string& value = next_line("the row count");
-      if (!parse_numbers(value.data(), value.data() + value.size(), &rows, 1) || rows < 0) throw fail("the row count is not a number");
+      if (!parse_numbers(value.data(), value.data() + value.size(), &rows, 1) || !whole_number_at_least(rows, 0))
+        throw fail("the row count \"" + value.substr(0, 40) + "\" is not a whole number from 0 to 2^53");
       frame.rows = static_cast<std::size_t>(rows);
       have_rows = true;
     } else if (starts_with(line, "ITEM: BOX BOUNDS")) {

@@ -40,4 +40,10 @@ class LammpsDumpFile {
   std::vector<LammpsDumpFrameHeader> frames_;
 };
 
+// A count, timestep or id read as a double (parse_numbers) that is a whole number in
+// [lo, 2^53], below which a double holds every integer (so the cast to int64 is exact).
+inline bool whole_number_at_least(double v, double lo) {
+  return v >= lo && v <= 9007199254740992.0 && v == static_cast<double>(static_cast<std::int64_t>(v));
+}
+
 }  // namespace crater

@@ -82,8 +82,7 @@ Snapshot LammpsSnapshotSource::read(std::size_t frame) const {
 namespace {
 // A dump's id column as LAMMPS writes it: a positive integer (a double holds every one up to 2^53).
 std::int64_t atom_id(double v, const std::string& path, std::size_t line) {
-  if (!(v >= 1 && v <= 9007199254740992.0 && v == std::floor(v)))
-  {
+  if (!whole_number_at_least(v, 1)) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", v);
     throw InputError(path + ": line " + std::to_string(line) + ": atom id " + buf + " is not a positive integer");

@@ -226,4 +226,14 @@ TEST(LammpsDump, CutShortAndMalformedDumpsAreRefused) {
   write_text(unmatched, "ITEM: TIMESTEP\n200\nITEM: NUMBER OF ENTRIES\n0\nITEM: BOX BOUNDS pp ff pp\n0 1\n0 1\n-0.5 0.5\n"
                         "ITEM: ENTRIES c_pp[1] c_pp[2] c_pl[1] c_pl[2] c_pl[3] c_pl[4]\n");
   expect_input_error([&] { open_snapshots(bad.string(), unmatched.string()); }, {unmatched.string(), "no timestep in common"});
+  // numbers a 64-bit integer cannot hold (fuzzing found them cast regardless: undefined)
+  const fs::path huge_step = dir / "huge_step.dump";
+  write_text(huge_step, "ITEM: TIMESTEP\n1e47\nITEM: NUMBER OF ATOMS\n0\n");
+  expect_input_error([&] { open_snapshots(huge_step.string()); }, {huge_step.string(), "line 2", "timestep", "whole number"});
+  const fs::path huge_rows = dir / "huge_rows.dump";
+  write_text(huge_rows, "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1e30\n");
+  expect_input_error([&] { open_snapshots(huge_rows.string()); }, {huge_rows.string(), "line 4", "row count", "whole number"});
+  const fs::path huge_id = dir / "huge_id.dump";
+  write_text(huge_id, std::string(kCustomHeader) + "ITEM: ATOMS id type x y z vx vy vz radius\n1.7e103 1 0 0 0 0 0 0 0.1\n2 1 0.15 0 0 0 0 0 0.1\n");
+  expect_input_error([&] { open_snapshots(huge_id.string()); }, {huge_id.string(), "atom id", "positive integer"});
 }
