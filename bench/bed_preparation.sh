@@ -5,6 +5,7 @@
 # usage: [THREADS=N] bash bench/bed_preparation.sh [WORK_DIR] [BED ...]
 #   BED: 2d_10000 (seeds 1-3), 2d_40000, 3d_50000 (seeds 1-3), 3d_250000; default all four.
 #   THREADS: crater prepare --threads (default: OpenMP's, one per core).
+#   SEEDS: the seeds of 2d_10000 and 3d_50000 (default 1-3; "2" or "2-3").
 #   REPORT_ONLY=1: prepare nothing, only write the tables from the beds already in WORK_DIR.
 # Writes WORK_DIR/table.md (the beds, one row each) and WORK_DIR/cost.md (time against N).
 set -euo pipefail
@@ -17,9 +18,9 @@ crater=$PWD/build/app/crater
 mkdir -p "$work"
 for bed in "${beds[@]}"; do
   case $bed in
-    2d_10000) scene=scenes/2d_reference_10000.toml; seeds=1-3 ;;
+    2d_10000) scene=scenes/2d_reference_10000.toml; seeds=${SEEDS:-1-3} ;;
     2d_40000) scene=scenes/2d_reference_40000.toml; seeds=1 ;;
-    3d_50000) scene=scenes/3d_reference_50000.toml; seeds=1-3 ;;
+    3d_50000) scene=scenes/3d_reference_50000.toml; seeds=${SEEDS:-1-3} ;;
     3d_250000) scene=scenes/3d_reference_250000.toml; seeds=1 ;;
     *) echo "unknown bed '$bed': 2d_10000, 2d_40000, 3d_50000 or 3d_250000" >&2; exit 2 ;;
   esac

@@ -287,7 +287,7 @@ bool settles_by_fire(const Scene& s) {
 // stops find lower states there (the 2D reference bed, seed 1: 5.2e-9 at rest against the
 // damping's 8.2e-9).
 bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, std::size_t n, double h_est, RunLog& log,
-            CheckpointState& lowest) {
+            CheckpointState& lowest, std::int64_t& steps_run) {
   const double weight = p.m_smallest * std::max(s.gravity, 1e-9);
   bool fire = settles_by_fire(s);
   e.set_local_damping(fire ? 0.0 : kAlpha);
@@ -306,6 +306,7 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
   int chunks = 0, since_best = 0;
   for (;;) {
     e.advance(chunk);
+    steps_run += chunk;
     settled += static_cast<double>(chunk) * dt;
     auto st = e.grain_motion_stats();
     const double fr = st[1] / static_cast<double>(n) / weight, fmax = st[3] / weight;
@@ -343,6 +344,168 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
   }
 }
 
+// Spheres on two contacts. A sphere touching two others can turn about the line through its
+// two contact points (rolling on both at once stretches no spring): a hinge held only by
+// gravity, a pendulum of period about 2 pi sqrt(D_p/g) (0.9 s at D_p = 0.2 m; longer as the
+// hinge tilts towards the vertical). Relaxing the whole bed cannot bring it to the bottom of
+// its swing: FIRE stops every grain whenever the bed's power turns negative, which its
+// 50000 other grains do every few hundred steps, and Cundall's damping reaches the round-off
+// floor in a few swings. What is left, a few 1e-5 of its weight, moves it 0.5 f g t^2 in the
+// check (3.7e-6 D_p at f = 3.7e-5, the 3D reference bed, seed 1). So each grain still above
+// kLooseForce after the bed settled is relaxed on its own: FIRE on the grains within
+// kLooseReach of such a grain, in an engine of the grains within kShellReach of one, the
+// others held where they are (set_mobile_grains), until the largest force on a moving grain
+// is below kLooseForce; the bed takes their new positions, spins and contact histories.
+constexpr double kLooseForce = 1e-6;   // of the grain's weight
+constexpr double kLooseReach = 1.1;    // D_max from a loose grain's centre: it and the grains it touches
+constexpr double kShellReach = 3.0;    // D_max: the held grains around them
+constexpr double kLooseSwings = 20.0;  // periods 2 pi sqrt(D_p/g) at most
+constexpr int kLooseRounds = 3;        // of relaxing them and settling the bed again
+
+// Returns false (and leaves st) when no grain is above kLooseForce.
+bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointState& st, RunLog& log) {
+  const int dim = s.dimension;
+  const std::size_t np = st.id.size();
+  const double weight_g = std::max(s.gravity, 1e-9);
+  std::vector<std::size_t> loose;
+  double largest = 0;
+  for (std::size_t k = 0; k < np; ++k) {
+    if (st.kind[k] != 0) continue;
+    double f2 = 0;
+    for (int d = 0; d < dim; ++d) f2 += st.force[k * dim + d] * st.force[k * dim + d];
+    const double f = std::sqrt(f2) / (st.mass[k] * weight_g);
+    largest = std::max(largest, f);
+    if (f > kLooseForce) loose.push_back(k);
+  }
+  if (loose.empty()) return false;
+  const double len[3] = {s.box.width, s.box.depth, 0.0};
+  const bool periodic[3] = {s.box.periodic_x, dim == 3 && s.box.periodic_y, false};
+  const auto distance2 = [&](std::size_t a, std::size_t b) {
+    double r2 = 0;
+    for (int d = 0; d < dim; ++d) {
+      double u = st.position[a * dim + d] - st.position[b * dim + d];
+      if (d < dim - 1 && periodic[d]) u -= len[d] * std::round(u / len[d]);
+      r2 += u * u;
+    }
+    return r2;
+  };
+  // 0: far, 1: held, 2: moves
+  std::vector<std::uint8_t> role(np, 0);
+  const double reach2 = std::pow(kLooseReach * p.d_max, 2), shell2 = std::pow(kShellReach * p.d_max, 2);
+  for (std::size_t k = 0; k < np; ++k) {
+    if (st.kind[k] != 0) continue;
+    for (std::size_t l : loose) {
+      const double r2 = distance2(k, l);
+      if (r2 < reach2) { role[k] = 2; break; }
+      if (r2 < shell2) role[k] = 1;
+    }
+  }
+  CheckpointState sub;
+  sub.dimension = dim;
+  sub.step = 0;
+  sub.time = 0;
+  std::vector<std::int64_t> mobile;
+  std::vector<std::uint8_t> in_sub_by_id;
+  std::int64_t top_id = 0;
+  for (auto i : st.id) top_id = std::max(top_id, i);
+  in_sub_by_id.assign(static_cast<std::size_t>(top_id) + 1, 0);
+  const int rdim = dim == 2 ? 1 : 3;
+  const bool images = st.image.size() == np * dim, refs = st.reference_position.size() == np * dim;
+  for (std::size_t k = 0; k < np; ++k) {
+    if (role[k] == 0) continue;
+    in_sub_by_id[static_cast<std::size_t>(st.id[k])] = role[k];
+    if (role[k] == 2) mobile.push_back(st.id[k]);
+    sub.id.push_back(st.id[k]);
+    sub.kind.push_back(0);
+    sub.radius.push_back(st.radius[k]);
+    sub.mass.push_back(st.mass[k]);
+    for (int d = 0; d < dim; ++d) {
+      sub.position.push_back(st.position[k * dim + d]);
+      sub.velocity.push_back(0.0);
+      sub.force.push_back(st.force[k * dim + d]);
+      if (images) sub.image.push_back(st.image[k * dim + d]);
+      if (refs) sub.reference_position.push_back(st.reference_position[k * dim + d]);
+    }
+    for (int d = 0; d < rdim; ++d) { sub.omega.push_back(0.0); sub.torque.push_back(st.torque[k * rdim + d]); }
+  }
+  const auto in_sub = [&](std::int64_t id) { return id >= 0 && id <= top_id && in_sub_by_id[static_cast<std::size_t>(id)] != 0; };
+  const auto moves = [&](std::int64_t id) { return id >= 0 && id <= top_id && in_sub_by_id[static_cast<std::size_t>(id)] == 2; };
+  for (std::size_t h = 0; h < st.history_id_i.size(); ++h) {
+    const std::int64_t i = st.history_id_i[h], j = st.history_id_j[h];
+    if (!in_sub(i) || !(j < 0 || in_sub(j))) continue;
+    sub.history_id_i.push_back(i);
+    sub.history_id_j.push_back(j);
+    for (int d = 0; d < dim; ++d) sub.history_shear.push_back(st.history_shear[h * dim + d]);
+  }
+  auto e = restored_scene_engine(s, p, sub, false);
+  e->set_mobile_grains(mobile);
+  e->set_local_damping(0.0);
+  e->set_fire_relaxation(true);
+  const std::size_t ns = sub.id.size();
+  // the largest |F|/(m g) of a moving grain, forces evaluated at rest
+  const auto largest_moving = [&](Engine& en) {
+    en.freeze_grains();
+    en.setup();
+    const CheckpointState c = en.checkpoint();
+    double worst = 0;
+    for (std::size_t k = 0; k < c.id.size(); ++k) {
+      if (c.kind[k] != 0 || !moves(c.id[k])) continue;
+      double f2 = 0;
+      for (int d = 0; d < dim; ++d) f2 += c.force[k * dim + d] * c.force[k * dim + d];
+      worst = std::max(worst, std::sqrt(f2) / (c.mass[k] * weight_g));
+    }
+    en.set_mobile_grains(mobile);  // the held grains' forces of setup() would move them in the next step
+    return worst;
+  };
+  const double swing = 2.0 * M_PI * std::sqrt(p.d_p / weight_g);
+  const std::int64_t chunk = 2000, limit = static_cast<std::int64_t>(kLooseSwings * swing / p.dt);
+  std::int64_t steps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double now = largest_moving(*e);
+  while (now > kLooseForce && steps < limit) {
+    e->set_fire_relaxation(true);
+    e->advance(chunk);
+    steps += chunk;
+    now = largest_moving(*e);
+  }
+  const CheckpointState done = e->checkpoint();
+  log.printf("settle: %zu grains above %.3g of their weight (largest %.3g): FIRE on the %zu grains within %.3g D_max of them, "
+             "the %zu around them held, %lld steps (%.3g s simulated, %.1f s): largest on a moving grain %.3g",
+             loose.size(), kLooseForce, largest, mobile.size(), kLooseReach, ns - mobile.size(), static_cast<long long>(steps),
+             static_cast<double>(steps) * p.dt, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), now);
+  // the bed with the moved grains' state and every contact history of theirs
+  CheckpointState& out = st;
+  const std::vector<std::int64_t> old_i = std::move(st.history_id_i), old_j = std::move(st.history_id_j);
+  const std::vector<double> old_shear = std::move(st.history_shear);
+  std::vector<std::size_t> at(static_cast<std::size_t>(top_id) + 1, np);
+  for (std::size_t k = 0; k < np; ++k) at[static_cast<std::size_t>(st.id[k])] = k;
+  for (std::size_t q = 0; q < done.id.size(); ++q) {
+    if (done.kind[q] != 0 || !moves(done.id[q])) continue;
+    const std::size_t k = at[static_cast<std::size_t>(done.id[q])];
+    for (int d = 0; d < dim; ++d) {
+      out.position[k * dim + d] = done.position[q * dim + d];
+      out.velocity[k * dim + d] = 0.0;
+      out.force[k * dim + d] = done.force[q * dim + d];
+      if (images && done.image.size() == done.id.size() * dim) out.image[k * dim + d] = done.image[q * dim + d];
+    }
+    for (int d = 0; d < rdim; ++d) { out.omega[k * rdim + d] = 0.0; out.torque[k * rdim + d] = done.torque[q * rdim + d]; }
+  }
+  out.history_id_i.clear(); out.history_id_j.clear(); out.history_shear.clear();
+  const auto keep = [&](std::int64_t i, std::int64_t j, const double* shear) {
+    out.history_id_i.push_back(i);
+    out.history_id_j.push_back(j);
+    out.history_shear.insert(out.history_shear.end(), shear, shear + dim);
+  };
+  for (std::size_t h = 0; h < old_i.size(); ++h)
+    if (!moves(old_i[h]) && !moves(old_j[h])) keep(old_i[h], old_j[h], &old_shear[h * dim]);
+  for (std::size_t h = 0; h < done.history_id_i.size(); ++h)
+    if (moves(done.history_id_i[h]) || moves(done.history_id_j[h]))
+      keep(done.history_id_i[h], done.history_id_j[h], &done.history_shear[h * dim]);
+  out.list_position.clear();  // the lists are built afresh from the new positions
+  out.damping_id_i.clear(); out.damping_id_j.clear(); out.damping_pending.clear();
+  return true;
+}
+
 }  // namespace
 
 std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, RunLog& log, BedReport& rep) {
@@ -356,7 +519,15 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   std::unique_ptr<Engine> e = s.bed.source == BedSource::pack ? pack_grains(s, p, law, all, s.bed.packing_fraction, log, t0)
                                                               : pour_layers(s, p, law, all, log, t0);
   CheckpointState settled;
-  rep.at_round_off_floor = settle(s, p, law.p.dt, *e, n, h_est, log, settled);
+  std::int64_t steps_run = e->step();  // the pouring's
+  rep.at_round_off_floor = settle(s, p, law.p.dt, *e, n, h_est, log, settled, steps_run);
+  // the grains on a hinge relaxed on their own, then the bed around them settled again (the
+  // held grains took up the moved ones' change of force: 1e-2 of a weight in the 3D
+  // reference bed, which a few thousand steps of the whole bed remove)
+  for (int round = 0; round < kLooseRounds && relax_loose_grains(law.scene, law.p, settled, log); ++round) {
+    e = restored_scene_engine(law.scene, law.p, settled, false);
+    rep.at_round_off_floor = settle(s, p, law.p.dt, *e, n, h_est, log, settled, steps_run);
+  }
   // The run's dt and the scene's friction from here on. The bed at rest under the real law:
   // every grain stopped and the forces evaluated afresh (no dashpot of the last step's
   // velocities in them); the mean |F|/(m g) of that.
@@ -370,6 +541,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   const double relaxed = stop_and_weigh(*e);
   CheckpointState lowest = e->checkpoint();
   e->advance(2000);
+  steps_run += 2000;
   // The settled state or 2000 steps of the real law from it: the lower (the settled one in the
   // packed test beds: 1.8e-9 against 1.5e-8 in 2D, 8.3e-10 against 8.2e-9 in 3D).
   if (const double after = stop_and_weigh(*e); after <= kSettleTarget || after <= relaxed) {
@@ -423,7 +595,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   rep.kinetic_energy = e->energy().kinetic_translation + e->energy().kinetic_rotation;
   rep.max_check_move_over_dp = worst / p.d_p;
   rep.check_steps = check;
-  rep.steps = e->step();
+  rep.steps = steps_run;
   double h, pf;
   measure_bed(s, before, h, pf);
   rep.height_over_dp = h / p.d_p;

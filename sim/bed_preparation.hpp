@@ -28,7 +28,7 @@ struct BedReport {
   std::int64_t check_worst_id = -1;
   double check_worst_height = 0;
   int check_worst_contacts = 0;
-  std::int64_t steps = 0;           // pour + settle steps
+  std::int64_t steps = 0;           // steps of the whole bed run: pour, settle (every round), 2000 of the real law; not the check's
   double seconds = 0;               // computer time
   Snapshot bed;                     // the bed handed on, with its contacts
 };

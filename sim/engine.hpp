@@ -78,6 +78,10 @@ class Engine {
   // turns negative every grain and spin is stopped. It ends in the same static packings as
   // damped dynamics, in far fewer steps when the bed creeps.
   virtual void set_fire_relaxation(bool on) = 0;
+  // Bed preparation only: only the grains of these ids move, every other stays where it is
+  // (now and after each step its velocity, spin, force and torque are zeroed:
+  // snapshots and checkpoints then show it with no force). Empty: every grain moves (the default).
+  virtual void set_mobile_grains(const std::vector<std::int64_t>& ids) = 0;
   // Largest grain speed (m/s), the sums of |F| and |torque|/r over grains (N), the largest |F| (N).
   virtual std::array<double, 4> grain_motion_stats() const = 0;
 

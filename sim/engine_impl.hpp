@@ -206,6 +206,16 @@ class EngineImpl final : public Engine {
     fire_.alpha = FireState::kAlphaStart;
     fire_.positive_steps = 0;
   }
+  void set_mobile_grains(const std::vector<std::int64_t>& ids) override {
+    mobile_by_id_.clear();
+    if (ids.empty()) return;
+    std::int64_t top = 0;
+    for (auto i : id_) top = std::max(top, i);
+    mobile_by_id_.assign(static_cast<std::size_t>(top) + 1, 0);
+    for (auto i : ids)
+      if (i >= 0 && i <= top) mobile_by_id_[static_cast<std::size_t>(i)] = 1;
+    hold_immobile_grains();
+  }
   void scale_grain_velocities(double s) override {
     for (int d = 0; d < Dim; ++d) for (auto& x : v_[d]) x *= s;
     for (int d = 0; d < R; ++d) for (auto& x : w_[d]) x *= s;
@@ -320,7 +330,7 @@ class EngineImpl final : public Engine {
     }
     compute_forces(true, gravity_in_kick);
 
-    if (more && !ledger_on() && !fire_.on) {
+    if (more && !ledger_on() && !fire_.on && mobile_by_id_.empty()) {
       kick_pending_ = true;
       kick_gravity_ = gravity_in_kick;
     } else if (gravity_in_kick) kick<true>();
@@ -332,7 +342,19 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < R; ++d) body_.w[d] += dtirotate * body_.t[d];
     }
     if (ledger_on()) account_damping();
+    if (!mobile_by_id_.empty()) hold_immobile_grains();
     if (fire_.on) fire_mix();
+  }
+
+  // A held grain's velocity, spin, force and torque are zeroed at the end of each step: the
+  // next step's first half kick then leaves it where it is, and FIRE's sums do not see it.
+  void hold_immobile_grains() {
+#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
+    for (std::size_t i = 0; i < n_; ++i)
+      if (!mobile_by_id_[static_cast<std::size_t>(id_[i])]) {
+        for (int d = 0; d < Dim; ++d) v_[d][i] = f_[d][i] = 0.0;
+        for (int d = 0; d < R; ++d) w_[d][i] = t_[d][i] = 0.0;
+      }
   }
 
   // The second half kick one_step left to the next step, done now: the same operations as
@@ -2581,6 +2603,7 @@ class EngineImpl final : public Engine {
   double time_ = 0;
   std::int64_t clock_origin_ = 0;  // step at which time() was 0
   double local_damping_ = 0.0;
+  std::vector<std::uint8_t> mobile_by_id_;  // set_mobile_grains: 1 for a grain that moves, by id
   FireState fire_;
 };
 
