@@ -42,8 +42,12 @@ rows, cost = [], {}
 for bed in beds:
     for t in sorted(glob.glob(f"{work}/{bed}/seed-*.time")):
         d = t[:-5]
-        wall, user, sys_, rss = open(t).read().split()[-4:]
+        times = open(t).read().split()
         reports = glob.glob(f"{d}/beds.csv")
+        if len(times) < 4:  # the timed process was stopped from outside
+            rows.append(f"| {bed} | {os.path.basename(d)} | stopped before the end: see {d} | | | | | | | | | |")
+            continue
+        wall, user, sys_, rss = times[-4:]
         if not reports:
             rows.append(f"| {bed} | {os.path.basename(d)} | failed: see {d} | | | | | | | | | |")
             continue
