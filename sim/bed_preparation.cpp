@@ -367,13 +367,17 @@ bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointSt
   const int dim = s.dimension;
   const std::size_t np = st.id.size();
   const double weight_g = std::max(s.gravity, 1e-9);
+  // |F|/(m g) of particle k of a state
+  const auto force_ratio = [&](const CheckpointState& c, std::size_t k) {
+    double f2 = 0;
+    for (int d = 0; d < dim; ++d) f2 += c.force[k * dim + d] * c.force[k * dim + d];
+    return std::sqrt(f2) / (c.mass[k] * weight_g);
+  };
   std::vector<std::size_t> loose;
   double largest = 0;
   for (std::size_t k = 0; k < np; ++k) {
     if (st.kind[k] != 0) continue;
-    double f2 = 0;
-    for (int d = 0; d < dim; ++d) f2 += st.force[k * dim + d] * st.force[k * dim + d];
-    const double f = std::sqrt(f2) / (st.mass[k] * weight_g);
+    const double f = force_ratio(st, k);
     largest = std::max(largest, f);
     if (f > kLooseForce) loose.push_back(k);
   }
@@ -402,8 +406,6 @@ bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointSt
   }
   CheckpointState sub;
   sub.dimension = dim;
-  sub.step = 0;
-  sub.time = 0;
   std::vector<std::int64_t> mobile;
   std::vector<std::uint8_t> in_sub_by_id;
   std::int64_t top_id = 0;
@@ -440,7 +442,6 @@ bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointSt
   auto e = restored_scene_engine(s, p, sub, false);
   e->set_mobile_grains(mobile);
   e->set_local_damping(0.0);
-  e->set_fire_relaxation(true);
   const std::size_t ns = sub.id.size();
   // the largest |F|/(m g) of a moving grain, forces evaluated at rest
   const auto largest_moving = [&](Engine& en) {
@@ -448,12 +449,8 @@ bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointSt
     en.setup();
     const CheckpointState c = en.checkpoint();
     double worst = 0;
-    for (std::size_t k = 0; k < c.id.size(); ++k) {
-      if (c.kind[k] != 0 || !moves(c.id[k])) continue;
-      double f2 = 0;
-      for (int d = 0; d < dim; ++d) f2 += c.force[k * dim + d] * c.force[k * dim + d];
-      worst = std::max(worst, std::sqrt(f2) / (c.mass[k] * weight_g));
-    }
+    for (std::size_t k = 0; k < c.id.size(); ++k)
+      if (c.kind[k] == 0 && moves(c.id[k])) worst = std::max(worst, force_ratio(c, k));
     en.set_mobile_grains(mobile);  // the held grains' forces of setup() would move them in the next step
     return worst;
   };
@@ -463,7 +460,7 @@ bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointSt
   const auto t0 = std::chrono::steady_clock::now();
   double now = largest_moving(*e);
   while (now > kLooseForce && steps < limit) {
-    e->set_fire_relaxation(true);
+    e->set_fire_relaxation(true);  // afresh from the stopped grains
     e->advance(chunk);
     steps += chunk;
     now = largest_moving(*e);
