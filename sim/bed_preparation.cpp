@@ -86,6 +86,12 @@ constexpr int kFloorPatience = 10;
 // f m g moves 0.5 f g t^2 in the check's 10000 steps at t_col/50 (t = 0.064 s), 1e-6 D_p at
 // f = 1e-5.
 constexpr double kLargestForce = 1e-5;
+// Near rest (a mean |F|/(m g) below this) a bed under Cundall's damping whose mean stops
+// falling (no new lowest by kFloorGain in kFloorPatience chunks) goes on under FIRE: the
+// damping scales forces, so a sphere rolling freely (no force, no torque: on the bottom wall
+// or in a groove) keeps its speed for ever. The 3D 250000 bed at the study's parameters: mean
+// 4.5e-7 from 4.1 s to 7.2 s of settling, one sphere at a steady 5.27e-3 m/s for 2 s.
+constexpr double kPlateauWatch = 1e-5;
 
 // Cundall local damping used while pouring and settling (0.7: falling grains still
 // accelerate at 0.3 g, ringing dies within a few periods).
@@ -301,9 +307,9 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
              "= %.3g, until it stops falling (no better state by a factor %.2g in %lld steps; the best is kept)",
              fire ? "FIRE" : "Cundall's local damping (0.7), FIRE from the floor on", kSettleTarget, kLargestForce,
              floor_ratio, kFloorGain, static_cast<long long>(kFloorPatience * chunk));
-  double settled = 0, best = INFINITY;
+  double settled = 0, best = INFINITY, damped_best = INFINITY;
   bool best_whole = false;
-  int chunks = 0, since_best = 0;
+  int chunks = 0, since_best = 0, since_damped_best = 0;
   for (;;) {
     e.advance(chunk);
     steps_run += chunk;
@@ -324,6 +330,18 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
       e.set_local_damping(0.0);
       e.set_fire_relaxation(true);
       log.printf("settle: below the floor at t = %.4g s (mean |F|/(m g) = %.3g, largest %.3g); FIRE from here", settled, fr, fmax);
+    } else if (!fire && fr < kPlateauWatch) {
+      if (fr < kFloorGain * damped_best) {
+        damped_best = fr;
+        since_damped_best = 0;
+      } else if (++since_damped_best >= kFloorPatience) {
+        fire = true;
+        e.set_local_damping(0.0);
+        e.set_fire_relaxation(true);
+        log.printf("settle: the damped mean stopped falling at t = %.4g s (mean |F|/(m g) = %.3g, no new lowest by a factor %.2g "
+                   "in %lld steps, largest %.3g, largest speed %.3g m/s); FIRE from here",
+                   settled, fr, kFloorGain, static_cast<long long>(kFloorPatience * chunk), fmax, st[0]);
+      }
     }
     if (fr < floor_ratio && (whole > best_whole || (whole == best_whole && fr < best))) {
       if (whole > best_whole || fr < kFloorGain * best) since_best = 0;

@@ -539,22 +539,23 @@ class EngineImpl final : public Engine {
     throw RunError(buf);
   }
 
-  // The box as per-axis bounds: a grain is outside along d when x < lo - r or
-  // x > hi + top_r r (above the top or through the floor, or beyond a side wall); a periodic
-  // axis has infinite bounds (no walls), and only the vertical's top ignores the radius.
-  // One form for the threaded position update (kick_and_drift) and for check_box, which
-  // then finds the first such grain and stops the run naming it.
+  // The box as per-axis bounds: a grain is outside along d when x < lo - r or x > hi + r,
+  // wholly through the bottom wall or a side wall. A periodic axis has infinite bounds, and
+  // so has the top: it is open (grains splashed above it fly on under gravity and still
+  // collide, binned in the top row of cells), as a LAMMPS box shrink-wrapped upward; the box
+  // height only sizes the cell grid. One form for the threaded position update
+  // (kick_and_drift) and for check_box, which then names the first such grain and stops.
   struct BoxBounds {
-    double lo[3], hi[3], top_r[3];
-    bool outside(int d, double x, double r) const { return (x < lo[d] - r) | (x > hi[d] + top_r[d] * r); }
+    double lo[3], hi[3];
+    bool outside(int d, double x, double r) const { return (x < lo[d] - r) | (x > hi[d] + r); }
   };
   BoxBounds box_bounds() const {
     BoxBounds b{};
+    constexpr double inf = std::numeric_limits<double>::infinity();
     for (int d = 0; d < Dim; ++d) {
-      const bool open = d == V || !periodic_[d];
-      b.lo[d] = open ? lo_[d] : -std::numeric_limits<double>::infinity();
-      b.hi[d] = open ? hi_[d] : std::numeric_limits<double>::infinity();
-      b.top_r[d] = d == V ? 0.0 : 1.0;
+      const bool walled = d == V || !periodic_[d];
+      b.lo[d] = walled ? lo_[d] : -inf;
+      b.hi[d] = walled && d != V ? hi_[d] : inf;
     }
     return b;
   }
@@ -569,10 +570,10 @@ class EngineImpl final : public Engine {
           static const char* axis = "xyz";
           char buf[512];
           std::snprintf(buf, sizeof buf,
-                        "step %lld: grain id %lld left the box (%c = %.6g m, box %.6g to %.6g m); raise [box] %s or "
-                        "lower the impact speed or dt",
-                        static_cast<long long>(step_), static_cast<long long>(id_[i]), axis[d], x, lo_[d], hi_[d],
-                        d == V ? "height" : "width");
+                        "step %lld: grain id %lld passed through the %s (%c = %.6g m, box %.6g to %.6g m): the contact "
+                        "did not hold it; lower the impact speed or dt (dt_over_tcol)",
+                        static_cast<long long>(step_), static_cast<long long>(id_[i]),
+                        d == V ? "bottom wall" : "side wall", axis[d], x, lo_[d], hi_[d]);
           throw RunError(buf);
         }
       }

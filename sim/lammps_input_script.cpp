@@ -26,7 +26,7 @@ std::string lammps_setup_commands(const LammpsPhysics& ph, bool multi) {
   std::ostringstream o;
   o << "units si\ndimension " << ph.dimension << "\natom_style sphere\n";
   // 2D: z is periodic (LAMMPS requires it); the vertical is fixed, with the wall at its bottom
-  o << "boundary " << (c.periodic[0] ? "p" : "f") << " " << (d2 ? "f" : (c.periodic[1] ? "p" : "f")) << " " << (d2 ? "p" : "f")
+  o << "boundary " << (c.periodic[0] ? "p" : "f") << " " << (d2 ? "fm" : (c.periodic[1] ? "p" : "f")) << " " << (d2 ? "p" : "fm")
     << "\n";
   // neighbor before comm_modify: LAMMPS checks that mode multi has multi neighbour lists
   o << "neighbor " << x(c.skin) << (multi ? " multi" : " bin") << "\nneigh_modify delay 0 every 1 check yes\n";

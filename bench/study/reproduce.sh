@@ -1,37 +1,40 @@
 #!/usr/bin/env bash
-# The study's campaign (docs/REPRODUCTION.md): one command per figure.
+# The study's campaign on its own parameters (docs/REPRODUCTION.md): one command per figure.
 #
 #   bash bench/study/reproduce.sh FIGURE [OUT]      (OUT default: study-runs/)
 #
+# Every impact runs to rest: the intruder slower than 0.05 m/s for 50 t_col (the scenes'
+# [intruder] rest_speed; max_time = 5 s only bounds a run, and a run that reaches it says
+# "stopped (limit)" in its summary). Rerunning a figure skips the finished runs and goes on
+# with a stopped or killed one from its checkpoint (crater sweep --resume).
+#
 # FIGURE:
-#   peak-force-2d  8 speeds V0/V_a 0.008 .. 0.25 on the 2D reference bed (10000 disks),
-#                  with frames: Fig. 2(a),(c),(e),(f), 3(a),(b), 4, 5(a); OUT/2d_10000/
-#   anisotropy-2d  the study's B = 0.2 and 0.5 on the 2D reference bed, frames every 10 steps
-#                  for 60 ms: Fig. 4; OUT/2d_10000_anisotropy/
-#   size-2d        3 speeds on the 2D 40000-disk bed: the size check of Fig. 2(c); OUT/2d_40000/
-#   stiff-2d       3 speeds on a 2D bed with k_n ten times larger: the stiffness check of
+#   peak-force-2d  11 speeds V0/V_a 0.0025 (the study's B = 0.01) .. 0.25 on the 2D 10000-disk
+#                  bed, seeds 1-3 (frames for seed 1): Fig. 2(a),(c),(e),(f), 3(a),(b), 5(a);
+#                  OUT/2d_10000/seed_K/
+#   anisotropy-2d  the study's B = 0.01, 0.1, 0.2 and 0.5 on the seed-1 bed, frames every
+#                  25 steps (t_col/2) for the first 60 ms: Fig. 4; OUT/2d_10000_anisotropy/
+#   size-2d        4 speeds on the 2D 40000-disk bed: the size check of Fig. 2(c); OUT/2d_40000/
+#   stiff-2d       4 speeds on a 2D bed with k_n ten times larger: the stiffness check of
 #                  Fig. 2(c); OUT/2d_10000_stiff/
-#   peak-force-3d  6 speeds V0/V_a 0.008 .. 0.13 on the 3D reference bed (50000 spheres),
-#                  each stopped at 0.2 s: Fig. 2(b),(d), 3(c),(d), 5(b); OUT/3d_50000/
-#   size-3d        4 speeds on a 3D bed of 100000 spheres (42 D x 42 D): the size check of
-#                  Fig. 2(d); OUT/3d_100000/
-#   trajectories-3d  V0/V_a = 0.008 and 0.03 on the 3D reference bed until the intruder
-#                  rests (or 0.8 s): Fig. 2(b) inset; OUT/3d_50000_rest/
+#   peak-force-3d  8 speeds V0/V_a 0.008 .. 0.25 on the 3D 50000-sphere bed, seeds 1-3:
+#                  Fig. 2(b),(d), 3(c),(d), 5(b); OUT/3d_50000/seed_K/
+#   size-3d        4 speeds on the 3D 250000-sphere bed: the size check of Fig. 2(d);
+#                  OUT/3d_250000/
 #   hertz-3d       5 speeds on a 3D Hertzian bed of 20000 spheres: the law check of Fig. 2(d);
 #                  OUT/3d_hertz_20000/
-#   videos         crater render --supplemental of the 2D runs at V0/V_a = 0.03 and 0.12
-#                  (the study's supplemental videos); OUT/2d_10000/v0va_*/videos/supplemental/
-#   videos-3d      the 3D reference impact at V0/V_a = 0.03 with frames, its supplemental
-#                  videos (whole bed) and a force-chain still of a 4 D slab through the
-#                  intruder's axis; OUT/3d_50000_frames/
+#   videos         the study's supplemental set, 1920x1080 H.264: 1 the pulse in the 40000-disk
+#                  bed (B = 0.1, frames every 10 steps for 40 ms), 2-3 force chains at B = 0.01
+#                  and 0.1, 4 the displacement near the bottom, 5-6 velocity at low and high
+#                  speed (from peak-force-2d's seed-1 runs); OUT/videos/
 #   claims         every claim's numbers from the sweeps above (bench/study/claims.py),
 #                  into OUT/claims.txt
 #   all            all of the above, in this order
 #
-# Each sweep prepares its bed on first use and caches it (~/.cache/crater/beds), runs the
-# impacts (crater sweep: both cores), then `crater analyze` writes the tables and plots
-# into SWEEP/plots/ and RUN/plots/. The run times on the 2-core development machine are in
-# docs/REPRODUCTION.md.
+# Each sweep prepares its bed on first use and caches it (~/.cache/crater/beds, or
+# CRATER_BED_CACHE), runs the impacts (crater sweep: both cores), then `crater analyze`
+# writes the tables and plots into SWEEP/plots/ and RUN/plots/ (with several seeds, pooled
+# over the beds into OUT/NAME/plots/). The wall time of each figure goes to OUT/run_times.txt.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -40,24 +43,21 @@ out=${2:-study-runs}
 crater=${CRATER:-$root/build/app/crater}   # CRATER: another build of crater
 unset DISPLAY
 
-usage() { sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ -n "$figure" ]] || usage
-case "$figure" in
-  peak-force-2d|anisotropy-2d|size-2d|stiff-2d|peak-force-3d|size-3d|trajectories-3d|hertz-3d|videos|videos-3d|claims|all) ;;
-  *) echo "reproduce.sh: unknown figure '$figure' (peak-force-2d, anisotropy-2d, size-2d, stiff-2d, peak-force-3d, size-3d, trajectories-3d, hertz-3d, videos, videos-3d, claims, all)" >&2; exit 2 ;;
+figures="peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d size-3d hertz-3d videos claims"
+case " $figures all " in
+  *" $figure "*) ;;
+  *) echo "reproduce.sh: unknown figure '$figure' (${figures// /, }, all)" >&2; exit 2 ;;
 esac
 
 if [[ -z "${CRATER:-}" ]]; then bash "$root/scripts/build.sh"; fi
 mkdir -p "$out"
 
-sweep() {  # scene (in bench/study, or a path) name speeds
-  local scene=$1 name=$2 speeds=$3
-  local t0=$SECONDS
-  [[ -f "$scene" ]] || scene="$here/$scene"
-  "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$out/$name" || echo "crater sweep $name: some speeds failed (see $out/$name/log.txt)"
-  "$crater" analyze "$out/$name" --depth-count 7   # the study plots a + g at seven depths
-  echo "$name: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt"
-}
+# The speeds of the study's figures, V0/V_a (B = 3.937 V0/V_a for the Hooke law)
+speeds_2d=0.0025,0.008,0.015,0.03,0.04,0.05,0.06,0.08,0.12,0.18,0.25
+speeds_3d=0.008,0.015,0.03,0.05,0.08,0.12,0.18,0.25
+speeds_check=0.008,0.03,0.08,0.25
 
 variant() {  # parent name "what it changes" sed-expressions...: OUT/scenes/NAME.toml
   local parent=$1 name=$2 what=$3; shift 3
@@ -67,47 +67,81 @@ variant() {  # parent name "what it changes" sed-expressions...: OUT/scenes/NAME
   echo "$out/scenes/$name.toml"
 }
 
+run_sweep() {  # scene speeds dir: a new sweep, or the rest of a stopped one
+  local scene=$1 speeds=$2 dir=$3
+  if [[ -f "$dir/sweep_plan.txt" ]]; then
+    if [[ -f "$dir/sweep.csv" ]] && [[ -z "$(find "$dir" -mindepth 2 -maxdepth 2 -name FAILED)" ]] &&
+       [[ $(find "$dir" -mindepth 2 -maxdepth 2 -name summary.csv | wc -l) -eq $(tr ',' '\n' <<< "$speeds" | wc -l) ]]; then
+      echo "$dir: every run finished (kept)"
+      return 0
+    fi
+    "$crater" sweep --resume "$dir" || echo "crater sweep --resume $dir: some speeds failed (see their FAILED)"
+  else
+    "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$dir" || echo "crater sweep $dir: some speeds failed (see their FAILED)"
+  fi
+}
+
+sweep() {  # scene (in bench/study, or a path) name speeds
+  local scene=$1 name=$2 speeds=$3 t0=$SECONDS
+  [[ -f "$scene" ]] || scene="$here/$scene"
+  run_sweep "$scene" "$speeds" "$out/$name"
+  "$crater" analyze "$out/$name" --depth-count 7   # the study plots a + g at seven depths
+  echo "$name: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt"
+}
+
+realisations() {  # scene name speeds seeds: one sweep per bed seed, pooled
+  local scene=$1 name=$2 speeds=$3 seeds=$4 t0=$SECONDS
+  for k in $seeds; do
+    local edits=(-e "s/^seed = 1$/seed = $k/" -e "s/^name = \"\\(.*\\)\"/name = \"\\1, bed seed $k\"/")
+    # frames only on the seed-1 bed: the videos and the frame measures read them
+    [[ $k == 1 ]] || edits+=(-e '/^hdf5_interval/d')
+    run_sweep "$(variant "$scene" "${name}_seed_$k" "the bed of seed $k" "${edits[@]}")" "$speeds" "$out/$name/seed_$k"
+  done
+  "$crater" analyze "$out/$name" --realisations --depth-count 7
+  echo "$name: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt"
+}
+
 case "$figure" in
-  peak-force-2d) sweep 2d_10000.toml 2d_10000 0.008,0.015,0.03,0.05,0.08,0.12,0.18,0.25 ;;
+  peak-force-2d) realisations 2d_10000.toml 2d_10000 "$speeds_2d" "1 2 3" ;;
   anisotropy-2d)
-    # frames every 10 steps (0.36 ms) for the first 60 ms, to resolve the a_n peak against the force peak
-    sweep "$(variant 2d_10000.toml 2d_10000_anisotropy "run.h5 every 10 steps, 60 ms" -e 's/^hdf5_interval = 100/hdf5_interval = 10/' \
-      -e 's/^v0_over_va = 0.03$/v0_over_va = 0.03\nmax_time = 0.06/' -e 's/^name = .*/name = "2D reference, 10000 disks, anisotropy frames"/')" \
-      2d_10000_anisotropy 0.051,0.127 ;;
-  size-2d) sweep 2d_40000.toml 2d_40000 0.015,0.03,0.08 ;;
+    # B = 0.01, 0.1, 0.2, 0.5; frames every 25 steps (t_col/2) for the first 60 ms
+    sweep "$(variant 2d_10000.toml 2d_10000_anisotropy "run.h5 every 25 steps, 60 ms" -e 's/^hdf5_interval = 100/hdf5_interval = 25/' \
+      -e 's/^max_time = 5.0 .*/max_time = 0.06/' -e 's/^name = .*/name = "2D reference, 10000 disks, anisotropy frames"/')" \
+      2d_10000_anisotropy 0.00254,0.0254,0.0508,0.127 ;;
+  size-2d) sweep 2d_40000.toml 2d_40000 "$speeds_check" ;;
   stiff-2d)
-    # k_n ten times larger: V_a = 3878 m/s, dt sqrt(10) times shorter, its own bed, no frames
+    # k_n ten times larger: V_a = 3873 m/s, dt sqrt(10) times shorter, its own bed, no frames
     sweep "$(variant 2d_10000.toml 2d_10000_stiff "k_n = 2e6 N/m, no frames" -e 's/^k_n = 2.0e5/k_n = 2.0e6/' -e '/^hdf5_interval/d' \
-      -e 's/^name = .*/name = "2D stiff, 10000 disks, k_n = 2e6 N\/m"/')" 2d_10000_stiff 0.015,0.03,0.08 ;;
-  peak-force-3d) sweep 3d_50000.toml 3d_50000 0.008,0.015,0.03,0.05,0.08,0.13 ;;
-  size-3d) sweep 3d_100000.toml 3d_100000 0.008,0.03,0.08,0.13 ;;
-  trajectories-3d)
-    # until the intruder rests (or 0.8 s): the slow impacts still move at 3d_50000's 0.2 s
-    sweep "$(variant 3d_50000.toml 3d_50000_rest "run to rest or 0.8 s" -e 's/^max_time = 0.2$/max_time = 0.8/' \
-      -e 's/^name = .*/name = "3D reference, 50000 spheres, to rest"/')" 3d_50000_rest 0.008,0.03 ;;
-  hertz-3d) sweep 3d_hertz_20000.toml 3d_hertz_20000 0.008,0.015,0.03,0.06,0.13 ;;
+      -e 's/^name = .*/name = "2D stiff, 10000 disks, k_n = 2e6 N\/m"/')" 2d_10000_stiff "$speeds_check" ;;
+  peak-force-3d) realisations 3d_50000.toml 3d_50000 "$speeds_3d" "1 2 3" ;;
+  size-3d) sweep 3d_250000.toml 3d_250000 "$speeds_check" ;;
+  hertz-3d) sweep 3d_hertz_20000.toml 3d_hertz_20000 0.008,0.015,0.03,0.08,0.25 ;;
   videos)
-    for r in "$out"/2d_10000/v0va_0.0300 "$out"/2d_10000/v0va_0.1200; do
+    t0=$SECONDS
+    # 1: the pulse through the 40000-disk bed at B = 0.1, frames every 10 steps for 40 ms
+    run_sweep "$(variant 2d_40000.toml 2d_40000_pulse "run.h5 every 10 steps, 40 ms" \
+      -e 's/^interval = 10$/interval = 10\nhdf5_interval = 10/' -e 's/^max_time = 5.0 .*/max_time = 0.04/' \
+      -e 's/^name = .*/name = "2D reference, 40000 disks, pulse frames"/')" 0.0254 "$out/2d_40000_pulse"
+    mkdir -p "$out/videos"
+    for r in "$out/2d_40000_pulse/v0va_0.0254" "$out/2d_10000/seed_1/v0va_0.0025" "$out/2d_10000/seed_1/v0va_0.0300" \
+             "$out/2d_10000/seed_1/v0va_0.2500"; do
       [[ -f "$r/run.h5" ]] || { echo "videos: $r/run.h5 missing; run peak-force-2d first" >&2; exit 1; }
-      "$crater" render "$r" --supplemental "$r"
-    done ;;
-  videos-3d)
-    sweep "$(variant 3d_50000.toml 3d_50000_frames "run.h5 every 100 steps" -e 's/^interval = 10$/interval = 10\nhdf5_interval = 100/' \
-      -e 's/^name = .*/name = "3D reference, 50000 spheres, frames"/')" 3d_50000_frames 0.03
-    "$crater" render "$out/3d_50000_frames/v0va_0.0300" --supplemental "$out/3d_50000_frames/v0va_0.0300"
-    "$crater" render "$out/3d_50000_frames/v0va_0.0300" --view force-chains --slab 4 --still 4 --size 1280x720 \
-      -o "$out/3d_50000_frames/force-chains_slab_14ms.png" ;;
+      "$crater" render "$r" --supplemental "$out/videos/$(basename "$(dirname "$r")")_$(basename "$r")"
+    done
+    echo "videos: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt" ;;
   claims)
     sweeps=()
-    for s in 2d_10000 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000 3d_100000 3d_50000_rest 3d_hertz_20000; do [[ -f "$out/$s/sweep.csv" ]] && sweeps+=("$out/$s"); done
+    for s in 2d_10000/seed_1 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000/seed_1 3d_250000 3d_hertz_20000; do
+      [[ -f "$out/$s/sweep.csv" ]] && sweeps+=("$out/$s")
+    done
     [[ ${#sweeps[@]} -gt 0 ]] || { echo "claims: no sweep in $out yet" >&2; exit 1; }
     {
       python3 "$here/claims.py" "${sweeps[@]}"
-      for group in "2d_10000 2d_40000 2d_10000_stiff" "3d_50000 3d_100000" "3d_50000 3d_hertz_20000"; do
+      for group in "2d_10000/seed_1 2d_40000 2d_10000_stiff" "3d_50000/seed_1 3d_250000" "3d_50000/seed_1 3d_hertz_20000"; do
         g=()
         for s in $group; do [[ -f "$out/$s/sweep.csv" ]] && g+=("$out/$s"); done
         if [[ ${#g[@]} -gt 1 ]]; then python3 "$here/claims.py" --together "${g[@]}"; fi
       done
     } | tee "$out/claims.txt" ;;
-  all) for f in peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d size-3d trajectories-3d hertz-3d videos videos-3d claims; do bash "$0" "$f" "$out"; done ;;
+  all) for f in $figures; do bash "$0" "$f" "$out"; done ;;
 esac

@@ -1,5 +1,5 @@
 // Guards (docs/engine.md): a run never continues past NaN, a runaway overlap or a grain
-// leaving the box. Each stops with a RunError that names the step, the particle and what
+// through a wall. Each stops with a RunError that names the step, the particle and what
 // to change; the largest overlap seen is kept for the report.
 #include <gtest/gtest.h>
 
@@ -72,19 +72,51 @@ TEST(Guards, TimeStepPastTheStableLimitStopsWithoutNaN) {
   expect_contains(msg, "step ");
 }
 
-// A grain thrown upward faster than the box is tall: the run stops when it passes the top,
-// naming the grain, the axis and the key to raise.
-TEST(Guards, GrainLeavingTheBoxIsNamed) {
+// The top of the box is open (docs/engine.md): two grains thrown upward past it, closing
+// on each other horizontally, meet near their apex 3 m above the top, bounce (binned in the
+// top row of cells, the contact is found) and fall back on the parabola they left on.
+TEST(Guards, GrainsAboveTheOpenTopFlyOnAndStillCollide) {
+  const double r = 0.1, m = sphere_mass(r), g = 9.8, up = 10.0, u = 0.5;
+  EngineConfig cfg = open_box(3, 4.0, 3.0);
+  set_hooke_contact(cfg, 0.5 * m, 0.9, 0.5);
+  cfg.gravity = g;
+  const double apex_time = up / g;  // they touch then: gap 2 u t = 2 d - 2 r
+  const double d = r + u * apex_time;
+  Grain a{r, m}, b{r, m};
+  a.x = {2.0 - d, 2.0, 1.0};
+  b.x = {2.0 + d, 2.0, 1.0};
+  a.v = {u, 0.0, up};
+  b.v = {-u, 0.0, up};
+  auto e = build(3, ContactLaw::hooke, true, cfg, {a, b});
+  const auto steps = static_cast<std::int64_t>(std::llround(2 * up / g / cfg.dt));
+  ASSERT_EQ(run_until_stopped(*e, steps), "");
+  const double t = static_cast<double>(steps) * cfg.dt;
+  const State st = read_state(*e);
+  for (int k = 0; k < 2; ++k) {
+    // the contact is along x only: the vertical motion is free fall to round-off
+    EXPECT_NEAR(st.x[k][2], 1.0 + up * t - 0.5 * g * t * t, 1e-9) << "grain " << k;
+    EXPECT_NEAR(st.v[k][2], up - g * t, 1e-9) << "grain " << k;
+  }
+  // they bounced apart (e = 0.9 for the pair: each leaves at about 0.9 u)
+  EXPECT_NEAR(st.v[0][0], -0.9 * u, 0.02 * u);
+  EXPECT_NEAR(st.v[1][0], 0.9 * u, 0.02 * u);
+  EXPECT_NEAR(st.v[0][0] + st.v[1][0], 0.0, 1e-12);
+}
+
+// A grain driven through the bottom wall faster than the wall's spring can stop it: the
+// run stops when it is wholly below the floor, naming the grain, the axis and what to change.
+TEST(Guards, GrainThroughTheFloorIsNamed) {
   const double r = 0.1, m = sphere_mass(r);
   EngineConfig cfg = open_box(3, 2.0, 3.0);
   set_hooke_contact(cfg, m, 0.9, 0.5);
+  cfg.max_overlap_fraction = 1e9;  // the overlap guard off: the box check is under test
   Grain a{r, m};
-  a.x = {1.0, 1.0, 1.0};
-  a.v = {0.0, 0.0, 50.0};
+  a.x = {1.0, 1.0, 1.5 * r};
+  a.v = {0.0, 0.0, -1e4};  // 0.5 m v^2 = 2e5 J against 0.5 k_n (2 r)^2 = 4e3 J
   auto e = build(3, ContactLaw::hooke, true, cfg, {a});
-  const std::string msg = run_until_stopped(*e, 200000);
+  const std::string msg = run_until_stopped(*e, 1000);
   ASSERT_FALSE(msg.empty());
-  expect_contains(msg, "grain id 0 left the box");
+  expect_contains(msg, "grain id 0 passed through the bottom wall");
   expect_contains(msg, "z = ");
-  expect_contains(msg, "[box] height");
+  expect_contains(msg, "lower the impact speed or dt");
 }
