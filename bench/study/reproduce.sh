@@ -68,17 +68,23 @@ variant() {  # parent name "what it changes" sed-expressions...: OUT/scenes/NAME
 }
 
 run_sweep() {  # scene speeds dir: a new sweep, or the rest of a stopped one
-  local scene=$1 speeds=$2 dir=$3
+  local scene=$1 speeds=$2 dir=$3 status=0
   if [[ -f "$dir/sweep_plan.txt" ]]; then
     if [[ -f "$dir/sweep.csv" ]] && [[ -z "$(find "$dir" -mindepth 2 -maxdepth 2 -name FAILED)" ]] &&
        [[ $(find "$dir" -mindepth 2 -maxdepth 2 -name summary.csv | wc -l) -eq $(tr ',' '\n' <<< "$speeds" | wc -l) ]]; then
       echo "$dir: every run finished (kept)"
       return 0
     fi
-    "$crater" sweep --resume "$dir" || echo "crater sweep --resume $dir: some speeds failed (see their FAILED)"
+    "$crater" sweep --resume "$dir" || status=$?
   else
-    "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$dir" || echo "crater sweep $dir: some speeds failed (see their FAILED)"
+    "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$dir" || status=$?
   fi
+  # Ctrl-C or SIGTERM (130, 143): stop the figure here, a rerun resumes; a failed run goes on
+  case ${status:-0} in
+    0) ;;
+    130|143) echo "$dir: interrupted; rerun the figure to resume" >&2; exit "$status" ;;
+    *) echo "crater sweep $dir: some speeds failed (see their FAILED)" ;;
+  esac
 }
 
 sweep() {  # scene (in bench/study, or a path) name speeds
