@@ -307,6 +307,11 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
              "= %.3g, until it stops falling (no better state by a factor %.2g in %lld steps; the best is kept)",
              fire ? "FIRE" : "Cundall's local damping (0.7), FIRE from the floor on", kSettleTarget, kLargestForce,
              floor_ratio, kFloorGain, static_cast<long long>(kFloorPatience * chunk));
+  const auto fire_from_here = [&] {
+    fire = true;
+    e.set_local_damping(0.0);
+    e.set_fire_relaxation(true);
+  };
   double settled = 0, best = INFINITY, damped_best = INFINITY;
   bool best_whole = false;
   int chunks = 0, since_best = 0, since_damped_best = 0;
@@ -326,18 +331,14 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
     }
     if (!fire && fr < floor_ratio) {
       // at the floor: FIRE's stops explore more states near it than the damping does
-      fire = true;
-      e.set_local_damping(0.0);
-      e.set_fire_relaxation(true);
+      fire_from_here();
       log.printf("settle: below the floor at t = %.4g s (mean |F|/(m g) = %.3g, largest %.3g); FIRE from here", settled, fr, fmax);
     } else if (!fire && fr < kPlateauWatch) {
       if (fr < kFloorGain * damped_best) {
         damped_best = fr;
         since_damped_best = 0;
       } else if (++since_damped_best >= kFloorPatience) {
-        fire = true;
-        e.set_local_damping(0.0);
-        e.set_fire_relaxation(true);
+        fire_from_here();
         log.printf("settle: the damped mean stopped falling at t = %.4g s (mean |F|/(m g) = %.3g, no new lowest by a factor %.2g "
                    "in %lld steps, largest %.3g, largest speed %.3g m/s); FIRE from here",
                    settled, fr, kFloorGain, static_cast<long long>(kFloorPatience * chunk), fmax, st[0]);

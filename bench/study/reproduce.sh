@@ -80,7 +80,7 @@ run_sweep() {  # scene speeds dir: a new sweep, or the rest of a stopped one
     "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$dir" || status=$?
   fi
   # Ctrl-C or SIGTERM (130, 143): stop the figure here, a rerun resumes; a failed run goes on
-  case ${status:-0} in
+  case $status in
     0) ;;
     130|143) echo "$dir: interrupted; rerun the figure to resume" >&2; exit "$status" ;;
     *) echo "crater sweep $dir: some speeds failed (see their FAILED)" ;;
