@@ -193,7 +193,8 @@ def wall_mirror(run, t, f, dim):
     """How closely the wall's extra load (above its pre-impact value) follows the intruder
     force: the largest Pearson correlation over shifts of the wall series from 0 to half
     the record (each compared over at least half of it; nan when the record after the
-    impact is too short for that), the shift that gives it, the measured travel time of
+    impact is too short for that; on every k-th sample, k = 1 up to 3000 samples after the
+    impact, so the shift is resolved to k sample intervals), the shift that gives it, the measured travel time of
     the first disturbance (RUN/plots/wall_arrival.csv), and the ratio of the two peaks."""
     w = rows(os.path.join(run, "wall.csv"))
     v = "fz" if dim == 3 else "fy"
@@ -204,20 +205,24 @@ def wall_mirror(run, t, f, dim):
     arrival = os.path.join(run, "plots", "wall_arrival.csv")
     travel = float(rows(arrival)[0]["travel_time_s"]) if os.path.isfile(arrival) else float("nan")
     impact = next(i for i, x in enumerate(f) if x != 0.0)
-    n = len(f) - impact
+    # every k-th sample, at most 3000 after the impact: the search is quadratic in them
+    k = max(1, (len(f) - impact) // 3000)
+    peaks = max(extra) / max(f)
+    f, extra = f[impact::k], extra[impact::k]
+    n = len(f)
     best = (float("nan"), float("nan"))
     for shift in range(0, n // 2 + 1):
-        m = min(n, len(extra) - impact - shift)
+        m = min(n, len(extra) - shift)
         if m < max(20, n // 2):
             break
-        r = pearson(f[impact:impact + m], extra[impact + shift:impact + shift + m])
+        r = pearson(f[:m], extra[shift:shift + m])
         if not r <= best[0]:
-            best = (r, shift * dt)
+            best = (r, shift * k * dt)
     # a best shift shorter than the travel time is no echo of the intruder force
     # and without a measured arrival the wall has not felt the impact within the record
     if travel != travel or (best[1] == best[1] and best[1] < travel):
         best = (float("nan"), best[1])
-    return best[0], best[1], travel, max(extra) / max(f)
+    return best[0], best[1], travel, peaks
 
 
 def at_peak(t, h, vel, f):
@@ -307,11 +312,126 @@ def main(sweeps, together):
         print("F_max/(k_n D) = %.4g (V0/V_a)^%.3f +- %.3f (%d runs of %s)" % (math.exp(a), b, se, len(xs), ", ".join(sweeps)))
 
 
+def mean_sd(xs):
+    xs = [x for x in xs if x == x]
+    if not xs:
+        return float("nan"), float("nan"), 0
+    m = sum(xs) / len(xs)
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else float("nan")
+    return m, sd, len(xs)
+
+
+def realisations(top):
+    """Per speed, the mean +- sd over the bed realisations (top/seed_K/ sweeps, analysed with
+    `crater analyze top --realisations`) of each claim's per-run number."""
+    block("realisations " + top)
+    plots = os.path.join(top, "plots")
+    fits = os.path.join(plots, "early_peak_force_fits.csv")
+    if os.path.isfile(fits):
+        print("early-stage peak force F_early/(k_n D) = P (V0/V_a)^b:")
+        for r in rows(fits):
+            print("  %-18s %3s points: b = %.3f [%.3f, %.3f] (%s), P = %.4g, V0/V_a %.4g .. %.4g" % (
+                r["fit"], r["points"], float(r["exponent"]), float(r["exponent_ci_low"]), float(r["exponent_ci_high"]),
+                r["interval"], float(r["prefactor"]), float(r["fit_v0_over_va_min"]), float(r["fit_v0_over_va_max"])))
+    scaling = os.path.join(plots, "early_peak_force_scaling.csv")
+    if os.path.isfile(scaling):
+        # the exponent over sub-ranges of speed: per bed, then the mean with Student's t
+        # interval over the beds (95%; t quantiles for 1 to 5 degrees of freedom)
+        t975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571}
+        pts = [(r["bed_seed"], float(r["v0_over_va"]), float(r["f_early_over_knd"])) for r in rows(scaling)]
+        for lo, hi in ((0.008, 0.08), (0.03, 0.25)):
+            bs = []
+            for bed in sorted(set(p[0] for p in pts)):
+                sel = [(math.log(x), math.log(y)) for b, x, y in pts if b == bed and lo * (1 - 1e-6) <= x <= hi * (1 + 1e-6) and y > 0]
+                if len(sel) >= 3:
+                    bs.append((bed, linear_fit([a for a, _ in sel], [c for _, c in sel])[1], len(sel)))
+            if len(bs) >= 2:
+                m, sd, n = mean_sd([b for _, b, _ in bs])
+                h = t975.get(n - 1, 1.96) * sd / math.sqrt(n)
+                print("  V0/V_a %.4g .. %.4g: per bed %s; mean %.3f [%.3f, %.3f] (t over %d beds)" % (
+                    lo, hi, ", ".join("seed %s %.3f (%d)" % (b, e, k) for b, e, k in bs), m, m - h, m + h, n))
+    means = os.path.join(plots, "early_peak_force_means.csv")
+    if os.path.isfile(means):
+        print("F_early/(k_n D) per speed, mean over beds [95% t interval]:")
+        for r in rows(means):
+            print("  V0/V_a %-7.4g %s beds: %.4g [%.4g, %.4g]" % (float(r["v0_over_va"]), r["realisations"],
+                  float(r["mean_f_early_over_knd"]), float(r["ci_low"]), float(r["ci_high"])))
+    slopes = os.path.join(plots, "early_peak_force_local_slopes.csv")
+    if os.path.isfile(slopes):
+        print("local slopes between neighbouring speeds (of the means; mean over beds [95% t interval]):")
+        for r in rows(slopes):
+            print("  at V0/V_a %-8.4g %.3f; %.3f [%.3f, %.3f]" % (float(r["v0_over_va_mid"]), float(r["slope_of_means"]),
+                  float(r["slope_mean"]), float(r["slope_ci_low"]), float(r["slope_ci_high"])))
+    seeds = sorted(d for d in os.listdir(top) if d.startswith("seed_") and os.path.isdir(os.path.join(top, d)))
+    per_speed = {}
+    for sd in seeds:
+        for run in runs_of(os.path.join(top, sd)):
+            ratio, mass, g, dim, tcol, s = run_facts(run)
+            t, h, vel, f = series(run, dim)
+            vp, zp = at_peak(t, h, vel, f)
+            fr, ep, _ = stop_and_go(t, f, vel, mass, g, tcol)
+            wr = wall_mirror(run, t, f, dim)[0] if os.path.isfile(os.path.join(run, "wall.csv")) else float("nan")
+            per_speed.setdefault(round(ratio, 6), []).append({
+                "F_max/(knD)": float(s["f_max_over_knd"]), "t_peak_ms": 1e3 * float(s["time_to_peak"]), "v_pk/V0": vp,
+                "z_pk/depth": zp / float(s["penetration_depth"]) if float(s["penetration_depth"]) > 0 else float("nan"),
+                "depth_m": float(s["penetration_depth"]), "stop_s": float(s["stop_time"]),
+                "chord": concavity(t, h, vel, f, mass, g), "free": fr, "episodes": ep, "wall_r": wr,
+                "overlap": float(s["max_overlap_over_d"])})
+    if per_speed:
+        keys = list(next(iter(per_speed.values()))[0].keys())
+        print("per speed, mean +- sd over the beds (columns as in the sweep blocks; z_pk/depth = depth at the peak over the")
+        print("  final depth, stop_s = time of rest after the launch):")
+        print("%-8s %-5s " % ("V0/V_a", "beds") + " ".join("%-17s" % k for k in keys))
+        for ratio in sorted(per_speed):
+            rs = per_speed[ratio]
+            cells = []
+            for k in keys:
+                m, sd, n = mean_sd([r[k] for r in rs])
+                cells.append("%-17s" % ("%.4g +- %.2g" % (m, sd)))
+            print("%-8.4g %-5d " % (ratio, len(rs)) + " ".join(cells))
+    # crater analyze's per-run tables over the beds: per speed, mean +- sd of their columns
+    for name, cols in (("stop_and_go_sweep.csv", ("spells", "total_duration_s", "first_start_depth_m", "last_end_depth_m")),
+                       ("wall_intruder_correlation_sweep.csv", ("zero_lag_correlation", "best_lag_correlation", "best_lag_s",
+                                                                "pulse_amplitude_correlation", "pulse_speed_m_per_s",
+                                                                "pulse_speed_over_grain_wave_speed"))):
+        path = os.path.join(plots, name)
+        if not os.path.isfile(path):
+            continue
+        table = rows(path)
+        print("%s, per speed, mean +- sd over the beds:" % path)
+        print("%-8s %-5s " % ("V0/V_a", "beds") + " ".join("%-22s" % c for c in cols))
+        for ratio in sorted(set(round(float(r["v0_over_va"]), 6) for r in table)):
+            sel = [r for r in table if round(float(r["v0_over_va"]), 6) == ratio]
+            cells = []
+            for c in cols:
+                m, sd, n = mean_sd([float(r[c]) for r in sel])
+                cells.append("%-22s" % ("%.4g +- %.2g" % (m, sd)))
+            print("%-8.4g %-5d " % (ratio, len(sel)) + " ".join(cells))
+    for sd in seeds:
+        for name in ("drag_law_test.csv", "propagation_speed.csv"):
+            path = os.path.join(top, sd, "plots", name)
+            if not os.path.isfile(path):
+                continue
+            if name == "drag_law_test.csv":
+                r = rows(path)[0]
+                print("%s drag law: %s; leave one run out: %s of %s recomputed verdicts agree" % (
+                    sd, r["verdict"], r.get("leave_one_out_agreeing", "?"), r.get("leave_one_out_tested", "?")))
+            else:
+                c = [float(r["speed_over_va"]) for r in rows(path)]
+                print("%s propagation speed (wall time of flight) over V_a: %s" % (sd, " ".join("%.3f" % x for x in c)))
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
+    if args and args[0] == "--realisations":
+        if len(args) < 2:
+            sys.exit("usage: claims.py --realisations DIR [DIR ...] (a directory of seed_K/ sweeps)")
+        for top in args[1:]:
+            realisations(top)
+        sys.exit(0)
     together = bool(args) and args[0] == "--together"
     if together:
         args = args[1:]
     if not args:
-        sys.exit("usage: claims.py [--together] SWEEP_DIR [SWEEP_DIR ...]")
+        sys.exit("usage: claims.py [--together | --realisations] SWEEP_DIR [SWEEP_DIR ...]")
     main(args, together)

@@ -10,8 +10,10 @@
 #
 # FIGURE:
 #   peak-force-2d  11 speeds V0/V_a 0.0025 (the study's B = 0.01) .. 0.25 on the 2D 10000-disk
-#                  bed, seeds 1-3 (frames for seed 1): Fig. 2(a),(c),(e),(f), 3(a),(b), 5(a);
-#                  OUT/2d_10000/seed_K/
+#                  beds of seeds 1-3, no frames: Fig. 2(a),(c), 3(a),(b), 5(a); OUT/2d_10000/seed_K/
+#   frames-2d      V0/V_a 0.0025, 0.03 and 0.25 on the seed-1 bed with frames every 100 steps
+#                  and the energy ledger, to rest: Fig. 2(e),(f), the energy budget and the
+#                  videos 2-6; OUT/2d_10000_frames/
 #   anisotropy-2d  the study's B = 0.01, 0.1, 0.2 and 0.5 on the seed-1 bed, frames every
 #                  25 steps (t_col/2) for the first 60 ms: Fig. 4; OUT/2d_10000_anisotropy/
 #   size-2d        4 speeds on the 2D 40000-disk bed: the size check of Fig. 2(c); OUT/2d_40000/
@@ -26,11 +28,12 @@
 #   videos         the study's supplemental set, 1920x1080 H.264: 1 the pulse in the 40000-disk
 #                  bed (B = 0.1, frames every 10 steps for 40 ms), 2-3 force chains at B = 0.01
 #                  and 0.1, 4 the displacement near the bottom, 5-6 velocity at low and high
-#                  speed (from peak-force-2d's seed-1 runs); OUT/videos/
+#                  speed (from frames-2d's runs); OUT/videos/
 #   claims         every claim's numbers from the sweeps above (bench/study/claims.py),
 #                  into OUT/claims.txt
 #   all            all of the above, in this order
 #
+# JOBS=N: impacts run at once (crater sweep --jobs; default crater sweep's choice).
 # Each sweep prepares its bed on first use and caches it (~/.cache/crater/beds, or
 # CRATER_BED_CACHE), runs the impacts (crater sweep: both cores), then `crater analyze`
 # writes the tables and plots into SWEEP/plots/ and RUN/plots/ (with several seeds, pooled
@@ -43,9 +46,9 @@ out=${2:-study-runs}
 crater=${CRATER:-$root/build/app/crater}   # CRATER: another build of crater
 unset DISPLAY
 
-usage() { sed -n '2,36p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ -n "$figure" ]] || usage
-figures="peak-force-2d anisotropy-2d size-2d stiff-2d peak-force-3d size-3d hertz-3d videos claims"
+figures="peak-force-2d frames-2d anisotropy-2d size-2d stiff-2d peak-force-3d size-3d hertz-3d videos claims"
 case " $figures all " in
   *" $figure "*) ;;
   *) echo "reproduce.sh: unknown figure '$figure' (${figures// /, }, all)" >&2; exit 2 ;;
@@ -75,9 +78,9 @@ run_sweep() {  # scene speeds dir: a new sweep, or the rest of a stopped one
       echo "$dir: every run finished (kept)"
       return 0
     fi
-    "$crater" sweep --resume "$dir" || status=$?
+    "$crater" sweep --resume "$dir" ${JOBS:+--jobs "$JOBS"} || status=$?
   else
-    "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$dir" || status=$?
+    "$crater" sweep "$scene" --v0-over-va "$speeds" -o "$dir" ${JOBS:+--jobs "$JOBS"} || status=$?
   fi
   # Ctrl-C or SIGTERM (130, 143): stop the figure here, a rerun resumes; a failed run goes on
   case $status in
@@ -99,8 +102,9 @@ realisations() {  # scene name speeds seeds: one sweep per bed seed, pooled
   local scene=$1 name=$2 speeds=$3 seeds=$4 t0=$SECONDS
   for k in $seeds; do
     local edits=(-e "s/^seed = 1$/seed = $k/" -e "s/^name = \"\\(.*\\)\"/name = \"\\1, bed seed $k\"/")
-    # frames only on the seed-1 bed: the videos and the frame measures read them
-    [[ $k == 1 ]] || edits+=(-e '/^hdf5_interval/d')
+    # no frames and no energy ledger: a step is 4 to 6 times cheaper without them
+    # (BENCHMARKS.md section 4); frames-2d runs the speeds that need them
+    edits+=(-e '/^hdf5_interval/d' -e 's/^\[output\]$/[output]\nenergy_csv = false/')
     run_sweep "$(variant "$scene" "${name}_seed_$k" "the bed of seed $k" "${edits[@]}")" "$speeds" "$out/$name/seed_$k"
   done
   "$crater" analyze "$out/$name" --realisations --depth-count 7
@@ -109,6 +113,7 @@ realisations() {  # scene name speeds seeds: one sweep per bed seed, pooled
 
 case "$figure" in
   peak-force-2d) realisations 2d_10000.toml 2d_10000 "$speeds_2d" "1 2 3" ;;
+  frames-2d) sweep 2d_10000.toml 2d_10000_frames 0.0025,0.03,0.25 ;;
   anisotropy-2d)
     # B = 0.01, 0.1, 0.2, 0.5; frames every 25 steps (t_col/2) for the first 60 ms
     sweep "$(variant 2d_10000.toml 2d_10000_anisotropy "run.h5 every 25 steps, 60 ms" -e 's/^hdf5_interval = 100/hdf5_interval = 25/' \
@@ -118,6 +123,7 @@ case "$figure" in
   stiff-2d)
     # k_n ten times larger: V_a = 3873 m/s, dt sqrt(10) times shorter, its own bed, no frames
     sweep "$(variant 2d_10000.toml 2d_10000_stiff "k_n = 2e6 N/m, no frames" -e 's/^k_n = 2.0e5/k_n = 2.0e6/' -e '/^hdf5_interval/d' \
+      -e 's/^\[output\]$/[output]\nenergy_csv = false/' \
       -e 's/^name = .*/name = "2D stiff, 10000 disks, k_n = 2e6 N\/m"/')" 2d_10000_stiff "$speeds_check" ;;
   peak-force-3d) realisations 3d_50000.toml 3d_50000 "$speeds_3d" "1 2 3" ;;
   size-3d) sweep 3d_250000.toml 3d_250000 "$speeds_check" ;;
@@ -126,23 +132,27 @@ case "$figure" in
     t0=$SECONDS
     # 1: the pulse through the 40000-disk bed at B = 0.1, frames every 10 steps for 40 ms
     run_sweep "$(variant 2d_40000.toml 2d_40000_pulse "run.h5 every 10 steps, 40 ms" \
-      -e 's/^interval = 10$/interval = 10\nhdf5_interval = 10/' -e 's/^max_time = 5.0 .*/max_time = 0.04/' \
+      -e 's/^interval = 10$/interval = 10\nhdf5_interval = 10/' -e 's/^energy_csv = false.*/energy_csv = true/' -e 's/^max_time = 5.0 .*/max_time = 0.04/' \
       -e 's/^name = .*/name = "2D reference, 40000 disks, pulse frames"/')" 0.0254 "$out/2d_40000_pulse"
     mkdir -p "$out/videos"
-    for r in "$out/2d_40000_pulse/v0va_0.0254" "$out/2d_10000/seed_1/v0va_0.0025" "$out/2d_10000/seed_1/v0va_0.0300" \
-             "$out/2d_10000/seed_1/v0va_0.2500"; do
-      [[ -f "$r/run.h5" ]] || { echo "videos: $r/run.h5 missing; run peak-force-2d first" >&2; exit 1; }
+    for r in "$out/2d_40000_pulse/v0va_0.0254" "$out/2d_10000_frames/v0va_0.0025" "$out/2d_10000_frames/v0va_0.0300" \
+             "$out/2d_10000_frames/v0va_0.2500"; do
+      [[ -f "$r/run.h5" ]] || { echo "videos: $r/run.h5 missing; run frames-2d first" >&2; exit 1; }
       "$crater" render "$r" --supplemental "$out/videos/$(basename "$(dirname "$r")")_$(basename "$r")"
     done
     echo "videos: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt" ;;
   claims)
     sweeps=()
-    for s in 2d_10000/seed_1 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000/seed_1 3d_250000 3d_hertz_20000; do
+    for s in 2d_10000/seed_1 2d_10000_frames 2d_10000_anisotropy 2d_40000 2d_10000_stiff 3d_50000/seed_1 3d_250000 3d_hertz_20000; do
       [[ -f "$out/$s/sweep.csv" ]] && sweeps+=("$out/$s")
     done
     [[ ${#sweeps[@]} -gt 0 ]] || { echo "claims: no sweep in $out yet" >&2; exit 1; }
     {
       python3 "$here/claims.py" "${sweeps[@]}"
+      # the numbers over the bed realisations (mean +- sd per speed, intervals of the fits)
+      for r in 2d_10000 3d_50000; do
+        if [[ -f "$out/$r/plots/realisations.csv" ]]; then python3 "$here/claims.py" --realisations "$out/$r"; fi
+      done
       for group in "2d_10000/seed_1 2d_40000 2d_10000_stiff" "3d_50000/seed_1 3d_250000" "3d_50000/seed_1 3d_hertz_20000"; do
         g=()
         for s in $group; do [[ -f "$out/$s/sweep.csv" ]] && g+=("$out/$s"); done
