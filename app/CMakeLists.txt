@@ -13,8 +13,9 @@ add_executable(crater
   run_sinks.cpp
   binary_identity.cpp
   run_resume.cpp
+  mpi_ranks.cpp
 )
 # `crater render`'s argument parsing is a library of its own so tests can use it.
 add_library(crater_render_cli STATIC render_arguments.cpp)
 target_link_libraries(crater_render_cli PUBLIC crater_render)
-target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli crater_analysis)
+target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli crater_analysis MPI::MPI_C)

@@ -9,6 +9,7 @@
 #include "analysis/fabric_tensor.hpp"
 #include "app/bed_source.hpp"
 #include "app/command.hpp"
+#include "app/mpi_ranks.hpp"
 #include "app/run_directory.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/bed_preparation.hpp"
@@ -155,22 +156,53 @@ int cmd_prepare(const std::vector<std::string>& args) {
   const Scene scene = load_scene(scene_path);
   derive_parameters(scene);  // a bad scene stops here, before any directory is made
   if (threads > 0) omp_set_num_threads(threads);
+  if (seeds.empty() && ranks::size() > 1)
+    throw InputError("one bed is prepared on one rank (crater has no domain decomposition): start crater prepare without "
+                     "mpirun, its OpenMP threads use the node's cores, or give --seeds to spread several beds over the " +
+                     std::to_string(ranks::size()) + " ranks");
   if (seeds.empty()) {
     const PreparedBed b = prepare_into(scene, dir, quiet);
     return b.report.max_check_move_over_dp <= 1e-6 ? kExitOk : kExitRunFailed;
   }
+  // Under MPI (app/mpi_ranks.hpp) the seeds go round the ranks (beds of one protocol cost
+  // alike); rank 0 writes beds.csv, the other ranks' rows gathered when all are done.
   std::filesystem::create_directories(dir);
   std::string table = std::string(kReportHeader) + "\n";
+  std::vector<std::string> rows(seeds.size());
+  std::string mine;  // "index row" lines of this rank's beds
   bool all_pass = true;
-  for (const std::uint64_t seed : seeds) {
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(ranks::size())) != ranks::rank()) continue;
+    const std::uint64_t seed = seeds[i];
     const std::string text = scene_text_with_key(scene.source_text, "grains", "seed", std::to_string(seed), {"seed"}, "crater prepare --seeds");
     const Scene realisation = parse_scene(text, scene.path);
-    const PreparedBed b = prepare_into(realisation, dir + "/seed-" + std::to_string(seed), quiet);
+    const PreparedBed b = prepare_into(realisation, dir + "/seed-" + std::to_string(seed), quiet || !ranks::root());
     all_pass = all_pass && b.report.max_check_move_over_dp <= 1e-6;
-    table += report_row(b, scene.grains.count) + "\n";
-    write_text_file(dir + "/beds.csv", table);  // rewritten after each bed: a stopped series keeps the finished rows
+    rows[i] = report_row(b, scene.grains.count);
+    mine += std::to_string(i) + " " + rows[i] + "\n";
+    if (ranks::size() == 1) {
+      table += rows[i] + "\n";
+      write_text_file(dir + "/beds.csv", table);  // rewritten after each bed: a stopped series keeps the finished rows
+    }
   }
-  return all_pass ? kExitOk : kExitRunFailed;
+  if (ranks::size() == 1) return all_pass ? kExitOk : kExitRunFailed;
+  const std::vector<std::string> gathered = ranks::gather(std::string(all_pass ? "1" : "0") + "\n" + mine);
+  int status = kExitOk;
+  if (ranks::root()) {
+    for (const std::string& part : gathered) {
+      std::istringstream in(part);
+      std::string line;
+      std::getline(in, line);
+      if (line != "1") status = kExitRunFailed;
+      while (std::getline(in, line)) {
+        const std::size_t space = line.find(' ');
+        rows[std::stoul(line.substr(0, space))] = line.substr(space + 1);
+      }
+    }
+    for (const std::string& row : rows) table += row + "\n";
+    write_text_file(dir + "/beds.csv", table);
+  }
+  return ranks::broadcast(status);
 }
 
 }  // namespace crater

@@ -19,9 +19,11 @@
 #include "app/binary_identity.hpp"
 #include "app/command.hpp"
 #include "app/impact.hpp"
+#include "app/mpi_ranks.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
+#include "sim/bed_hash.hpp"
 #include "sim/run_setup.hpp"
 
 namespace crater {
@@ -210,12 +212,15 @@ int cmd_sweep(const std::vector<std::string>& args) {
     throw InputError(dir + ": the sweep finished (every run has its summary); there is nothing to resume");
   const bool fresh_runs = finished + continued < speeds.size();
 
-  const std::size_t cleared = resume.empty() ? prepare_run_directory(dir) : 0;
-  if (resume.empty()) {
+  // Under MPI (app/mpi_ranks.hpp) rank 0 writes the sweep's own files and log; every rank
+  // writes the directories of the runs it runs.
+  const bool root = ranks::root();
+  const std::size_t cleared = resume.empty() && root ? prepare_run_directory(dir) : 0;
+  if (resume.empty() && root) {
     write_text_file(dir + "/scene.toml", resolved_scene_text(base));
     write_sweep_plan(dir, SweepPlan{scene_path, list_opt, list, base.source_text});
   }
-  RunLog log(dir + "/log.txt", false, !resume.empty());
+  RunLog log(root ? dir + "/log.txt" : std::string(), !root, !resume.empty());
   if (resume.empty()) log.line(describe(scenes.front(), params.front()));
   else
     log.printf("sweep resumed: %zu runs finished, %zu continued from their checkpoints, %zu run afresh", finished, continued,
@@ -223,14 +228,32 @@ int cmd_sweep(const std::vector<std::string>& args) {
   log_cleared(log, cleared, dir);
   CheckpointState bed;
   if (fresh_runs) {
-    std::unique_ptr<Engine> bed_engine;
-    try {
-      bed_engine = obtain_bed(scenes.front(), params.front(), log);
-    } catch (const RunError& e) {
-      log.printf("sweep stopped: %s", e.what());
-      return kExitRunFailed;
+    // Rank 0 obtains the bed (from the cache, or prepared) and hands it to the other ranks
+    // as a checkpoint in DIR, which every rank reads (the bed cache need not be shared).
+    const std::string handed = dir + "/bed_for_ranks.h5";
+    int status = kExitOk;
+    if (root) {
+      try {
+        std::unique_ptr<Engine> bed_engine = obtain_bed(scenes.front(), params.front(), log);
+        bed = bed_engine->checkpoint();
+        if (ranks::size() > 1) {
+          bed.scene_text = scenes.front().source_text;
+          bed.bed_hash = bed_hash(scenes.front(), params.front());
+          bed.derived_text = describe(scenes.front(), params.front());
+          write_checkpoint(handed, bed);
+        }
+      } catch (const RunError& e) {
+        log.printf("sweep stopped: %s", e.what());
+        status = kExitRunFailed;
+      }
     }
-    bed = bed_engine->checkpoint();
+    if (ranks::broadcast(status) != kExitOk) return kExitRunFailed;
+    if (ranks::size() > 1) {
+      if (!root) bed = read_checkpoint(handed, bed_hash(scenes.front(), params.front()));
+      (void)ranks::gather("");  // every rank has read it
+      std::error_code ec;
+      if (root) std::filesystem::remove(handed, ec);
+    }
   }
 
   // Small beds: one run per core, one thread each; large beds: one run at a time on all cores.
@@ -238,27 +261,50 @@ int cmd_sweep(const std::vector<std::string>& args) {
   if (jobs == 0) jobs = base.grains.count < 4000 && base.videos.empty() ? cores : 1;
   jobs = std::min<int>(jobs, static_cast<int>(speeds.size()));
   const int threads_per_run = std::max(1, cores / jobs);
-  log.printf("sweep: %zu speeds, %d at a time, %d thread(s) each", speeds.size(), jobs, threads_per_run);
+  if (ranks::size() > 1)
+    log.printf("sweep: %zu speeds over %d MPI ranks, %d at a time on rank 0, %d thread(s) each; a run goes to the first "
+               "worker free", speeds.size(), ranks::size(), jobs, threads_per_run);
+  else
+    log.printf("sweep: %zu speeds, %d at a time, %d thread(s) each", speeds.size(), jobs, threads_per_run);
 
-  std::vector<RunSummary> results(speeds.size());
-  std::vector<std::string> errors(speeds.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{static_cast<int>(finished)};  // (a resumed sweep counts its finished runs)
+  // Each run's outcome: its sweep.csv row, or why it failed, and its line in the log, made
+  // where it ran and recorded on rank 0 (the other ranks send theirs with their next request).
+  std::vector<std::string> rows(speeds.size()), errors(speeds.size());
+  for (std::size_t k = 0; k < speeds.size(); ++k) rows[k] = state[k].summary_row;
+  int done = static_cast<int>(finished);  // (a resumed sweep counts its finished runs)
   std::mutex log_mutex;
+  auto record = [&](long k, int rank, const std::string& outcome) {  // outcome: 'O' row '\n' line, or 'E' line
+    if (outcome.empty()) return;  // a finished run, skipped
+    const std::size_t eol = outcome.find('\n');
+    const std::string line = eol == std::string::npos ? outcome.substr(1) : outcome.substr(eol + 1);
+    std::lock_guard<std::mutex> lock(log_mutex);
+    if (outcome[0] == 'O') rows[k] = outcome.substr(1, eol - 1);
+    else errors[k] = line;
+    ++done;
+    log.printf("[%d/%zu] %s%s", done, speeds.size(), line.c_str(),
+               ranks::size() > 1 ? (" (rank " + std::to_string(rank) + ")").c_str() : "");
+  };
+  ranks::TaskQueue queue(static_cast<long>(speeds.size()), record);
   auto worker = [&]() {
     omp_set_num_threads(threads_per_run);
+    long previous = -1;
+    std::string outcome;
     for (;;) {
-      const std::size_t k = next++;
-      if (k >= speeds.size()) return;
+      if (previous >= 0 && root) record(previous, 0, outcome);
+      const long next = queue.next(previous, outcome);
+      if (next < 0) return;
+      const std::size_t k = static_cast<std::size_t>(next);
+      previous = next;
+      outcome.clear();
       if (state[k].finished()) continue;
-      const std::string sub = dir + "/" + sweep_run_name(speeds[k], ratio);
+      const std::string name = sweep_run_name(speeds[k], ratio);
+      const std::string sub = dir + "/" + name;
       if (interrupt_signal()) {  // not started: no directory that could pass for a run
-        errors[k] = "not run: the sweep was interrupted";
-        std::lock_guard<std::mutex> lock(log_mutex);
-        ++done;
-        log.printf("[%d/%zu] %s: %s", done.load(), speeds.size(), sweep_run_name(speeds[k], ratio).c_str(), errors[k].c_str());
+        outcome = "E" + name + ": not run: the sweep was interrupted";
         continue;
       }
+      RunSummary result;
+      std::string error;
       try {
         // (the run may hold the allocator's lock whenever it is not between two steps:
         // another run's probe of a file forks only then, sim/fork_guard.hpp)
@@ -270,41 +316,42 @@ int cmd_sweep(const std::vector<std::string>& args) {
           run_log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(),
                          static_cast<long long>(checkpoint->step), checkpoint->time, crater_binary_identity().c_str());
           auto e = restored_scene_engine(scenes[k], params[k], *checkpoint, scene_needs_ledger(scenes[k]));
-          results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log, &checkpoint->run);
+          result = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log, &checkpoint->run);
         } else {
           prepare_run_directory(sub);
           write_text_file(sub + "/scene.toml", run_text[k]);
           RunLog run_log(sub + "/log.txt", true);
           run_log.line(describe(scenes[k], params[k]));
           auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));
-          results[k] = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
+          result = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
         }
         state[k].checkpoint.reset();
       } catch (const std::exception& ex) {
-        errors[k] = ex.what();
+        error = ex.what();
       }
-      std::lock_guard<std::mutex> lock(log_mutex);
-      ++done;
-      if (errors[k].empty())
-        log.printf("[%d/%zu] %s: F_max = %.6g N, penetration %.4g m, %s, %.1f s", done.load(), speeds.size(), sweep_run_name(speeds[k], ratio).c_str(),
-                   results[k].f_max, results[k].penetration_depth, results[k].rested ? "at rest" : "limit", results[k].wall_seconds);
-      else
-        log.printf("[%d/%zu] %s: FAILED: %s", done.load(), speeds.size(), sweep_run_name(speeds[k], ratio).c_str(), errors[k].c_str());
+      char line[512];
+      if (error.empty())
+        std::snprintf(line, sizeof line, "%s: F_max = %.6g N, penetration %.4g m, %s, %.1f s", name.c_str(), result.f_max,
+                      result.penetration_depth, result.rested ? "at rest" : "limit", result.wall_seconds);
+      outcome = error.empty() ? "O" + summary_csv_row(params[k], result) + "\n" + line : "E" + name + ": FAILED: " + error;
     }
   };
   std::vector<std::thread> pool;
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  queue.finish();
 
-  std::string csv = summary_csv_header() + "\n";
   int failed = 0;
-  for (std::size_t k = 0; k < speeds.size(); ++k) {
-    if (!errors[k].empty()) { ++failed; continue; }
-    csv += (state[k].finished() ? state[k].summary_row : summary_csv_row(params[k], results[k])) + "\n";
+  if (root) {
+    std::string csv = summary_csv_header() + "\n";
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      if (!errors[k].empty() || rows[k].empty()) { ++failed; continue; }
+      csv += rows[k] + "\n";
+    }
+    write_text_file(dir + "/sweep.csv", csv);
+    log.printf("wrote %s/sweep.csv (%zu runs, %d failed)", dir.c_str(), speeds.size() - static_cast<std::size_t>(failed), failed);
   }
-  write_text_file(dir + "/sweep.csv", csv);
-  log.printf("wrote %s/sweep.csv (%zu runs, %d failed)", dir.c_str(), speeds.size() - static_cast<std::size_t>(failed), failed);
-  return failed ? kExitRunFailed : kExitOk;
+  return ranks::broadcast(failed ? kExitRunFailed : kExitOk);
 }
 
 }  // namespace crater

@@ -5,11 +5,17 @@
 
 namespace crater {
 
+// What a command does when MPI started it on several ranks (app/mpi_ranks.hpp): refuse (one
+// run is one rank's: crater has no domain decomposition), run on rank 0 alone (it only
+// prints), or spread its independent runs over the ranks.
+enum class UnderRanks { refuse, rank0_alone, spread };
+
 struct Command {
   const char* name;
   const char* summary;
   const char* help;
   int (*run)(const std::vector<std::string>& args);
+  UnderRanks under_ranks = UnderRanks::refuse;
 };
 
 const std::vector<Command>& commands();

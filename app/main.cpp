@@ -1,11 +1,14 @@
 // crater: high-speed impact on granular media. `crater SUB --help` for each subcommand.
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/command.hpp"
+#include "app/mpi_ranks.hpp"
 #include "app/render_arguments.hpp"
 #include "crater_version.hpp"
 #include "io/hdf5_file.hpp"
@@ -23,7 +26,7 @@ const std::vector<Command>& commands() {
        "stable limit, V_a, V0 and V0/V_a, B by the study's formula and B measured from a\n"
        "two-grain collision at V0, the grain count, the box and an estimate of the memory.\n"
        "Writes nothing. Exit status 2 on a bad scene, with one line naming the key.\n",
-       cmd_info},
+       cmd_info, UnderRanks::rank0_alone},
       {"prepare", "pour or pack and settle a scene's bed, verify it is static, save it",
        "usage: crater prepare SCENE.toml -o DIR [--seeds LIST] [--threads N] [--quiet]\n\n"
        "Makes the scene's bed: poured in [bed] layers under gravity (friction [bed] pour_mu), or,\n"
@@ -38,8 +41,9 @@ const std::vector<Command>& commands() {
        "--seeds LIST (e.g. 1,2,3 or 1-5): one bed per seed ([grains] seed), realisations of the\n"
        "same protocol, each in DIR/seed-K/ and cached by its own hash, and DIR/beds.csv with\n"
        "one row per seed.\n"
+       "Under mpirun or srun, --seeds spreads the beds over the MPI ranks (docs/parallel.md).\n"
        "Exit status 1 if a check fails; 130 / 143 on Ctrl-C / SIGTERM (DIR/FAILED, no bed).\n",
-       cmd_prepare},
+       cmd_prepare, UnderRanks::spread},
       {"run", "run a scene into a run directory",
        "usage: crater run SCENE.toml -o DIR [--threads N] [--quiet]\n"
        "       crater run --resume DIR [SCENE.toml] [--threads N] [--quiet]\n\n"
@@ -80,11 +84,14 @@ const std::vector<Command>& commands() {
        "DIR/sweep_plan.txt): finished runs are kept, a stopped or killed run continues from its\n"
        "checkpoint as `crater run --resume` does, a run with none (not started, or stopped\n"
        "before its first) runs afresh; sweep.csv is written anew. A sweep whose runs all\n"
-       "finished is refused.\n",
-       cmd_sweep},
+       "finished is refused.\n\n"
+       "Under mpirun or srun the runs go over the MPI ranks, each run to the first worker free on\n"
+       "any rank (mpirun -np 4 crater sweep ...: four at a time, one thread each where the cores\n"
+       "are bound one per rank); rank 0 writes the sweep's log and sweep.csv (docs/parallel.md).\n",
+       cmd_sweep, UnderRanks::spread},
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",
-       cmd_keys},
+       cmd_keys, UnderRanks::rank0_alone},
       {"render", "draw runs off-screen into videos (force chains, displacement, velocity, ...)",
        kRenderHelp, cmd_render},
       {"analyze", "tables and plots of the observables of a run or sweep directory",
@@ -135,31 +142,63 @@ void usage(FILE* out) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  crater::hdf5::no_shutdown_at_exit();  // before any HDF5 call (io/hdf5_file.hpp says why)
-  if (argc < 2) { usage(stderr); return crater::kExitBadInput; }
+namespace {
+int run_command(int argc, char** argv) {
+  namespace ranks = crater::ranks;
+  if (argc < 2) { if (ranks::root()) usage(stderr); return crater::kExitBadInput; }
   std::string first = argv[1];
-  if (first == "--help" || first == "-h" || first == "help") { usage(stdout); return 0; }
-  if (first == "--version" || first == "-V") { std::printf("crater %s\n", CRATER_VERSION); return 0; }
+  if (first == "--help" || first == "-h" || first == "help") { if (ranks::root()) usage(stdout); return 0; }
+  if (first == "--version" || first == "-V") { if (ranks::root()) std::printf("crater %s\n", CRATER_VERSION); return 0; }
   for (const auto& c : crater::commands()) {
     if (first != c.name) continue;
     std::vector<std::string> args(argv + 2, argv + argc);
     for (const auto& a : args)
-      if (a == "--help" || a == "-h") { std::fputs(c.help, stdout); return 0; }
+      if (a == "--help" || a == "-h") { if (ranks::root()) std::fputs(c.help, stdout); return 0; }
+    if (ranks::size() > 1 && c.under_ranks == crater::UnderRanks::refuse) {
+      if (ranks::root())
+        std::fprintf(stderr,
+                     "crater %s: error: one %s runs on one rank and mpirun started %d (crater has no domain decomposition): "
+                     "start it without mpirun, its OpenMP threads use the node's cores; crater sweep and crater prepare "
+                     "--seeds spread their runs over MPI ranks\n",
+                     c.name, first == "run" ? "run" : first == "render" ? "rendering" : "analysis", ranks::size());
+      return crater::kExitBadInput;
+    }
+    if (ranks::size() > 1 && c.under_ranks == crater::UnderRanks::rank0_alone && !ranks::root()) return 0;
     int status;
     try {
       status = c.run(args);
-    } catch (const crater::InputError& e) {
-      std::fprintf(stderr, "crater %s: error: %s\n", c.name, e.what());
-      status = crater::kExitBadInput;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "crater %s: error: %s\n", c.name, e.what());
-      status = crater::kExitRunFailed;
+      status = dynamic_cast<const crater::InputError*>(&e) ? crater::kExitBadInput : crater::kExitRunFailed;
+      if (ranks::size() == 1) {
+        std::fprintf(stderr, "crater %s: error: %s\n", c.name, e.what());
+      } else {
+        // The other ranks may be waiting on this one: every rank is stopped. An error in the
+        // input stops every rank alike, and rank 0 says it once: the others wait 3 s for
+        // rank 0's stop to end them first, and speak only if it does not (their own error).
+        if (!ranks::root()) std::this_thread::sleep_for(std::chrono::seconds(3));
+        std::fprintf(stderr, "crater %s: error: %s%s\n", c.name, e.what(),
+                     ranks::root() ? "" : (" (rank " + std::to_string(ranks::rank()) + ")").c_str());
+        ranks::abort_all(status);
+      }
     }
     // Stopped by Ctrl-C or SIGTERM (sim/interrupt.hpp): the shell's convention.
     if (const int sig = crater::interrupt_signal()) return 128 + sig;
     return status;
   }
-  std::fprintf(stderr, "crater: unknown command '%s'; run `crater --help` for the list\n", first.c_str());
+  if (ranks::root()) std::fprintf(stderr, "crater: unknown command '%s'; run `crater --help` for the list\n", first.c_str());
   return crater::kExitBadInput;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  crater::hdf5::no_shutdown_at_exit();  // before any HDF5 call (io/hdf5_file.hpp says why)
+  try {
+    crater::ranks::start(&argc, &argv);  // joins MPI when mpirun or srun started crater
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crater: error: %s\n", e.what());
+    crater::ranks::abort_all(crater::kExitRunFailed);
+  }
+  const int status = run_command(argc, argv);
+  crater::ranks::finish();
+  return status;
 }

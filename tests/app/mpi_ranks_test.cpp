@@ -1,0 +1,114 @@
+// crater under mpirun (app/mpi_ranks.hpp): a sweep over 2 and 3 ranks, and prepare --seeds
+// over 2, give the files of one process byte for byte (each run is one rank's, so nothing
+// but its timing can differ); a run, which has no domain decomposition, is refused.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/read_text.hpp"
+
+namespace fs = std::filesystem;
+using crater::test::read_text;
+
+namespace {
+int run(const std::string& cmd) { return WEXITSTATUS(std::system(cmd.c_str())); }
+
+// One thread per rank, so that every rank has one worker and the runs spread over all of them.
+std::string mpirun(int ranks) {
+  return std::string("OMP_NUM_THREADS=1 ") + CRATER_MPIEXEC + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " ";
+}
+
+// The CSV's rows without the column(s) that time the work.
+std::string without_column(const std::string& csv, const std::string& column) {
+  std::istringstream in(csv);
+  std::string header, line, out;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  {
+    std::stringstream h(header);
+    for (std::string c; std::getline(h, c, ',');) names.push_back(c);
+  }
+  for (in.seekg(0); std::getline(in, line);) {
+    std::stringstream cells(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(cells, c, ','); ++k)
+      if (k >= names.size() || names[k] != column) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+const char* kSpeeds[] = {"v0va_0.0080", "v0va_0.0300", "v0va_0.0600"};
+}  // namespace
+
+TEST(MpiRanks, SweepOverTwoAndThreeRanksGivesTheOneProcessFiles) {
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_sweep_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scene = std::string(CRATER_SOURCE_DIR) + "/tests/data/sweep_small_2d.toml";
+  auto sweep = [&](const std::string& launcher, const std::string& name) {
+    // each with its own bed cache: rank 0 prepares the bed and hands it to the others
+    return run(launcher + "env CRATER_BED_CACHE='" + (dir / name / "cache").string() + "' " + CRATER_BINARY + " sweep " + scene +
+               " --v0-over-va 0.008,0.03,0.06 -o '" + (dir / name / "sweep").string() + "' > '" + (dir / (name + ".txt")).string() +
+               "' 2>&1");
+  };
+  ASSERT_EQ(sweep("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
+  for (int ranks : {2, 3}) {
+    const std::string name = "ranks" + std::to_string(ranks);
+    ASSERT_EQ(sweep(mpirun(ranks), name), 0) << read_text(dir / (name + ".txt"));
+    const fs::path out = dir / name / "sweep";
+    EXPECT_EQ(without_column(read_text(out / "sweep.csv"), "run_time"), without_column(read_text(dir / "one/sweep/sweep.csv"), "run_time"))
+        << name;
+    for (const char* sub : kSpeeds)
+      for (const char* file : {"intruder.csv", "wall.csv", "energy.csv"}) {
+        const std::string mine = read_text(out / sub / file);
+        EXPECT_FALSE(mine.empty()) << name << ": " << sub << "/" << file;
+        EXPECT_TRUE(mine == read_text(dir / "one/sweep" / sub / file)) << name << ": " << sub << "/" << file << " differs from one process's";
+      }
+    const std::string log = read_text(out / "log.txt");
+    EXPECT_NE(log.find("over " + std::to_string(ranks) + " MPI ranks"), std::string::npos) << log;
+    // with one worker per rank and three runs, the last rank ran one (rank 0 holds its
+    // first run for seconds; the others ask within milliseconds)
+    EXPECT_NE(log.find("(rank " + std::to_string(ranks - 1) + ")"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(out / "bed_for_ranks.h5")) << "the bed handed to the ranks is removed once read";
+  }
+}
+
+TEST(MpiRanks, PrepareSeedsOverTwoRanksGivesTheOneProcessBeds) {
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_prepare_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scene = std::string(CRATER_SOURCE_DIR) + "/tests/data/sweep_small_2d.toml";
+  auto prepare = [&](const std::string& launcher, const std::string& name) {
+    return run(launcher + "env CRATER_BED_CACHE='" + (dir / name / "cache").string() + "' " + CRATER_BINARY + " prepare " + scene +
+               " --seeds 1-3 -o '" + (dir / name / "beds").string() + "' > '" + (dir / (name + ".txt")).string() + "' 2>&1");
+  };
+  ASSERT_EQ(prepare("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
+  ASSERT_EQ(prepare(mpirun(2), "two"), 0) << read_text(dir / "two.txt");
+  const std::string beds = read_text(dir / "two/beds/beds.csv");
+  EXPECT_EQ(without_column(beds, "seconds"), without_column(read_text(dir / "one/beds/beds.csv"), "seconds"));
+  EXPECT_EQ(std::count(beds.begin(), beds.end(), '\n'), 4) << beds;
+  for (const char* seed : {"seed-1", "seed-2", "seed-3"}) {
+    const std::string data = read_text(dir / "two/beds" / seed / "bed.data");
+    EXPECT_FALSE(data.empty()) << seed;
+    EXPECT_TRUE(data == read_text(dir / "one/beds" / seed / "bed.data")) << seed << "/bed.data differs from one process's";
+  }
+}
+
+TEST(MpiRanks, OneRunOnTwoRanksIsRefusedWithTheReason) {
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_run_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd = mpirun(2) + CRATER_BINARY + " run " + CRATER_SOURCE_DIR + "/tests/data/sweep_small_2d.toml -o '" +
+                          (dir / "run").string() + "' > '" + (dir / "out.txt").string() + "' 2>&1";
+  EXPECT_NE(run(cmd), 0);
+  const std::string out = read_text(dir / "out.txt");
+  EXPECT_NE(out.find("crater run: error: one run runs on one rank and mpirun started 2"), std::string::npos) << out;
+  EXPECT_EQ(out.find("crater run: error", out.find("crater run: error") + 1), std::string::npos) << "said once, by rank 0:\n" << out;
+  EXPECT_FALSE(fs::exists(dir / "run")) << "nothing written";
+}
