@@ -1,6 +1,9 @@
 #include "render/colour_scale.hpp"
 
+#include <cmath>
+
 #include <vtkColorTransferFunction.h>
+#include <vtkDoubleArray.h>
 #include <vtkTextProperty.h>
 
 namespace crater {
@@ -85,6 +88,28 @@ vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const 
     p->ItalicOff();
   }
   return bar;
+}
+
+void label_log_decades(vtkScalarBarActor* bar) {
+  auto* table = vtkLookupTable::SafeDownCast(bar->GetLookupTable());
+  if (!table || !table->UsingLogScale()) return;
+  const double lo = table->GetRange()[0], hi = table->GetRange()[1];
+  auto labels = vtkSmartPointer<vtkDoubleArray>::New();
+  if (lo > 0 && hi > lo)
+    for (double decade = std::pow(10.0, std::floor(std::log10(lo))); decade <= hi; decade *= 10)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double v = m * decade;
+        if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) labels->InsertNextValue(v);
+      }
+  if (labels->GetNumberOfTuples() < 2) {
+    bar->UseCustomLabelsOff();
+    bar->SetLabelFormat("%.3g");
+    return;
+  }
+  bar->SetCustomLabels(labels);
+  bar->UseCustomLabelsOn();
+  // (VTK 9.1 places custom labels a few pixels into the bar; the spaces keep them beside it)
+  bar->SetLabelFormat("%.3g  ");
 }
 
 }  // namespace crater

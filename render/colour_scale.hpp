@@ -19,5 +19,10 @@ vtkSmartPointer<vtkLookupTable> make_solid_table(double r, double g, double b);
 // font_px: its labels' size in pixels.
 vtkSmartPointer<vtkScalarBarActor> make_colour_bar(vtkLookupTable* table, const std::string& title,
                                                    bool dark_background, int font_px);
+// A bar of a log-scale table labelled at the 1-2-5 values of each decade in its range (0.1,
+// 0.2, 0.5, 1, 2, ...) rather than at evenly spaced logarithms (0.271, 0.732, ...); for a
+// range that changes from frame to frame, call it after each change. Linear tables: VTK's
+// evenly spaced labels.
+void label_log_decades(vtkScalarBarActor* bar);
 
 }  // namespace crater

@@ -1,6 +1,6 @@
 // Force chains: every contact as a stick between the two grain centres (or from the centre
-// to the wall), radius proportional to f/<f> of the frame, coloured by |f| in newtons,
-// above faint grains. 3D: the whole bed (grains omitted: they would hide the chains) or the
+// to the wall), radius proportional to f/<f> of the frame (the study's Fig. 2(e),(f)),
+// coloured by f/<f> on a log scale up to the frame's strongest contact, above faint grains. 3D: the whole bed (grains omitted: they would hide the chains) or the
 // slab through the intruder axis (grains of the slab beneath).
 #include <algorithm>
 #include <cmath>
@@ -15,12 +15,13 @@ namespace crater {
 namespace {
 
 // Stick radius = kRadiusPerMean * D_p * f/<f>, so a chain at the mean force is 0.3 D_p wide;
-// f/<f> above kMaxRatio is drawn at kMaxRatio (a few huge contacts at the intruder would
-// otherwise cover the picture).
+// f/<f> above kMaxRatio is drawn at kMaxRatio, 0.9 D_p wide: under an intruder most contacts
+// carry many times the mean, and wider sticks merged into one dark region there. The colour
+// tells the strong chains apart instead: f/<f> from kColourBottom to the frame's largest on
+// a log scale, so that nothing saturates where the chains are strongest.
 constexpr double kRadiusPerMean = 0.15;
-constexpr double kMaxRatio = 8.0;
-// Colour range: 0 .. kColourTop <f> N.
-constexpr double kColourTop = 4.0;
+constexpr double kMaxRatio = 3.0;
+constexpr double kColourBottom = 0.1;
 
 double contact_force(const Snapshot& s, std::size_t c) {
   double f2 = 0;
@@ -51,7 +52,8 @@ class ForceChainView final : public View {
     draw_grains_ = !(dimension == 3 && o.slab <= 0);
     if (draw_grains_) renderer_->AddActor(grains_.actor());
     renderer_->AddActor(chains_.actor());
-    add_colour_bar(table_, "|f| (N)");
+    table_->SetScaleToLog10();
+    add_colour_bar(table_, "f/<f>");
   }
 
  private:
@@ -61,7 +63,9 @@ class ForceChainView final : public View {
     double sum = 0;
     for (std::size_t c = 0; c < m; ++c) sum += contact_force(s, c);
     const double mean = m ? sum / static_cast<double>(m) : 0.0;
-    table_->SetTableRange(0, mean > 0 ? kColourTop * mean : 1.0);
+    double strongest = 0;
+    for (std::size_t c = 0; mean > 0 && c < m; ++c) strongest = std::max(strongest, contact_force(s, c) / mean);
+    table_->SetTableRange(kColourBottom, std::max(strongest, 10 * kColourBottom));
 
     double lift[3];
     toward_camera(g, 2.5 * g.d_p, lift);
@@ -87,7 +91,7 @@ class ForceChainView final : public View {
           g.minimum_image(s, a, &s.position[3 * j], d);
           for (int k = 0; k < 3; ++k) b[k] = a[k] + d[k];
         }
-        chains_.add(a, b, kRadiusPerMean * g.d_p * std::min(ratio, kMaxRatio), f);
+        chains_.add(a, b, kRadiusPerMean * g.d_p * std::min(ratio, kMaxRatio), ratio);
       }
     }
     chains_.commit();

@@ -69,6 +69,7 @@ void View::update(const Snapshot& s, const FrameGeometry& g, double aspect) {
   }
   intruder_->commit();
   draw(s, g);
+  if (colour_bar_) label_log_decades(colour_bar_);  // the range may have changed in draw()
   const VisibleRect shown = camera_.place(renderer_, s, g, options_, aspect);
   scale_bar_->place(shown, g);
 }

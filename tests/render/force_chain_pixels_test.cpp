@@ -1,5 +1,6 @@
 // Two contacts of forces 1 N and 3 N: each drawn where its contact is, the second three
-// times as wide (width proportional to f/<f>), both in the colour the colour bar gives.
+// times as wide (width proportional to f/<f>), both in the colour the colour bar gives for
+// their f/<f> (0.5 and 1.5), the strongest at the top of the bar: nothing saturates.
 #include <gtest/gtest.h>
 
 #include "pixel_probe.hpp"
@@ -45,12 +46,15 @@ TEST(ForceChainView, WidthFollowsForceAndColourFollowsBar) {
   vtkLookupTable* table = r.view(0).colour_table();
   ASSERT_NE(table, nullptr);
 
-  // Mean force 2 N: colour range 0 .. 4 <f>; width 0.3 D_p f/<f>.
+  // Mean force 2 N: colour by f/<f>, log scale from 0.1 to the strongest (1.5); width 0.3 D_p f/<f>.
+  EXPECT_TRUE(table->UsingLogScale());
+  EXPECT_DOUBLE_EQ(table->GetRange()[0], 0.1);
+  EXPECT_DOUBLE_EQ(table->GetRange()[1], 1.5);
   const auto weak_px = pixel_of(r, 0, 3.25, 3), strong_px = pixel_of(r, 0, 3.25, 7);
   const auto per_metre = pixel_of(r, 0, 1, 0)[0] - pixel_of(r, 0, 0, 0)[0];
   ASSERT_GT(per_metre, 30);
-  const PixelRun weak = chain_run(r, weak_px[0], weak_px[1] - 40, weak_px[1] + 40, table_colour(table, 1.0));
-  const PixelRun strong = chain_run(r, strong_px[0], strong_px[1] - 40, strong_px[1] + 40, table_colour(table, 3.0));
+  const PixelRun weak = chain_run(r, weak_px[0], weak_px[1] - 40, weak_px[1] + 40, table_colour(table, 0.5));
+  const PixelRun strong = chain_run(r, strong_px[0], strong_px[1] - 40, strong_px[1] + 40, table_colour(table, 1.5));
   ASSERT_GT(weak.width(), 0) << "weak chain not found in its colour at " << weak_px[0] << "," << weak_px[1];
   ASSERT_GT(strong.width(), 0) << "strong chain not found in its colour";
   RecordProperty("weak_width_px", weak.width());
@@ -61,7 +65,7 @@ TEST(ForceChainView, WidthFollowsForceAndColourFollowsBar) {
   EXPECT_NEAR(strong.width(), 0.3 * 1.5 * per_metre, 1.5);
   EXPECT_NEAR(static_cast<double>(strong.width()) / weak.width(), 3.0, 0.35);
   // Nothing chain-coloured between the two contacts.
-  const PixelRun between = chain_run(r, weak_px[0], weak_px[1] - 100, weak_px[1] - 41, table_colour(table, 3.0));
+  const PixelRun between = chain_run(r, weak_px[0], weak_px[1] - 100, weak_px[1] - 41, table_colour(table, 1.5));
   EXPECT_EQ(between.width(), 0);
 }
 
@@ -73,6 +77,6 @@ TEST(ForceChainView, ThresholdHidesWeakContacts) {
   r.render(s);
   vtkLookupTable* table = r.view(0).colour_table();
   const auto weak_px = pixel_of(r, 0, 3.5, 3), strong_px = pixel_of(r, 0, 3.5, 7);
-  EXPECT_FALSE(near(pixel(r, weak_px[0], weak_px[1]), table_colour(table, 1.0), 3));
-  EXPECT_TRUE(near(pixel(r, strong_px[0], strong_px[1]), table_colour(table, 3.0), 3));
+  EXPECT_FALSE(near(pixel(r, weak_px[0], weak_px[1]), table_colour(table, 0.5), 3));
+  EXPECT_TRUE(near(pixel(r, strong_px[0], strong_px[1]), table_colour(table, 1.5), 3));
 }
