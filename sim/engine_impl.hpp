@@ -22,10 +22,12 @@
 #include <vector>
 
 #include "sim/engine.hpp"
+#include "sim/fire_relaxation.hpp"
 #include "sim/fixed_order_sum.hpp"
 #include "sim/double_lanes.hpp"
 #include "sim/granular_contact_lanes.hpp"
 #include "sim/granular_contact.hpp"
+#include "sim/grain_state.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/pair_history_table.hpp"
 
@@ -72,23 +74,23 @@ class EngineImpl final : public Engine {
         add_intruder_with_id(p.radius[k], p.mass[k], x, v, p.id[k], w);
         continue;
       }
-      id_[g] = p.id[k];
-      radius_[g] = p.radius[k];
-      mass_[g] = p.mass[k];
+      g_.id[g] = p.id[k];
+      g_.radius[g] = p.radius[k];
+      g_.mass[g] = p.mass[k];
       const bool images = p.image.size() == 3 * p.size();
       for (int d = 0; d < Dim; ++d) {
-        x_[d][g] = p.position[3 * k + d];
-        v_[d][g] = p.velocity[3 * k + d];
-        if (images && periodic_[d]) image_[d][g] = p.image[3 * k + d];
-        xref_[d][g] = unwrapped(d, g);
+        g_.x[d][g] = p.position[3 * k + d];
+        g_.v[d][g] = p.velocity[3 * k + d];
+        if (images && periodic_[d]) g_.image[d][g] = p.image[3 * k + d];
+        g_.xref[d][g] = unwrapped(d, g);
       }
-      if constexpr (Dim == 2) w_[0][g] = p.omega[3 * k + 2];
-      else for (int d = 0; d < 3; ++d) w_[d][g] = p.omega[3 * k + d];
+      if constexpr (Dim == 2) g_.w[0][g] = p.omega[3 * k + 2];
+      else for (int d = 0; d < 3; ++d) g_.w[d][g] = p.omega[3 * k + d];
       ++g;
     }
     max_radius_ = 0;
-    for (double r : radius_) max_radius_ = std::max(max_radius_, r);
-    min_radius_ = radius_.empty() ? 0 : *std::min_element(radius_.begin(), radius_.end());
+    for (double r : g_.radius) max_radius_ = std::max(max_radius_, r);
+    min_radius_ = g_.radius.empty() ? 0 : *std::min_element(g_.radius.begin(), g_.radius.end());
   }
 
   // --- interface ---------------------------------------------------------------------
@@ -175,8 +177,8 @@ class EngineImpl final : public Engine {
 
   void set_reference() override {
     for (int d = 0; d < Dim; ++d)
-      for (std::size_t i = 0; i < n_; ++i) xref_[d][i] = unwrapped(d, i);
-    std::fill(dissipated_.begin(), dissipated_.end(), 0.0);
+      for (std::size_t i = 0; i < n_; ++i) g_.xref[d][i] = unwrapped(d, i);
+    std::fill(g_.dissipated.begin(), g_.dissipated.end(), 0.0);
     std::fill(pair_damp_.begin(), pair_damp_.end(), 0.0);
     ledger_acc_ = {};
   }
@@ -184,7 +186,7 @@ class EngineImpl final : public Engine {
   void add_intruder(double radius, double mass, const std::array<double, 3>& position, const std::array<double, 3>& velocity,
                     std::int64_t id, const std::array<double, 3>& omega) override {
     std::int64_t next = 0;
-    for (auto i : id_) {
+    for (auto i : g_.id) {
       next = std::max(next, i + 1);
       if (i == id) throw InputError("the intruder's atom id " + std::to_string(id) + " is a grain's id too");
     }
@@ -197,39 +199,37 @@ class EngineImpl final : public Engine {
   }
 
   void freeze_grains() override {
-    for (int d = 0; d < Dim; ++d) std::fill(v_[d].begin(), v_[d].end(), 0.0);
-    for (int d = 0; d < R; ++d) std::fill(w_[d].begin(), w_[d].end(), 0.0);
+    for (int d = 0; d < Dim; ++d) std::fill(g_.v[d].begin(), g_.v[d].end(), 0.0);
+    for (int d = 0; d < R; ++d) std::fill(g_.w[d].begin(), g_.w[d].end(), 0.0);
   }
   void set_local_damping(double alpha) override { local_damping_ = alpha; }
   void set_fire_relaxation(bool on) override {
-    fire_.on = on;
-    fire_.alpha = FireState::kAlphaStart;
-    fire_.positive_steps = 0;
+    fire_.set(on);
   }
   void set_mobile_grains(const std::vector<std::int64_t>& ids) override {
     mobile_by_id_.clear();
     if (ids.empty()) return;
     std::int64_t top = 0;
-    for (auto i : id_) top = std::max(top, i);
+    for (auto i : g_.id) top = std::max(top, i);
     mobile_by_id_.assign(static_cast<std::size_t>(top) + 1, 0);
     for (auto i : ids)
       if (i >= 0 && i <= top) mobile_by_id_[static_cast<std::size_t>(i)] = 1;
     hold_immobile_grains();
   }
   void scale_grain_velocities(double s) override {
-    for (int d = 0; d < Dim; ++d) for (auto& x : v_[d]) x *= s;
-    for (int d = 0; d < R; ++d) for (auto& x : w_[d]) x *= s;
+    for (int d = 0; d < Dim; ++d) for (auto& x : g_.v[d]) x *= s;
+    for (int d = 0; d < R; ++d) for (auto& x : g_.w[d]) x *= s;
   }
   std::array<double, 4> grain_motion_stats() const override {
     double vmax2 = 0, fsum = 0, tsum = 0, fmax2 = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       double v2 = 0, f2 = 0, t2 = 0;
-      for (int d = 0; d < Dim; ++d) { v2 += v_[d][i] * v_[d][i]; f2 += f_[d][i] * f_[d][i]; }
-      for (int d = 0; d < R; ++d) t2 += t_[d][i] * t_[d][i];
+      for (int d = 0; d < Dim; ++d) { v2 += g_.v[d][i] * g_.v[d][i]; f2 += g_.f[d][i] * g_.f[d][i]; }
+      for (int d = 0; d < R; ++d) t2 += g_.t[d][i] * g_.t[d][i];
       vmax2 = std::max(vmax2, v2);
       fmax2 = std::max(fmax2, f2);
       fsum += std::sqrt(f2);
-      tsum += std::sqrt(t2) / radius_[i];
+      tsum += std::sqrt(t2) / g_.radius[i];
     }
     return {std::sqrt(vmax2), fsum, tsum, std::sqrt(fmax2)};
   }
@@ -261,12 +261,7 @@ class EngineImpl final : public Engine {
     if (n >= (std::size_t{1} << 32) - 1)
       throw InputError("at most 4294967294 grains per run (" + std::to_string(n) + " given)");
     n_ = n;
-    for (int d = 0; d < Dim; ++d) {
-      x_[d].assign(n, 0); v_[d].assign(n, 0); f_[d].assign(n, 0); xbuild_[d].assign(n, 0); xref_[d].assign(n, 0);
-      image_[d].assign(n, 0);
-    }
-    for (int d = 0; d < R; ++d) { w_[d].assign(n, 0); t_[d].assign(n, 0); }
-    radius_.assign(n, 0); mass_.assign(n, 0); id_.assign(n, 0); dissipated_.assign(n, 0);
+    g_.resize(n);
     kicks_valid_ = false;
   }
 
@@ -285,7 +280,7 @@ class EngineImpl final : public Engine {
   }
 
   double unwrapped(int d, std::size_t i) const {
-    return periodic_[d] ? x_[d][i] + static_cast<double>(image_[d][i]) * len_[d] : x_[d][i];
+    return periodic_[d] ? g_.x[d][i] + static_cast<double>(g_.image[d][i]) * len_[d] : g_.x[d][i];
   }
 
   // --- integration (LAMMPS fix nve/sphere) -------------------------------------------
@@ -330,7 +325,7 @@ class EngineImpl final : public Engine {
     }
     compute_forces(true, gravity_in_kick);
 
-    if (more && !ledger_on() && !fire_.on && mobile_by_id_.empty()) {
+    if (more && !ledger_on() && !fire_.on() && mobile_by_id_.empty()) {
       kick_pending_ = true;
       kick_gravity_ = gravity_in_kick;
     } else if (gravity_in_kick) kick<true>();
@@ -343,7 +338,7 @@ class EngineImpl final : public Engine {
     }
     if (ledger_on()) account_damping();
     if (!mobile_by_id_.empty()) hold_immobile_grains();
-    if (fire_.on) fire_mix();
+    if (fire_.on()) fire_mix();
   }
 
   // A held grain's velocity, spin, force and torque are zeroed at the end of each step: the
@@ -351,9 +346,9 @@ class EngineImpl final : public Engine {
   void hold_immobile_grains() {
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i)
-      if (!mobile_by_id_[static_cast<std::size_t>(id_[i])]) {
-        for (int d = 0; d < Dim; ++d) v_[d][i] = f_[d][i] = 0.0;
-        for (int d = 0; d < R; ++d) w_[d][i] = t_[d][i] = 0.0;
+      if (!mobile_by_id_[static_cast<std::size_t>(g_.id[i])]) {
+        for (int d = 0; d < Dim; ++d) g_.v[d][i] = g_.f[d][i] = 0.0;
+        for (int d = 0; d < R; ++d) g_.w[d][i] = g_.t[d][i] = 0.0;
       }
   }
 
@@ -383,16 +378,16 @@ class EngineImpl final : public Engine {
     const double* kick_v = kick_v_.data();
     const double* kick_w = kick_w_.data();
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
-    double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
-    double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
-    double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
-    const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
-    const double *b0 = xbuild_[0].data(), *b1 = xbuild_[D1].data(), *b2 = xbuild_[D2].data();
-    const double* rad = radius_.data();
+    double *x0 = g_.x[0].data(), *x1 = g_.x[D1].data(), *x2 = g_.x[D2].data();
+    double *v0 = g_.v[0].data(), *v1 = g_.v[D1].data(), *v2 = g_.v[D2].data();
+    double *w0 = g_.w[0].data(), *w1 = g_.w[R1].data(), *w2 = g_.w[R2].data();
+    double *f0 = g_.f[0].data(), *f1 = g_.f[D1].data(), *f2 = g_.f[D2].data();
+    const double *t0 = g_.t[0].data(), *t1 = g_.t[R1].data(), *t2 = g_.t[R2].data();
+    const double *b0 = g_.xbuild[0].data(), *b1 = g_.xbuild[D1].data(), *b2 = g_.xbuild[D2].data();
+    const double* rad = g_.radius.data();
     const BoxBounds box = box_bounds();
     const std::size_t n = n_;
-    const double* mass = mass_.data();
+    const double* mass = g_.mass.data();
     const double gacc = -cfg_.gravity;
     double maxdisp2 = 0;
     int left_box = 0;
@@ -441,11 +436,11 @@ class EngineImpl final : public Engine {
     const double* kick_v = kick_v_.data();
     const double* kick_w = kick_w_.data();
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
-    double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
-    double *f0 = f_[0].data(), *f1 = f_[D1].data(), *f2 = f_[D2].data();
-    const double *t0 = t_[0].data(), *t1 = t_[R1].data(), *t2 = t_[R2].data();
-    const double* mass = mass_.data();
+    double *v0 = g_.v[0].data(), *v1 = g_.v[D1].data(), *v2 = g_.v[D2].data();
+    double *w0 = g_.w[0].data(), *w1 = g_.w[R1].data(), *w2 = g_.w[R2].data();
+    double *f0 = g_.f[0].data(), *f1 = g_.f[D1].data(), *f2 = g_.f[D2].data();
+    const double *t0 = g_.t[0].data(), *t1 = g_.t[R1].data(), *t2 = g_.t[R2].data();
+    const double* mass = g_.mass.data();
     const double gacc = -cfg_.gravity;
     const std::size_t n = n_;
 #pragma omp parallel for simd schedule(static) if (n_ > kParallelMin) \
@@ -485,49 +480,20 @@ class EngineImpl final : public Engine {
     kick_v_.resize(n_);
     kick_w_.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) {
-      kick_v_[i] = dtf / mass_[i];
-      kick_w_[i] = dtfrotate / (radius_[i] * radius_[i] * mass_[i]);
+      kick_v_[i] = dtf / g_.mass[i];
+      kick_w_[i] = dtfrotate / (g_.radius[i] * g_.radius[i] * g_.mass[i]);
     }
     kicks_valid_ = true;
   }
 
-  // FIRE's velocity update (Bitzek et al. 2006, with their N_min, f_alpha and alpha_start;
-  // dt is not adapted: bed preparation already runs near the stable step).
-  struct FireState {
-    static constexpr double kAlphaStart = 0.1, kAlphaShrink = 0.99;
-    static constexpr int kMinPositive = 5;
-    bool on = false;
-    double alpha = kAlphaStart;
-    int positive_steps = 0;
-  };
   void fire_mix() {
-    // F.v, |F|^2, |v|^2 in a fixed order: the mixing steers the trajectory (a prepared
-    // bed), which must not depend on the thread count
-    const auto sums = fixed_order_sum<3>(n_, n_ > kParallelMin, sum_scratch_, [&](std::size_t i, double* s) {
-      for (int d = 0; d < Dim; ++d) {
-        s[0] += f_[d][i] * v_[d][i];
-        s[1] += f_[d][i] * f_[d][i];
-        s[2] += v_[d][i] * v_[d][i];
-      }
-    });
-    const double power = sums[0], f2 = sums[1], v2 = sums[2];
-    if (power > 0 && f2 > 0) {
-      const double a = fire_.alpha, turn = a * std::sqrt(v2 / f2);
-#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-      for (std::size_t i = 0; i < n_; ++i)
-        for (int d = 0; d < Dim; ++d) v_[d][i] = (1.0 - a) * v_[d][i] + turn * f_[d][i];
-      if (++fire_.positive_steps > FireState::kMinPositive) fire_.alpha *= FireState::kAlphaShrink;
-    } else {
-      freeze_grains();
-      fire_.alpha = FireState::kAlphaStart;
-      fire_.positive_steps = 0;
-    }
+    if (!fire_.mix<Dim>(n_, n_ > kParallelMin, sum_scratch_, g_.f, g_.v)) freeze_grains();
   }
 
   std::int64_t find_bad_state() const {
     for (std::size_t i = 0; i < n_; ++i)
       for (int d = 0; d < Dim; ++d)
-        if (!std::isfinite(x_[d][i]) || !std::isfinite(v_[d][i])) return static_cast<std::int64_t>(i);
+        if (!std::isfinite(g_.x[d][i]) || !std::isfinite(g_.v[d][i])) return static_cast<std::int64_t>(i);
     return -1;
   }
   [[noreturn]] void fail_state(std::int64_t i) const {
@@ -535,7 +501,7 @@ class EngineImpl final : public Engine {
     std::snprintf(buf, sizeof buf,
                   "step %lld: grain id %lld has a non-finite position or velocity (NaN/Inf); the time step is "
                   "too large for the contact stiffness or an overlap ran away: use a smaller dt (dt_over_tcol)",
-                  static_cast<long long>(step_), static_cast<long long>(id_[static_cast<std::size_t>(i)]));
+                  static_cast<long long>(step_), static_cast<long long>(g_.id[static_cast<std::size_t>(i)]));
     throw RunError(buf);
   }
 
@@ -564,15 +530,15 @@ class EngineImpl final : public Engine {
     const BoxBounds box = box_bounds();
     for (std::size_t i = 0; i < n_; ++i) {
       for (int d = 0; d < Dim; ++d) {
-        const double x = x_[d][i];
+        const double x = g_.x[d][i];
         if (!std::isfinite(x)) fail_state(static_cast<std::int64_t>(i));
-        if (box.outside(d, x, radius_[i])) {
+        if (box.outside(d, x, g_.radius[i])) {
           static const char* axis = "xyz";
           char buf[512];
           std::snprintf(buf, sizeof buf,
                         "step %lld: grain id %lld passed through the %s (%c = %.6g m, box %.6g to %.6g m): the contact "
                         "did not hold it; lower the impact speed or dt (dt_over_tcol)",
-                        static_cast<long long>(step_), static_cast<long long>(id_[i]),
+                        static_cast<long long>(step_), static_cast<long long>(g_.id[i]),
                         d == V ? "bottom wall" : "side wall", axis[d], x, lo_[d], hi_[d]);
           throw RunError(buf);
         }
@@ -618,9 +584,9 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < Dim; ++d) {
       if (!periodic_[d]) continue;
       for (std::size_t i = 0; i < n_; ++i) {
-        double& x = x_[d][i];
-        while (x < lo_[d]) { x += len_[d]; --image_[d][i]; }
-        while (x >= hi_[d]) { x -= len_[d]; ++image_[d][i]; x = std::max(x, lo_[d]); }
+        double& x = g_.x[d][i];
+        while (x < lo_[d]) { x += len_[d]; --g_.image[d][i]; }
+        while (x >= hi_[d]) { x -= len_[d]; ++g_.image[d][i]; x = std::max(x, lo_[d]); }
       }
     }
     if (ncells_total_ == 0) setup_cells();
@@ -629,22 +595,14 @@ class EngineImpl final : public Engine {
     std::vector<std::uint32_t> order(n_);
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-    auto perm = [&](auto& arr) {
-      using T = typename std::decay_t<decltype(arr)>::value_type;
-      std::vector<T> tmp(arr.size());
-      for (std::size_t i = 0; i < n_; ++i) tmp[i] = arr[order[i]];
-      arr.swap(tmp);
-    };
-    for (int d = 0; d < Dim; ++d) { perm(x_[d]); perm(v_[d]); perm(f_[d]); perm(xref_[d]); perm(image_[d]); }
-    for (int d = 0; d < R; ++d) { perm(w_[d]); perm(t_[d]); }
-    perm(radius_); perm(mass_); perm(id_); perm(dissipated_);
+    g_.permute(order);
     kicks_valid_ = false;
     build_lists();
   }
 
   std::size_t linear_cell(std::size_t i) const {
     std::size_t c = 0;
-    for (int d = Dim - 1; d >= 0; --d) c = c * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cell_of(d, x_[d][i]));
+    for (int d = Dim - 1; d >= 0; --d) c = c * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cell_of(d, g_.x[d][i]));
     return c;
   }
 
@@ -668,18 +626,18 @@ class EngineImpl final : public Engine {
       spring_history_.clear_and_reserve(nbr_j_.size());
       for (std::size_t i = 0; i < n_; ++i)
         for (std::size_t e : row_entries(i))
-          if (touching_[e]) spring_history_.put(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)]);
+          if (touching_[e]) spring_history_.put(g_.id[i], g_.id[nbr_j_[e]], &pair_spring_[e * (Dim + 1)]);
     }
     if constexpr (Friction) {
       history_.clear_and_reserve((old_rows_ ? 0 : nbr_j_.size()) + wall_grain_.size() + body_grain_.size());
       if (!old_rows_ && lists_built())
         for (std::size_t i = 0; i < n_; ++i)
           for (std::size_t e : row_entries(i))
-            if (carries_shear(touching_, shear_, e)) history_.put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
+            if (carries_shear(touching_, shear_, e)) history_.put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
       for (std::size_t e = 0; e < wall_grain_.size(); ++e)
-        if (wall_touching_[e]) history_.put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
+        if (wall_touching_[e]) history_.put(g_.id[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
       for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (body_touching_[e]) history_.put(id_[body_grain_[e]], body_.id, &body_shear_[e * H]);
+        if (body_touching_[e]) history_.put(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H]);
     }
   }
 
@@ -771,7 +729,7 @@ class EngineImpl final : public Engine {
     rev_built_ = false;  // built when a gather needs it (build_transposed)
     if (ledger_on()) build_transposed();  // pending_pair_damping reads them at any time
     build_wall_list();
-    for (int d = 0; d < Dim; ++d) std::copy(x_[d].begin(), x_[d].end(), xbuild_[d].begin());
+    for (int d = 0; d < Dim; ++d) std::copy(g_.x[d].begin(), g_.x[d].end(), g_.xbuild[d].begin());
     build_intruder_list();
   }
 
@@ -829,7 +787,7 @@ class EngineImpl final : public Engine {
     }
     for (std::size_t e = b; e < nbr_start_[i + 1]; ++e) {
       const Index j = nbr_j_[e];
-      const double mi = mass_[i], mj = mass_[j];
+      const double mi = g_.mass[i], mj = g_.mass[j];
       pair_meff_[e] = mi * mj / (mi + mj);
     }
     classify_row(i);
@@ -860,23 +818,23 @@ class EngineImpl final : public Engine {
     }
     if constexpr (Friction) {
       for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
-        if (history_.get(id_[i], id_[nbr_j_[e]], &shear_[e * H])) touching_[e] = 1;
+        if (history_.get(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H])) touching_[e] = 1;
     }
     if (spring_cache_valid_) {
       for (std::size_t e = b; e < nbr_start_[i + 1]; ++e)
-        if (spring_history_.get(id_[i], id_[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
+        if (spring_history_.get(g_.id[i], g_.id[nbr_j_[e]], &pair_spring_[e * (Dim + 1)])) touching_[e] = 1;
     }
   }
 
   // Which entries of the finished row i touch at these positions (the lane loop's test on
   // the same numbers), and how many.
   void classify_row(std::size_t i) {
-    const double radi = radius_[i];
+    const double radi = g_.radius[i];
     std::size_t count = 0;
     for (std::size_t e = nbr_start_[i]; e < nbr_start_[i + 1]; ++e) {
       double del[Dim];
       pair_del(i, e, del);
-      const double radsum = radi + radius_[nbr_j_[e]];
+      const double radsum = radi + g_.radius[nbr_j_[e]];
       const bool near = rsq_of(del) < radsum * radsum;
       split_near_[e] = near;
       count += near;
@@ -959,7 +917,7 @@ class EngineImpl final : public Engine {
   // sorted by finish_row, so the order of the scan does not matter.
   std::size_t visit_neighbours(std::size_t i, double skin, std::vector<Index>& buf_j, std::size_t count) const {
     int ci[Dim];
-    for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, x_[d][i]);
+    for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, g_.x[d][i]);
     // runs [cell_start_[first], cell_start_[last + 1]) of cell items
     std::size_t run_lo[18], run_hi[18];
     int runs = 0;
@@ -1005,8 +963,8 @@ class EngineImpl final : public Engine {
       buf_j.resize(want);
     }
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0;
-    const double* x0 = x_[0].data(); const double* x1 = x_[D1].data(); const double* x2 = x_[D2].data();
-    const double* rad = radius_.data();
+    const double* x0 = g_.x[0].data(); const double* x1 = g_.x[D1].data(); const double* x2 = g_.x[D2].data();
+    const double* rad = g_.radius.data();
     const std::uint32_t* items = cell_items_.data();
     const double ri = rad[i];
     Index* out_j = buf_j.data();
@@ -1057,12 +1015,12 @@ class EngineImpl final : public Engine {
   void build_wall_list() {
     wall_grain_.clear(); wall_id_.clear();
     for (std::size_t i = 0; i < n_; ++i) {
-      const double reach = radius_[i] + cfg_.skin;
-      if (x_[V][i] - lo_[V] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(0); }
+      const double reach = g_.radius[i] + cfg_.skin;
+      if (g_.x[V][i] - lo_[V] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(0); }
       for (int d = 0; d < V; ++d) {
         if (periodic_[d]) continue;
-        if (x_[d][i] - lo_[d] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(1 + 2 * d); }
-        if (hi_[d] - x_[d][i] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(2 + 2 * d); }
+        if (g_.x[d][i] - lo_[d] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(1 + 2 * d); }
+        if (hi_[d] - g_.x[d][i] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(2 + 2 * d); }
       }
     }
     const std::size_t m = wall_grain_.size();
@@ -1073,7 +1031,7 @@ class EngineImpl final : public Engine {
     if constexpr (Friction) {
       wall_shear_.assign(m * H, 0.0);
       for (std::size_t e = 0; e < m; ++e)
-        if (history_.get(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H])) wall_touching_[e] = 1;
+        if (history_.get(g_.id[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H])) wall_touching_[e] = 1;
     }
   }
 
@@ -1088,7 +1046,7 @@ class EngineImpl final : public Engine {
       fill_intruder_list();
       body_shear_.assign(body_grain_.size() * H, 0.0);
       for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (local.get(id_[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
+        if (local.get(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
     } else {
       fill_intruder_list();
     }
@@ -1100,19 +1058,19 @@ class EngineImpl final : public Engine {
       double rsq = 0;
       std::int8_t sh[Dim];
       for (int d = 0; d < Dim; ++d) {
-        double del = x_[d][i] - body_.x[d];
+        double del = g_.x[d][i] - body_.x[d];
         sh[d] = 0;
         if (periodic_[d]) {
           double k2 = std::nearbyint(del / len_[d]);
           sh[d] = static_cast<std::int8_t>(k2);
-          del = x_[d][i] - (body_.x[d] + k2 * len_[d]);
+          del = g_.x[d][i] - (body_.x[d] + k2 * len_[d]);
         }
         rsq += del * del;
       }
-      const double cut = radius_[i] + body_.radius + cfg_.intruder_skin;
+      const double cut = g_.radius[i] + body_.radius + cfg_.intruder_skin;
       if (rsq < cut * cut) {
         body_grain_.push_back(static_cast<std::uint32_t>(i));
-        body_id_of_.push_back(id_[i]);
+        body_id_of_.push_back(g_.id[i]);
         for (int d = 0; d < Dim; ++d) body_shift_.push_back(sh[d]);
       }
     }
@@ -1151,7 +1109,7 @@ class EngineImpl final : public Engine {
   void pair_del(std::size_t i, std::size_t e, double* del) const {
     const Index j = nbr_j_[e];
     for (int d = 0; d < Dim; ++d)
-      del[d] = periodic_[d] ? x_[d][i] - (x_[d][j] + image_shift(d, x_[d][i] - x_[d][j])) : x_[d][i] - x_[d][j];
+      del[d] = periodic_[d] ? g_.x[d][i] - (g_.x[d][j] + image_shift(d, g_.x[d][i] - g_.x[d][j])) : g_.x[d][i] - g_.x[d][j];
   }
 
   // defer_gravity: the grains' gravity left to the kick that follows (kick<true>)
@@ -1163,7 +1121,7 @@ class EngineImpl final : public Engine {
 
   // The end-of-step velocities the dashpots see when Law::full_step_dashpot
   // (full_step_dashpot.hpp): v(t + dt/2) + dt F(t)/(2m), F(t) the force of the last step
-  // (still in f_ and t_ here), and the spins likewise; at set-up (no half kick yet) v itself.
+  // (still in g_.f and g_.t here), and the spins likewise; at set-up (no half kick yet) v itself.
   // (grain_v and the others with `ahead`: the next half kick's arithmetic)
   void predict_dashpot_velocities(bool update) {
     for (int d = 0; d < Dim; ++d) vd_[d].resize(n_);
@@ -1204,13 +1162,13 @@ class EngineImpl final : public Engine {
     ContactInput<Dim> in;
     pair_del(i, e, in.del);
     in.rsq = rsq_of(in.del);
-    const double radj = radius_[j];
+    const double radj = g_.radius[j];
     const double radsum = radi + radj;
     if (in.rsq >= radsum * radsum) {
       pair_diss_[e] = 0;
       if (update) {
         double vr[Dim];
-        for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - v_[d][j];
+        for (int d = 0; d < Dim; ++d) vr[d] = g_.v[d][i] - g_.v[d][j];
         if (cache_valid) {
           if (touching_[e]) my_il += cached_spring_loss(&pair_spring_[e * (Dim + 1)], vr, 0.0, 0.0);
         } else {
@@ -1218,7 +1176,7 @@ class EngineImpl final : public Engine {
         }
         if (touching_[e]) {
           double wi[R], wj[R];
-          for (int d = 0; d < R; ++d) { wi[d] = w_[d][i]; wj[d] = w_[d][j]; }
+          for (int d = 0; d < R; ++d) { wi[d] = g_.w[d][i]; wj[d] = g_.w[d][j]; }
           pair_diss_[e] = broken_shear_energy(shear_.data() + e * H, in.del, radi, radj, vr, wi, wj);
         }
       }
@@ -1233,8 +1191,8 @@ class EngineImpl final : public Engine {
     touching_[e] = 1;
     in.radi = radi;
     in.radj = radj;
-    for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - v_[d][j];
-    for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = w_[d][j]; }
+    for (int d = 0; d < Dim; ++d) in.vr[d] = g_.v[d][i] - g_.v[d][j];
+    for (int d = 0; d < R; ++d) { in.wi[d] = g_.w[d][i]; in.wj[d] = g_.w[d][j]; }
     if constexpr (Law::full_step_dashpot) {
       double vj[Dim], wj[R];
       for (int d = 0; d < Dim; ++d) vj[d] = vd_[d][j];
@@ -1308,9 +1266,9 @@ class EngineImpl final : public Engine {
     // not vectorise the loop when they sit in an array, are chosen by a loop index or are
     // captured by a lambda (it then reloads the pointers in every lane)
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
-    const double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
-    const double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    const double *x0 = g_.x[0].data(), *x1 = g_.x[D1].data(), *x2 = g_.x[D2].data();
+    const double *v0 = g_.v[0].data(), *v1 = g_.v[D1].data(), *v2 = g_.v[D2].data();
+    const double *w0 = g_.w[0].data(), *w1 = g_.w[R1].data(), *w2 = g_.w[R2].data();
     const double *vd0 = nullptr, *vd1 = nullptr, *vd2 = nullptr, *wd0 = nullptr, *wd1 = nullptr, *wd2 = nullptr;
     if constexpr (Law::full_step_dashpot) {
       vd0 = vd_[0].data(); vd1 = vd_[D1].data(); vd2 = vd_[D2].data();
@@ -1324,7 +1282,7 @@ class EngineImpl final : public Engine {
     double* shear = Friction ? shear_.data() : nullptr;
     Index* touching = touching_.data();
     Index* sliding = sliding_.data();
-    const double* rad = radius_.data();
+    const double* rad = g_.radius.data();
     const double* pmeff = pair_meff_.data();
 #pragma GCC ivdep
     for (std::size_t e = e0; e < e1; ++e) {
@@ -1379,15 +1337,15 @@ class EngineImpl final : public Engine {
     constexpr std::size_t W = fl::width;
     const std::size_t ew = e0 + (e1 - e0) / W * W;
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
-    const double *v0 = v_[0].data(), *v1 = v_[D1].data(), *v2 = v_[D2].data();
-    const double *w0 = w_[0].data(), *w1 = w_[R1].data(), *w2 = w_[R2].data();
+    const double *x0 = g_.x[0].data(), *x1 = g_.x[D1].data(), *x2 = g_.x[D2].data();
+    const double *v0 = g_.v[0].data(), *v1 = g_.v[D1].data(), *v2 = g_.v[D2].data();
+    const double *w0 = g_.w[0].data(), *w1 = g_.w[R1].data(), *w2 = g_.w[R2].data();
     double *f0 = out.f0, *f1 = out.f1, *f2 = out.f2, *t0 = out.t0, *t1 = out.t1, *t2 = out.t2, *ovo = out.ov;
     const std::size_t base = out.base;
     const Index* ni = nbr_i_.data();
     const Index* nj = nbr_j_.data();
     double* shear = shear_.data();
-    const double* rad = radius_.data();
+    const double* rad = g_.radius.data();
     const double* pmeff = pair_meff_.data();
     const V h0 = fl::splat(image_half_[0]), h1 = fl::splat(image_half_[D1]);
     const V l0 = fl::splat(image_len_[0]), l1 = fl::splat(image_len_[D1]);
@@ -1449,10 +1407,10 @@ class EngineImpl final : public Engine {
   // same numbers), in a loop vectorised like pair_lanes.
   void far_touch_flags(std::size_t c0, std::size_t c1, Index* flags) const {
     constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0;
-    const double *x0 = x_[0].data(), *x1 = x_[D1].data(), *x2 = x_[D2].data();
+    const double *x0 = g_.x[0].data(), *x1 = g_.x[D1].data(), *x2 = g_.x[D2].data();
     const Index* ni = nbr_i_.data();
     const Index* nj = nbr_j_.data();
-    const double* rad = radius_.data();
+    const double* rad = g_.radius.data();
     const double h0 = image_half_[0], h1 = image_half_[D1], l0 = image_len_[0], l1 = image_len_[D1];
 #pragma GCC ivdep
     for (std::size_t e = c0; e < c1; ++e) {
@@ -1515,7 +1473,7 @@ class EngineImpl final : public Engine {
                         const std::size_t k = e - out.base;
                         const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
                         const Index i = nbr_i_[e], j = nbr_j_[e];
-                        const double radi = radius_[i], radj = radius_[j];
+                        const double radi = g_.radius[i], radj = g_.radius[j];
                         double *ai = acc + i * S, *aj = acc + j * S;
                         for (int d = 0; d < Dim; ++d) { aj[d] -= f[d]; ai[d] += f[d]; }
                         for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * t[d]; ai[Dim + d] -= radi * t[d]; }
@@ -1527,7 +1485,7 @@ class EngineImpl final : public Engine {
   }
 
   // Several threads without the ledger: the evaluated far blocks' results (far_live_) added
-  // into grains [g0, g1) of f_ and t_, which this thread has just gathered the near entries
+  // into grains [g0, g1) of g_.f and g_.t, which this thread has just gathered the near entries
   // into, in entry order, so each grain's sum takes them in the one-thread order (far
   // entries naming it, then its own far row). Every thread reads all evaluated blocks and
   // adds what falls into its grains; they are few (contacts formed since the lists were
@@ -1543,15 +1501,15 @@ class EngineImpl final : public Engine {
         if (pair_ov_[e] == 0.0) continue;  // open: its force and torque are +0
         const Index i = nbr_i_[e], j = nbr_j_[e];
         if (j >= g0 && j < g1) {
-          const double radj = radius_[j];
-          for (int d = 0; d < Dim; ++d) f_[d][j] -= pair_f_[d][e];
-          for (int d = 0; d < R; ++d) t_[d][j] -= radj * pair_t_[d][e];
+          const double radj = g_.radius[j];
+          for (int d = 0; d < Dim; ++d) g_.f[d][j] -= pair_f_[d][e];
+          for (int d = 0; d < R; ++d) g_.t[d][j] -= radj * pair_t_[d][e];
         }
         if (i >= g0 && i < g1) {
-          const double radi = radius_[i];
-          for (int d = 0; d < Dim; ++d) f_[d][i] += pair_f_[d][e];
-          for (int d = 0; d < R; ++d) t_[d][i] -= radi * pair_t_[d][e];
-          if (pair_ov_[e] > worst * bound_d) note_fraction(pair_ov_[e], e, radi, radius_[j], worst, worst_e);
+          const double radi = g_.radius[i];
+          for (int d = 0; d < Dim; ++d) g_.f[d][i] += pair_f_[d][e];
+          for (int d = 0; d < R; ++d) g_.t[d][i] -= radi * pair_t_[d][e];
+          if (pair_ov_[e] > worst * bound_d) note_fraction(pair_ov_[e], e, radi, g_.radius[j], worst, worst_e);
         }
       }
     }
@@ -1652,7 +1610,7 @@ class EngineImpl final : public Engine {
         double loss = 0;  // J (in a register: the entries' stores could alias il_part_)
         for (; e < end; ++e) {
           const std::size_t i = nbr_i_[e];
-          pair_entry_ledger(i, radius_[i], e, update, cache_valid, loss);
+          pair_entry_ledger(i, g_.radius[i], e, update, cache_valid, loss);
         }
         il_part_[block] += loss;
       }
@@ -1700,7 +1658,7 @@ class EngineImpl final : public Engine {
     double* acc = acc_.data();
     const std::size_t* start = nbr_start_.data();
     const Index* nj = nbr_j_.data();
-    const double* rad = radius_.data();
+    const double* rad = g_.radius.data();
     // the row's sums: fi and ti[0] in F, ti[1..2] in T; aj -= f is done as aj - f * 1 and
     // ti -= radi t as ti + t * (-radi), which round the same (x * 1 is x, a + -b is a - b)
     V F = V{fi[0], fi[1], fi[2], ti[0]};
@@ -1785,7 +1743,7 @@ class EngineImpl final : public Engine {
       // bytes of results each step); the last step of an advance() writes them into the
       // lists' arrays, which snapshot() reads.
       // The sums go into one record per grain (force, torque: one cache line per partner
-      // instead of one per component array), copied into f_ and t_ afterwards. Row i's own
+      // instead of one per component array), copied into g_.f and g_.t afterwards. Row i's own
       // sums stay in registers: every entry naming i as partner lies in an earlier row, so
       // its record is complete up to them here and the additions keep their order.
       constexpr int S = Dim + R;
@@ -1806,7 +1764,7 @@ class EngineImpl final : public Engine {
         const double* ar = acc + r * S;
         for (int d = 0; d < Dim; ++d) fi[d] = ar[d];
         for (int d = 0; d < R; ++d) ti[d] = ar[Dim + d];
-        radi = radius_[r];
+        radi = g_.radius[r];
       };
       auto leave_row = [&](std::size_t r) {
         double* ar = acc + r * S;
@@ -1829,7 +1787,7 @@ class EngineImpl final : public Engine {
           const double f[3] = {out.f0[k], out.f1[k], out.f2[k]}, t[3] = {out.t0[k], out.t1[k], out.t2[k]};
           prefetch_partner_record(e, near_end);
           const Index j = nbr_j_[e];
-          const double radj = radius_[j];
+          const double radj = g_.radius[j];
           double* aj = acc + j * S;
           for (int d = 0; d < Dim; ++d) { aj[d] -= f[d]; fi[d] += f[d]; }
           for (int d = 0; d < R; ++d) { aj[Dim + d] -= radj * t[d]; ti[d] -= radi * t[d]; }
@@ -1839,8 +1797,8 @@ class EngineImpl final : public Engine {
       if (near_end > 0) leave_row(i);
       far_blocks(update, keep, chunk_out, bound_d, worst, worst_e);
       for (std::size_t g = 0; g < n_; ++g) {
-        for (int d = 0; d < Dim; ++d) f_[d][g] = acc[g * S + d];
-        for (int d = 0; d < R; ++d) t_[d][g] = acc[g * S + Dim + d];
+        for (int d = 0; d < Dim; ++d) g_.f[d][g] = acc[g * S + d];
+        for (int d = 0; d < R; ++d) g_.t[d][g] = acc[g * S + Dim + d];
         for (int d = 0; d < S; ++d) acc[g * S + d] = 0.0;
       }
     } else {
@@ -1889,7 +1847,7 @@ class EngineImpl final : public Engine {
         double fi[Dim] = {};
         double ti[R] = {};
         double di = 0;
-        const double radi = radius_[i];
+        const double radi = g_.radius[i];
         auto partner_of = [&](const std::vector<std::size_t>& start, const std::vector<std::uint32_t>& entry) {
           for (std::size_t k = start[i]; k < start[i + 1]; ++k) {
             const std::size_t e = entry[k];
@@ -1903,7 +1861,7 @@ class EngineImpl final : public Engine {
             for (int d = 0; d < Dim; ++d) fi[d] += pair_f_[d][e];
             for (int d = 0; d < R; ++d) ti[d] -= radi * pair_t_[d][e];
             if constexpr (Ledger) di += 0.5 * (pair_diss_[e] + pair_damp_[e]);
-            if (pair_ov_[e] > my_worst * bound_d) note_fraction(pair_ov_[e], e, radi, radius_[nbr_j_[e]], my_worst, my_e);
+            if (pair_ov_[e] > my_worst * bound_d) note_fraction(pair_ov_[e], e, radi, g_.radius[nbr_j_[e]], my_worst, my_e);
           }
         };
         partner_of(rev_start_, rev_entry_);
@@ -1912,9 +1870,9 @@ class EngineImpl final : public Engine {
           partner_of(far_rev_start_, far_rev_entry_);
           own(far_start_[i], far_start_[i + 1]);
         }
-        for (int d = 0; d < Dim; ++d) f_[d][i] = fi[d];
-        for (int d = 0; d < R; ++d) t_[d][i] = ti[d];
-        if constexpr (Ledger) if (update) dissipated_[i] += di;
+        for (int d = 0; d < Dim; ++d) g_.f[d][i] = fi[d];
+        for (int d = 0; d < R; ++d) g_.t[d][i] = ti[d];
+        if constexpr (Ledger) if (update) g_.dissipated[i] += di;
       }
       if constexpr (!Ledger) far_additions(g0, g1, bound_d, my_worst, my_e);
 #pragma omp critical
@@ -1925,7 +1883,7 @@ class EngineImpl final : public Engine {
     }
     if (worst > 0) {
       const std::size_t i = row_of(worst_e);
-      note_overlap(worst, id_[i], id_[nbr_j_[worst_e]]);
+      note_overlap(worst, g_.id[i], g_.id[nbr_j_[worst_e]]);
     }
     if constexpr (Ledger) {
       if (update) {
@@ -1943,7 +1901,7 @@ class EngineImpl final : public Engine {
     if (gacc != 0.0) {
       if (!defer_gravity) {
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-        for (std::size_t i = 0; i < n_; ++i) f_[V][i] += mass_[i] * gacc;
+        for (std::size_t i = 0; i < n_; ++i) g_.f[V][i] += g_.mass[i] * gacc;
       }
       if (body_.present) body_.f[V] += body_.mass * gacc;
     }
@@ -1956,14 +1914,14 @@ class EngineImpl final : public Engine {
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
     for (std::size_t i = 0; i < n_; ++i) {
       for (int d = 0; d < Dim; ++d) {
-        const double fv = f_[d][i] * v_[d][i];
-        if (fv > 0) f_[d][i] *= 1.0 - a;
-        else if (fv < 0) f_[d][i] *= 1.0 + a;
+        const double fv = g_.f[d][i] * g_.v[d][i];
+        if (fv > 0) g_.f[d][i] *= 1.0 - a;
+        else if (fv < 0) g_.f[d][i] *= 1.0 + a;
       }
       for (int d = 0; d < R; ++d) {
-        const double tw = t_[d][i] * w_[d][i];
-        if (tw > 0) t_[d][i] *= 1.0 - a;
-        else if (tw < 0) t_[d][i] *= 1.0 + a;
+        const double tw = g_.t[d][i] * g_.w[d][i];
+        if (tw > 0) g_.t[d][i] *= 1.0 - a;
+        else if (tw < 0) g_.t[d][i] *= 1.0 + a;
       }
     }
   }
@@ -2048,11 +2006,11 @@ class EngineImpl final : public Engine {
   void refresh_spring_cache() {
     if (!ledger_on()) return;
     for (std::size_t i = 0; i < n_; ++i) {
-      const double radi = radius_[i];
+      const double radi = g_.radius[i];
       for (std::size_t e : row_entries(i)) {
         double del[Dim];
         pair_del(i, e, del);
-        const double rsq = rsq_of(del), radj = radius_[nbr_j_[e]], radsum = radi + radj;
+        const double rsq = rsq_of(del), radj = g_.radius[nbr_j_[e]], radsum = radi + radj;
         if (rsq >= radsum * radsum) { touching_[e] = 0; continue; }
         touching_[e] = 1;
         const double r = std::sqrt(rsq);
@@ -2136,7 +2094,7 @@ class EngineImpl final : public Engine {
   // energy by exactly the trapezoid of F.v at whole steps, minus a bounded term
   // dt^2/(8m)(|F_N|^2 - |F_0|^2); the work of the force F_n is dt F_n . v_n with v_n the
   // end-of-step velocity (half of it over this step's second half kick, half over the
-  // next step's first), not dt F_n . v_{n-1/2} with the half-step velocity the force was
+  // next step's first), not dt F_n . g_.v{n-1/2} with the half-step velocity the force was
   // computed from: that leaves a first-order (in dt) gap at every contact. (The dashpot
   // part of the force is the unscaled one even when the contact slides: see
   // ContactOutput. In a sliding step the whole tangential force is Coulomb friction, so
@@ -2160,7 +2118,7 @@ class EngineImpl final : public Engine {
       }
     });
     double dn = sums[0], dtd = sums[1], ds = sums[2], sa = sums[3];
-    // pair_damp_ reaches the grains' dissipated_ in the next force evaluation's gather
+    // pair_damp_ reaches the grains' g_.dissipated in the next force evaluation's gather
     // (pending_pair_damping), which walks the same entries anyway
     // the serial rest: charges one contact's powers p, returns the energy (J)
     auto charge = [&](const double* p, bool slid) {
@@ -2173,14 +2131,14 @@ class EngineImpl final : public Engine {
     for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
       if (!wall_touching_[e]) continue;
       wall_dashpot_power(e, false, p);
-      dissipated_[wall_grain_[e]] += charge(p, wall_sliding_[e]);
+      g_.dissipated[wall_grain_[e]] += charge(p, wall_sliding_[e]);
     }
     if (body_.present) {
       for (std::size_t e = 0; e < body_grain_.size(); ++e) {
         if (!body_touching_[e]) continue;
         body_dashpot_power(e, false, p);
         const double w = charge(p, body_sliding_[e]);
-        dissipated_[body_grain_[e]] += 0.5 * w;
+        g_.dissipated[body_grain_[e]] += 0.5 * w;
         body_.dissipated += 0.5 * w;
       }
       if (body_wall_touching_) {
@@ -2195,7 +2153,7 @@ class EngineImpl final : public Engine {
     dashpots_charged_ = true;
   }
 
-  // The grain-grain dashpot work of the last charge not yet in dissipated_ (J, grain i's
+  // The grain-grain dashpot work of the last charge not yet in g_.dissipated (J, grain i's
   // half of each of its contacts'): the next force evaluation's gather adds it; a list
   // rebuild, a set-up evaluation and snapshot() take it from here.
   double pending_pair_damping(std::size_t i) const {
@@ -2209,12 +2167,12 @@ class EngineImpl final : public Engine {
   void flush_pair_damping() {
     if (!pair_damping_pending()) return;
 #pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) dissipated_[i] += pending_pair_damping(i);
+    for (std::size_t i = 0; i < n_; ++i) g_.dissipated[i] += pending_pair_damping(i);
     std::fill(pair_damp_.begin(), pair_damp_.end(), 0.0);
   }
 
   // The half of the last charge that the next half kick has not yet done: 1/2 dt F_n .
-  // v_{n+1/2}, with v_{n+1/2} = v_n + dt F_n/(2m) (and the spins likewise), J; [0] normal,
+  // g_.v{n+1/2}, with g_.v{n+1/2} = v_n + dt F_n/(2m) (and the spins likewise), J; [0] normal,
   // [1] tangential damping, [2] sliding (the tangential dashpot of a sliding contact). 0 when
   // no step has charged the current dashpot forces.
   void pending_dashpot_work(double* out) const {
@@ -2241,11 +2199,11 @@ class EngineImpl final : public Engine {
 
   // Velocities now or, `ahead`, after the next half kick (the same arithmetic as one_step).
   double grain_v(int d, std::size_t i, bool ahead) const {
-    return ahead ? v_[d][i] + 0.5 * cfg_.dt / mass_[i] * f_[d][i] : v_[d][i];
+    return ahead ? g_.v[d][i] + 0.5 * cfg_.dt / g_.mass[i] * g_.f[d][i] : g_.v[d][i];
   }
   double grain_w(int d, std::size_t i, bool ahead) const {
-    return ahead ? w_[d][i] + 0.5 * cfg_.dt / cfg_.inertia_factor / (radius_[i] * radius_[i] * mass_[i]) * t_[d][i]
-                 : w_[d][i];
+    return ahead ? g_.w[d][i] + 0.5 * cfg_.dt / cfg_.inertia_factor / (g_.radius[i] * g_.radius[i] * g_.mass[i]) * g_.t[d][i]
+                 : g_.w[d][i];
   }
   double body_v(int d, bool ahead) const { return ahead ? body_.v[d] + 0.5 * cfg_.dt / body_.mass * body_.f[d] : body_.v[d]; }
   double body_w(int d, bool ahead) const {
@@ -2260,32 +2218,32 @@ class EngineImpl final : public Engine {
     pair_del(i, e, del);
     for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead) - grain_v(d, j, ahead);
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wj[d] = grain_w(d, j, ahead); }
-    dashpot_power(del, radius_[i], radius_[j], vr, wi, wj, &pair_fd_[e * kPairFd], p);
+    dashpot_power(del, g_.radius[i], g_.radius[j], vr, wi, wj, &pair_fd_[e * kPairFd], p);
   }
   void wall_dashpot_power(std::size_t e, bool ahead, double* p) const {
     const std::uint32_t i = wall_grain_[e];
     const int w = wall_id_[e];
     double del[Dim] = {}, vr[Dim], wi[R];
     const double zero[R] = {};
-    if (w == 0) del[V] = x_[V][i] - lo_[V];
+    if (w == 0) del[V] = g_.x[V][i] - lo_[V];
     else {
       const int ax = (w - 1) / 2;
-      del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
+      del[ax] = (w % 2 == 1) ? g_.x[ax][i] - lo_[ax] : -(hi_[ax] - g_.x[ax][i]);
     }
     for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead);
     for (int d = 0; d < R; ++d) wi[d] = grain_w(d, i, ahead);
-    dashpot_power(del, radius_[i], 0.0, vr, wi, zero, &wall_fd_[e * 3 * Dim], p);
+    dashpot_power(del, g_.radius[i], 0.0, vr, wi, zero, &wall_fd_[e * 3 * Dim], p);
   }
   void body_dashpot_power(std::size_t e, bool ahead, double* p) const {
     const std::uint32_t i = body_grain_[e];
     double del[Dim], vr[Dim], wi[R], wb[R];
     for (int d = 0; d < Dim; ++d) {
-      del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
-                            : x_[d][i] - body_.x[d];
+      del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+                            : g_.x[d][i] - body_.x[d];
       vr[d] = grain_v(d, i, ahead) - body_v(d, ahead);
     }
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wb[d] = body_w(d, ahead); }
-    dashpot_power(del, radius_[i], body_.radius, vr, wi, wb, &body_fd_[e * 3 * Dim], p);
+    dashpot_power(del, g_.radius[i], body_.radius, vr, wi, wb, &body_fd_[e * 3 * Dim], p);
   }
   void body_wall_dashpot_power(bool ahead, double* p) const {
     double del[Dim] = {}, vr[Dim], wb[R];
@@ -2321,21 +2279,21 @@ class EngineImpl final : public Engine {
       const std::uint32_t i = body_grain_[e];
       ContactInput<Dim> in;
       for (int d = 0; d < Dim; ++d)
-        in.del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
-                                 : x_[d][i] - body_.x[d];
+        in.del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+                                 : g_.x[d][i] - body_.x[d];
       in.rsq = rsq_of(in.del);
-      const double radsum = radius_[i] + body_.radius;
+      const double radsum = g_.radius[i] + body_.radius;
       if (in.rsq >= radsum * radsum) {
         if constexpr (Ledger) {
           if (update) {
             double vr[Dim];
-            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i] - body_.v[d];
-            ledger_acc_.integration_loss += spring_loss<false>(in.del, vr, radius_[i], body_.radius, false);
+            for (int d = 0; d < Dim; ++d) vr[d] = g_.v[d][i] - body_.v[d];
+            ledger_acc_.integration_loss += spring_loss<false>(in.del, vr, g_.radius[i], body_.radius, false);
             if (body_touching_[e]) {
               double wi[R];
-              for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-              const double eb = broken_shear_energy(body_shear_.data() + e * H, in.del, radius_[i], body_.radius, vr, wi, body_.w);
-              dissipated_[i] += 0.5 * eb;
+              for (int d = 0; d < R; ++d) wi[d] = g_.w[d][i];
+              const double eb = broken_shear_energy(body_shear_.data() + e * H, in.del, g_.radius[i], body_.radius, vr, wi, body_.w);
+              g_.dissipated[i] += 0.5 * eb;
               body_.dissipated += 0.5 * eb;
             }
           }
@@ -2345,25 +2303,25 @@ class EngineImpl final : public Engine {
         continue;
       }
       body_touching_[e] = 1;
-      in.radi = radius_[i];
+      in.radi = g_.radius[i];
       in.radj = body_.radius;
-      for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i] - body_.v[d];
-      for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = body_.w[d]; }
+      for (int d = 0; d < Dim; ++d) in.vr[d] = g_.v[d][i] - body_.v[d];
+      for (int d = 0; d < R; ++d) { in.wi[d] = g_.w[d][i]; in.wj[d] = body_.w[d]; }
       if constexpr (Law::full_step_dashpot) set_grain_dashpot_velocities(in, i, body_.vd, body_.wd);
-      in.meff = mass_[i] * body_.mass / (mass_[i] + body_.mass);
+      in.meff = g_.mass[i] * body_.mass / (g_.mass[i] + body_.mass);
       double* sh = Friction ? &body_shear_[e * H] : nullptr;
       ContactOutput<Dim> co;
       evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
       body_sliding_[e] = co.sliding;
       auto& o = body_out_[e];
-      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; f_[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
-      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; t_[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
-      const double frac = co.overlap / (2.0 * radius_[i]);
-      if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, id_[i], body_.id);
+      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
+      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
+      const double frac = co.overlap / (2.0 * g_.radius[i]);
+      if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, g_.id[i], body_.id);
       if constexpr (Ledger) {
         if (update) {
           const double sl = slide_loss(co, update);
-          dissipated_[i] += 0.5 * sl;
+          g_.dissipated[i] += 0.5 * sl;
           body_.dissipated += 0.5 * sl;
           ledger_acc_.integration_loss += spring_loss<false>(in.del, in.vr, in.radi, in.radj, true);
         }
@@ -2432,24 +2390,24 @@ class EngineImpl final : public Engine {
       ContactInput<Dim> in;
       for (int d = 0; d < Dim; ++d) in.del[d] = 0;
       // LAMMPS fix wall/gran: del = x - wall on the wall's axis, 0 elsewhere
-      if (w == 0) in.del[V] = x_[V][i] - lo_[V];
+      if (w == 0) in.del[V] = g_.x[V][i] - lo_[V];
       else {
         const int ax = (w - 1) / 2;
-        in.del[ax] = (w % 2 == 1) ? x_[ax][i] - lo_[ax] : -(hi_[ax] - x_[ax][i]);
+        in.del[ax] = (w % 2 == 1) ? g_.x[ax][i] - lo_[ax] : -(hi_[ax] - g_.x[ax][i]);
       }
       in.rsq = rsq_of(in.del);
-      const double rad = radius_[i];
+      const double rad = g_.radius[i];
       if (in.rsq > rad * rad) {
         if constexpr (Ledger) {
           if (update) {
             double vr[Dim];
-            for (int d = 0; d < Dim; ++d) vr[d] = v_[d][i];
+            for (int d = 0; d < Dim; ++d) vr[d] = g_.v[d][i];
             ledger_acc_.integration_loss += spring_loss<true>(in.del, vr, rad, 0.0, false);
             if (wall_touching_[e]) {
               double wi[R];
               const double zero[R] = {};
-              for (int d = 0; d < R; ++d) wi[d] = w_[d][i];
-              dissipated_[i] += broken_shear_energy(wall_shear_.data() + e * H, in.del, rad, 0.0, vr, wi, zero);
+              for (int d = 0; d < R; ++d) wi[d] = g_.w[d][i];
+              g_.dissipated[i] += broken_shear_energy(wall_shear_.data() + e * H, in.del, rad, 0.0, vr, wi, zero);
             }
           }
         }
@@ -2460,22 +2418,22 @@ class EngineImpl final : public Engine {
       wall_touching_[e] = 1;
       in.radi = rad;
       in.radj = 0;
-      for (int d = 0; d < Dim; ++d) in.vr[d] = v_[d][i];
-      for (int d = 0; d < R; ++d) { in.wi[d] = w_[d][i]; in.wj[d] = 0; }
+      for (int d = 0; d < Dim; ++d) in.vr[d] = g_.v[d][i];
+      for (int d = 0; d < R; ++d) { in.wi[d] = g_.w[d][i]; in.wj[d] = 0; }
       if constexpr (Law::full_step_dashpot) set_grain_dashpot_velocities(in, i, nullptr, nullptr);
-      in.meff = mass_[i];
+      in.meff = g_.mass[i];
       double* sh = Friction ? &wall_shear_[e * H] : nullptr;
       ContactOutput<Dim> co;
       evaluate_contact<Dim, Law, Friction, true, Ledger>(law_, in, sh, dt, update, co);
       wall_sliding_[e] = co.sliding;
       auto& o = wall_out_[e];
-      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; f_[d][i] += co.f[d]; if (w == 0) wall_force_[d] -= co.f[d]; }
-      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; t_[d][i] -= rad * co.tor[d]; }
+      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; if (w == 0) wall_force_[d] -= co.f[d]; }
+      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= rad * co.tor[d]; }
       const double frac = co.overlap / (2.0 * rad);
-      if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, id_[i], -1);
+      if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, g_.id[i], -1);
       if constexpr (Ledger) {
         if (update) {
-          dissipated_[i] += slide_loss(co, update);
+          g_.dissipated[i] += slide_loss(co, update);
           ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, rad, 0.0, true);
         }
         store_dashpots(co, &wall_fd_[e * 3 * Dim]);
@@ -2489,15 +2447,11 @@ class EngineImpl final : public Engine {
   double lo_[Dim]{}, hi_[Dim]{}, len_[Dim]{};
   bool periodic_[Dim]{};
   std::size_t n_ = 0;
-  std::array<std::vector<double>, Dim> x_, v_, f_, xbuild_, xref_;
-  std::array<std::vector<std::int32_t>, Dim> image_;
-  std::array<std::vector<double>, R> w_, t_;
+  GrainState<Dim> g_;
   std::array<std::vector<double>, Dim> vd_;  // Law::full_step_dashpot: predict_dashpot_velocities
   std::array<std::vector<double>, R> wd_;
-  std::vector<double> radius_, mass_, dissipated_;
   std::vector<double> kick_v_, kick_w_;  // refresh_kick_factors()
   bool kicks_valid_ = false;
-  std::vector<std::int64_t> id_;
   double max_radius_ = 0, min_radius_ = 0;
   Body body_;
 
@@ -2605,7 +2559,7 @@ class EngineImpl final : public Engine {
   std::int64_t clock_origin_ = 0;  // step at which time() was 0
   double local_damping_ = 0.0;
   std::vector<std::uint8_t> mobile_by_id_;  // set_mobile_grains: 1 for a grain that moves, by id
-  FireState fire_;
+  FireRelaxation fire_;
 };
 
 }  // namespace crater
@@ -2628,13 +2582,13 @@ EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   const double h2 = cfg_.dt * cfg_.dt / 8.0;
   for (std::size_t i = 0; i < n_; ++i) {
     double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
-    for (int d = 0; d < Dim; ++d) { v2 += v_[d][i] * v_[d][i]; f2 += f_[d][i] * f_[d][i]; }
-    for (int d = 0; d < R; ++d) { w2 += w_[d][i] * w_[d][i]; t2 += t_[d][i] * t_[d][i]; }
-    const double inertia = cfg_.inertia_factor * mass_[i] * radius_[i] * radius_[i];
-    kt += 0.5 * mass_[i] * v2;
+    for (int d = 0; d < Dim; ++d) { v2 += g_.v[d][i] * g_.v[d][i]; f2 += g_.f[d][i] * g_.f[d][i]; }
+    for (int d = 0; d < R; ++d) { w2 += g_.w[d][i] * g_.w[d][i]; t2 += g_.t[d][i] * g_.t[d][i]; }
+    const double inertia = cfg_.inertia_factor * g_.mass[i] * g_.radius[i] * g_.radius[i];
+    kt += 0.5 * g_.mass[i] * v2;
     kr += 0.5 * inertia * w2;
-    kc -= h2 * (f2 / mass_[i] + t2 / inertia);
-    pg += mass_[i] * g * (x_[V][i] - lo_[V]);
+    kc -= h2 * (f2 / g_.mass[i] + t2 / inertia);
+    pg += g_.mass[i] * g * (g_.x[V][i] - lo_[V]);
   }
   if (body_.present) {
     double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
@@ -2672,19 +2626,19 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       double del[Dim];
       pair_del(i, e2, del);
       const double r = std::sqrt(rsq_of(del));
-      const double rs = radius_[i] + radius_[j];
+      const double rs = g_.radius[i] + g_.radius[j];
       if (r >= rs) continue;
-      add(rs - r, radius_[i] * radius_[j] / rs, Law::pair_scale(rs - r, radius_[i], radius_[j], rs), Friction ? &shear_[e2 * H] : nullptr);
+      add(rs - r, g_.radius[i] * g_.radius[j] / rs, Law::pair_scale(rs - r, g_.radius[i], g_.radius[j], rs), Friction ? &shear_[e2 * H] : nullptr);
     }
   }
   for (std::size_t e2 = 0; e2 < wall_grain_.size(); ++e2) {
     if (!wall_touching_[e2]) continue;
     const std::uint32_t i = wall_grain_[e2];
     const int w = wall_id_[e2];
-    double dist = w == 0 ? x_[V][i] - lo_[V] : ((w % 2 == 1) ? x_[(w - 1) / 2][i] - lo_[(w - 1) / 2] : hi_[(w - 1) / 2] - x_[(w - 1) / 2][i]);
-    const double ov = radius_[i] - std::fabs(dist);
+    double dist = w == 0 ? g_.x[V][i] - lo_[V] : ((w % 2 == 1) ? g_.x[(w - 1) / 2][i] - lo_[(w - 1) / 2] : hi_[(w - 1) / 2] - g_.x[(w - 1) / 2][i]);
+    const double ov = g_.radius[i] - std::fabs(dist);
     if (ov <= 0) continue;
-    add(ov, radius_[i], Law::wall_scale(ov, radius_[i]), Friction ? &wall_shear_[e2 * H] : nullptr);
+    add(ov, g_.radius[i], Law::wall_scale(ov, g_.radius[i]), Friction ? &wall_shear_[e2 * H] : nullptr);
   }
   if (body_.present) {
     for (std::size_t e2 = 0; e2 < body_grain_.size(); ++e2) {
@@ -2692,11 +2646,11 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       const std::uint32_t i = body_grain_[e2];
       double del[Dim];
       for (int d = 0; d < Dim; ++d)
-        del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e2 * Dim + d]) * len_[d]) : x_[d][i] - body_.x[d];
+        del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e2 * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
       const double r = std::sqrt(rsq_of(del));
-      const double rs = radius_[i] + body_.radius;
+      const double rs = g_.radius[i] + body_.radius;
       if (r >= rs) continue;
-      add(rs - r, radius_[i] * body_.radius / rs, Law::pair_scale(rs - r, radius_[i], body_.radius, rs), Friction ? &body_shear_[e2 * H] : nullptr);
+      add(rs - r, g_.radius[i] * body_.radius / rs, Law::pair_scale(rs - r, g_.radius[i], body_.radius, rs), Friction ? &body_shear_[e2 * H] : nullptr);
     }
     if (body_wall_touching_) {
       const double ov = body_.radius - (body_.x[V] - lo_[V]);
@@ -2729,11 +2683,11 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     return lo_[d] + y;
   };
   for (std::size_t i = 0; i < n_; ++i) {
-    out.id[i] = id_[i];
+    out.id[i] = g_.id[i];
     out.kind[i] = ParticleKind::grain;
-    out.radius[i] = radius_[i];
-    out.mass[i] = mass_[i];
-    for (int d = 0; d < Dim; ++d) out.position[3 * i + d] = wrap(d, x_[d][i]);
+    out.radius[i] = g_.radius[i];
+    out.mass[i] = g_.mass[i];
+    for (int d = 0; d < Dim; ++d) out.position[3 * i + d] = wrap(d, g_.x[d][i]);
   }
   if (body_.present) {
     out.id[n_] = body_.id;
@@ -2750,19 +2704,19 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
       for (int d = 0; d < comps; ++d) dst[3 * n_ + (comps == 1 ? 2 : d)] = body(d);
   };
   if (fields.velocities)
-    fill3(out.velocity, [&](int d, std::size_t i) { return v_[d][i]; }, [&](int d) { return body_.v[d]; }, Dim);
+    fill3(out.velocity, [&](int d, std::size_t i) { return g_.v[d][i]; }, [&](int d) { return body_.v[d]; }, Dim);
   else out.velocity.clear();
   if (fields.spins)
-    fill3(out.omega, [&](int d, std::size_t i) { return w_[d][i]; }, [&](int d) { return body_.w[d]; }, R);
+    fill3(out.omega, [&](int d, std::size_t i) { return g_.w[d][i]; }, [&](int d) { return body_.w[d]; }, R);
   else out.omega.clear();
   if (fields.displacements)
-    fill3(out.displacement, [&](int d, std::size_t i) { return unwrapped(d, i) - xref_[d][i]; },
+    fill3(out.displacement, [&](int d, std::size_t i) { return unwrapped(d, i) - g_.xref[d][i]; },
           [&](int d) { return body_.x[d] - body_.xref[d]; }, Dim);
   else out.displacement.clear();
   if (fields.dissipation) {
     out.dissipated.assign(np, 0.0);
     const bool pending = pair_damping_pending();
-    for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = dissipated_[i] + (pending ? pending_pair_damping(i) : 0.0);
+    for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = g_.dissipated[i] + (pending ? pending_pair_damping(i) : 0.0);
     if (body_.present) out.dissipated[n_] = body_.dissipated;
   } else out.dissipated.clear();
 
@@ -2789,7 +2743,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
       const Index j = nbr_j_[e];
       double del[Dim];
       pair_del(i, e, del);
-      double ov = radius_[i] + radius_[j] - std::sqrt(rsq_of(del));
+      double ov = g_.radius[i] + g_.radius[j] - std::sqrt(rsq_of(del));
       if (ov <= 0) continue;
       double f[Dim];
       for (int d = 0; d < Dim; ++d) f[d] = pair_f_[d][e];
@@ -2801,8 +2755,8 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     const std::uint32_t i = body_grain_[e];
     double del[Dim];
     for (int d = 0; d < Dim; ++d)
-      del[d] = periodic_[d] ? x_[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d]) : x_[d][i] - body_.x[d];
-    double ov = radius_[i] + body_.radius - std::sqrt(rsq_of(del));
+      del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
+    double ov = g_.radius[i] + body_.radius - std::sqrt(rsq_of(del));
     if (ov <= 0) continue;
     push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(n_), del, body_out_[e].f, ov, body_sliding_[e]);
   }
@@ -2810,8 +2764,8 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     if (!wall_touching_[e] || wall_id_[e] != 0) continue;
     const std::uint32_t i = wall_grain_[e];
     double del[Dim] = {};
-    del[V] = x_[V][i] - lo_[V];
-    double ov = radius_[i] - del[V];
+    del[V] = g_.x[V][i] - lo_[V];
+    double ov = g_.radius[i] - del[V];
     if (ov <= 0) continue;
     push(static_cast<std::int32_t>(i), kWallIndex, del, wall_out_[e].f, ov, wall_sliding_[e]);
   }
@@ -2832,18 +2786,18 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   if (lists_built()) {
     s.list_position.resize(n_ * Dim);
     for (std::size_t i = 0; i < n_; ++i)
-      for (int d = 0; d < Dim; ++d) s.list_position[i * Dim + d] = xbuild_[d][i];
+      for (int d = 0; d < Dim; ++d) s.list_position[i * Dim + d] = g_.xbuild[d][i];
   }
   for (std::size_t i = 0; i < n_; ++i) {
-    s.id[i] = id_[i]; s.kind[i] = 0; s.radius[i] = radius_[i]; s.mass[i] = mass_[i]; s.dissipated[i] = dissipated_[i];
+    s.id[i] = g_.id[i]; s.kind[i] = 0; s.radius[i] = g_.radius[i]; s.mass[i] = g_.mass[i]; s.dissipated[i] = g_.dissipated[i];
     for (int d = 0; d < Dim; ++d) {
-      s.position[i * Dim + d] = x_[d][i];
-      s.velocity[i * Dim + d] = v_[d][i];
-      s.force[i * Dim + d] = f_[d][i];
-      s.reference_position[i * Dim + d] = xref_[d][i];
-      s.image[i * Dim + d] = image_[d][i];
+      s.position[i * Dim + d] = g_.x[d][i];
+      s.velocity[i * Dim + d] = g_.v[d][i];
+      s.force[i * Dim + d] = g_.f[d][i];
+      s.reference_position[i * Dim + d] = g_.xref[d][i];
+      s.image[i * Dim + d] = g_.image[d][i];
     }
-    for (int d = 0; d < R; ++d) { s.omega[i * R + d] = w_[d][i]; s.torque[i * R + d] = t_[d][i]; }
+    for (int d = 0; d < R; ++d) { s.omega[i * R + d] = g_.w[d][i]; s.torque[i * R + d] = g_.t[d][i]; }
   }
   if (body_.present) {
     const std::size_t i = n_;
@@ -2861,19 +2815,19 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
     };
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e : row_entries(i))
-        if (touching_[e]) put(id_[i], id_[nbr_j_[e]], &shear_[e * H]);
+        if (touching_[e]) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
     for (std::size_t e = 0; e < wall_grain_.size(); ++e)
-      if (wall_touching_[e]) put(id_[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
+      if (wall_touching_[e]) put(g_.id[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
     for (std::size_t e = 0; e < body_grain_.size(); ++e)
-      if (body_touching_[e]) put(id_[body_grain_[e]], body_.id, &body_shear_[e * H]);
+      if (body_touching_[e]) put(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H]);
     if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
   }
   if (pair_damping_pending())
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e : row_entries(i))
         if (pair_damp_[e] != 0.0) {
-          s.damping_id_i.push_back(id_[i]);
-          s.damping_id_j.push_back(id_[nbr_j_[e]]);
+          s.damping_id_i.push_back(g_.id[i]);
+          s.damping_id_j.push_back(g_.id[nbr_j_[e]]);
           s.damping_pending.push_back(pair_damp_[e]);
         }
   s.has_records = true;
@@ -2924,18 +2878,18 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
       if (records) { body_.peak_force = s.peak_force; body_.peak_time = s.peak_time; body_.lowest = s.lowest; }
       continue;
     }
-    id_[g] = s.id[k]; radius_[g] = s.radius[k]; mass_[g] = s.mass[k];
-    dissipated_[g] = dissipated ? s.dissipated[k] : 0.0;
+    g_.id[g] = s.id[k]; g_.radius[g] = s.radius[k]; g_.mass[g] = s.mass[k];
+    g_.dissipated[g] = dissipated ? s.dissipated[k] : 0.0;
     for (int d = 0; d < Dim; ++d) {
-      x_[d][g] = s.position[k * Dim + d]; v_[d][g] = s.velocity[k * Dim + d]; f_[d][g] = s.force[k * Dim + d];
-      xref_[d][g] = s.reference_position.empty() ? x_[d][g] : s.reference_position[k * Dim + d];
-      image_[d][g] = images ? s.image[k * Dim + d] : 0;
+      g_.x[d][g] = s.position[k * Dim + d]; g_.v[d][g] = s.velocity[k * Dim + d]; g_.f[d][g] = s.force[k * Dim + d];
+      g_.xref[d][g] = s.reference_position.empty() ? g_.x[d][g] : s.reference_position[k * Dim + d];
+      g_.image[d][g] = images ? s.image[k * Dim + d] : 0;
     }
-    for (int d = 0; d < R; ++d) { w_[d][g] = s.omega[k * R + d]; t_[d][g] = s.torque[k * R + d]; }
+    for (int d = 0; d < R; ++d) { g_.w[d][g] = s.omega[k * R + d]; g_.t[d][g] = s.torque[k * R + d]; }
     ++g;
   }
   max_radius_ = 0;
-  for (double r : radius_) max_radius_ = std::max(max_radius_, r);
+  for (double r : g_.radius) max_radius_ = std::max(max_radius_, r);
   step_ = s.step;
   time_ = s.time;
   clock_origin_ = s.step - std::llround(s.time / cfg_.dt);
@@ -2964,11 +2918,11 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   // the positions the saved run built its lists from, so the continuation is bitwise
   body_grain_.clear(); body_touching_.clear(); body_id_of_.clear();
   if (s.list_position.size() == n_ * Dim && n_ > 0) {
-    std::array<std::vector<double>, Dim> now = x_;
+    std::array<std::vector<double>, Dim> now = g_.x;
     for (std::size_t i = 0; i < n_; ++i)
-      for (int d = 0; d < Dim; ++d) x_[d][i] = s.list_position[i * Dim + d];
-    build_lists();  // xbuild_ = the saved list positions
-    x_ = std::move(now);
+      for (int d = 0; d < Dim; ++d) g_.x[d][i] = s.list_position[i * Dim + d];
+    build_lists();  // g_.xbuild = the saved list positions
+    g_.x = std::move(now);
   } else {
     build_lists();
   }
@@ -2979,14 +2933,14 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
     for (std::size_t k = 0; k < s.damping_pending.size(); ++k) pending[{s.damping_id_i[k], s.damping_id_j[k]}] = s.damping_pending[k];
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e : row_entries(i))
-        if (const auto it = pending.find({id_[i], id_[nbr_j_[e]]}); it != pending.end()) pair_damp_[e] = it->second;
+        if (const auto it = pending.find({g_.id[i], g_.id[nbr_j_[e]]}); it != pending.end()) pair_damp_[e] = it->second;
   }
   refresh_spring_cache();
   if constexpr (Friction) {
     if (body_.present) {
       body_shear_.assign(body_grain_.size() * H, 0.0);
       for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (history_.get(id_[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
+        if (history_.get(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
     }
   }
   spring_absorbed_ = 0;

@@ -134,12 +134,25 @@ case "$figure" in
     run_sweep "$(variant 2d_40000.toml 2d_40000_pulse "run.h5 every 10 steps, 40 ms" \
       -e 's/^interval = 10$/interval = 10\nhdf5_interval = 10/' -e 's/^energy_csv = false.*/energy_csv = true/' -e 's/^max_time = 5.0 .*/max_time = 0.04/' \
       -e 's/^name = .*/name = "2D reference, 40000 disks, pulse frames"/')" 0.0254 "$out/2d_40000_pulse"
-    mkdir -p "$out/videos"
-    for r in "$out/2d_40000_pulse/v0va_0.0254" "$out/2d_10000_frames/v0va_0.0025" "$out/2d_10000_frames/v0va_0.0300" \
-             "$out/2d_10000_frames/v0va_0.2500"; do
+    # 2-6 from frames-2d's runs, every 2nd frame (1.29 ms of simulated time per video frame);
+    # V0/V_a 0.0025 and 0.03 are the study's B = 0.01 and, nearest the campaign's speeds, 0.1
+    # (B = 0.118); the 40000-disk run is at B = 0.1 itself (V0/V_a 0.0254)
+    f=$out/2d_10000_frames
+    for r in "$out/2d_40000_pulse/v0va_0.0254" "$f/v0va_0.0025" "$f/v0va_0.0300" "$f/v0va_0.2500"; do
       [[ -f "$r/run.h5" ]] || { echo "videos: $r/run.h5 missing; run frames-2d first" >&2; exit 1; }
-      "$crater" render "$r" --supplemental "$out/videos/$(basename "$(dirname "$r")")_$(basename "$r")"
     done
+    mkdir -p "$out/videos"
+    video() {  # run name crater-render-options...: OUT/videos/NAME.mp4, 1920x1080 H.264
+      local run=$1 name=$2; shift 2
+      [[ -f "$out/videos/$name.mp4" ]] && { echo "$out/videos/$name.mp4: kept"; return 0; }
+      "$crater" render "$run" --size 1920x1080 "$@" -o "$out/videos/$name.mp4"
+    }
+    video "$out/2d_40000_pulse/v0va_0.0254" 1-pulse-propagation-40000-B0.1 --view quantity --quantity speed --log
+    video "$f/v0va_0.0025" 2-force-chains-B0.01 --view force-chains --every 2
+    video "$f/v0va_0.0300" 3-force-chains-B0.118 --view force-chains --every 2
+    video "$f/v0va_0.0025" 4-displacement-bottom-x40-B0.01 --view displacement --magnify 40 --bottom 0.3 --every 2
+    video "$f/v0va_0.0025" 5-velocity-B0.01 --view velocity --every 2
+    video "$f/v0va_0.2500" 6-velocity-B0.98 --view velocity --every 2
     echo "videos: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt" ;;
   claims)
     sweeps=()
