@@ -24,6 +24,7 @@
 #include "sim/engine.hpp"
 #include "sim/fire_relaxation.hpp"
 #include "sim/fixed_order_sum.hpp"
+#include "sim/boundary_contacts.hpp"
 #include "sim/double_lanes.hpp"
 #include "sim/granular_contact_lanes.hpp"
 #include "sim/granular_contact.hpp"
@@ -247,12 +248,6 @@ class EngineImpl final : public Engine {
     double vd[Dim]{}, wd[R]{};  // the dashpots' predicted velocities (Law::full_step_dashpot)
     double radius = 0, mass = 0, dissipated = 0;
     double peak_force = 0, peak_time = 0, lowest = 0;
-  };
-
-  // One neighbour-list entry's contact result (written by the pair loop, read by the gather).
-  struct PairResult {
-    double f[Dim];
-    double tor[R];
   };
 
   // --- state -------------------------------------------------------------------------
@@ -629,15 +624,15 @@ class EngineImpl final : public Engine {
           if (touching_[e]) spring_history_.put(g_.id[i], g_.id[nbr_j_[e]], &pair_spring_[e * (Dim + 1)]);
     }
     if constexpr (Friction) {
-      history_.clear_and_reserve((old_rows_ ? 0 : nbr_j_.size()) + wall_grain_.size() + body_grain_.size());
+      history_.clear_and_reserve((old_rows_ ? 0 : nbr_j_.size()) + wall_contacts_.grain.size() + body_contacts_.grain.size());
       if (!old_rows_ && lists_built())
         for (std::size_t i = 0; i < n_; ++i)
           for (std::size_t e : row_entries(i))
             if (carries_shear(touching_, shear_, e)) history_.put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
-      for (std::size_t e = 0; e < wall_grain_.size(); ++e)
-        if (wall_touching_[e]) history_.put(g_.id[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
-      for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (body_touching_[e]) history_.put(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H]);
+      for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
+        if (wall_contacts_.touching[e]) history_.put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+        if (body_contacts_.touching[e]) history_.put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
     }
   }
 
@@ -1013,25 +1008,25 @@ class EngineImpl final : public Engine {
 
   // Walls: 0 the bottom, then 1,2 x lo/hi and 3,4 y lo/hi for non-periodic sides.
   void build_wall_list() {
-    wall_grain_.clear(); wall_id_.clear();
+    wall_contacts_.grain.clear(); wall_contacts_.wall.clear();
     for (std::size_t i = 0; i < n_; ++i) {
       const double reach = g_.radius[i] + cfg_.skin;
-      if (g_.x[V][i] - lo_[V] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(0); }
+      if (g_.x[V][i] - lo_[V] < reach) { wall_contacts_.grain.push_back(static_cast<std::uint32_t>(i)); wall_contacts_.wall.push_back(0); }
       for (int d = 0; d < V; ++d) {
         if (periodic_[d]) continue;
-        if (g_.x[d][i] - lo_[d] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(1 + 2 * d); }
-        if (hi_[d] - g_.x[d][i] < reach) { wall_grain_.push_back(static_cast<std::uint32_t>(i)); wall_id_.push_back(2 + 2 * d); }
+        if (g_.x[d][i] - lo_[d] < reach) { wall_contacts_.grain.push_back(static_cast<std::uint32_t>(i)); wall_contacts_.wall.push_back(1 + 2 * d); }
+        if (hi_[d] - g_.x[d][i] < reach) { wall_contacts_.grain.push_back(static_cast<std::uint32_t>(i)); wall_contacts_.wall.push_back(2 + 2 * d); }
       }
     }
-    const std::size_t m = wall_grain_.size();
-    wall_touching_.assign(m, 0);
-    wall_sliding_.assign(m, 0);
-    wall_out_.resize(m);
-    if (ledger_on()) wall_fd_.assign(m * 3 * Dim, 0.0);
+    const std::size_t m = wall_contacts_.grain.size();
+    wall_contacts_.touching.assign(m, 0);
+    wall_contacts_.sliding.assign(m, 0);
+    wall_contacts_.out.resize(m);
+    if (ledger_on()) wall_contacts_.fd.assign(m * 3 * Dim, 0.0);
     if constexpr (Friction) {
-      wall_shear_.assign(m * H, 0.0);
+      wall_contacts_.shear.assign(m * H, 0.0);
       for (std::size_t e = 0; e < m; ++e)
-        if (history_.get(g_.id[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H])) wall_touching_[e] = 1;
+        if (history_.get(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H])) wall_contacts_.touching[e] = 1;
     }
   }
 
@@ -1040,20 +1035,20 @@ class EngineImpl final : public Engine {
     if constexpr (Friction) {
       // keep the intruder's history across its own rebuilds
       PairHistoryTable<Dim> local;
-      local.clear_and_reserve(body_grain_.size());
-      for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (body_touching_[e]) local.put(body_id_of_[e], body_.id, &body_shear_[e * H]);
+      local.clear_and_reserve(body_contacts_.grain.size());
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+        if (body_contacts_.touching[e]) local.put(body_contacts_.grain_id[e], body_.id, &body_contacts_.shear[e * H]);
       fill_intruder_list();
-      body_shear_.assign(body_grain_.size() * H, 0.0);
-      for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (local.get(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
+      body_contacts_.shear.assign(body_contacts_.grain.size() * H, 0.0);
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+        if (local.get(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H])) body_contacts_.touching[e] = 1;
     } else {
       fill_intruder_list();
     }
   }
 
   void fill_intruder_list() {
-    body_grain_.clear(); body_shift_.clear(); body_id_of_.clear();
+    body_contacts_.grain.clear(); body_contacts_.shift.clear(); body_contacts_.grain_id.clear();
     for (std::size_t i = 0; i < n_; ++i) {
       double rsq = 0;
       std::int8_t sh[Dim];
@@ -1069,16 +1064,16 @@ class EngineImpl final : public Engine {
       }
       const double cut = g_.radius[i] + body_.radius + cfg_.intruder_skin;
       if (rsq < cut * cut) {
-        body_grain_.push_back(static_cast<std::uint32_t>(i));
-        body_id_of_.push_back(g_.id[i]);
-        for (int d = 0; d < Dim; ++d) body_shift_.push_back(sh[d]);
+        body_contacts_.grain.push_back(static_cast<std::uint32_t>(i));
+        body_contacts_.grain_id.push_back(g_.id[i]);
+        for (int d = 0; d < Dim; ++d) body_contacts_.shift.push_back(sh[d]);
       }
     }
-    const std::size_t m = body_grain_.size();
-    body_touching_.assign(m, 0);
-    body_sliding_.assign(m, 0);
-    body_out_.resize(m);
-    if (ledger_on()) body_fd_.assign(m * 3 * Dim, 0.0);
+    const std::size_t m = body_contacts_.grain.size();
+    body_contacts_.touching.assign(m, 0);
+    body_contacts_.sliding.assign(m, 0);
+    body_contacts_.out.resize(m);
+    if (ledger_on()) body_contacts_.fd.assign(m * 3 * Dim, 0.0);
     for (int d = 0; d < Dim; ++d) body_.xbuild[d] = body_.x[d];
   }
 
@@ -2128,17 +2123,17 @@ class EngineImpl final : public Engine {
       return -dt * (p[0] + p[1]);
     };
     double p[3];
-    for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
-      if (!wall_touching_[e]) continue;
+    for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e) {
+      if (!wall_contacts_.touching[e]) continue;
       wall_dashpot_power(e, false, p);
-      g_.dissipated[wall_grain_[e]] += charge(p, wall_sliding_[e]);
+      g_.dissipated[wall_contacts_.grain[e]] += charge(p, wall_contacts_.sliding[e]);
     }
     if (body_.present) {
-      for (std::size_t e = 0; e < body_grain_.size(); ++e) {
-        if (!body_touching_[e]) continue;
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e) {
+        if (!body_contacts_.touching[e]) continue;
         body_dashpot_power(e, false, p);
-        const double w = charge(p, body_sliding_[e]);
-        g_.dissipated[body_grain_[e]] += 0.5 * w;
+        const double w = charge(p, body_contacts_.sliding[e]);
+        g_.dissipated[body_contacts_.grain[e]] += 0.5 * w;
         body_.dissipated += 0.5 * w;
       }
       if (body_wall_touching_) {
@@ -2188,11 +2183,11 @@ class EngineImpl final : public Engine {
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e : row_entries(i))
         if (touching_[e]) { pair_dashpot_power(i, e, true, p); add(p, sliding_[e]); }
-    for (std::size_t e = 0; e < wall_grain_.size(); ++e)
-      if (wall_touching_[e]) { wall_dashpot_power(e, true, p); add(p, wall_sliding_[e]); }
+    for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
+      if (wall_contacts_.touching[e]) { wall_dashpot_power(e, true, p); add(p, wall_contacts_.sliding[e]); }
     if (body_.present) {
-      for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (body_touching_[e]) { body_dashpot_power(e, true, p); add(p, body_sliding_[e]); }
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+        if (body_contacts_.touching[e]) { body_dashpot_power(e, true, p); add(p, body_contacts_.sliding[e]); }
       if (body_wall_touching_) { body_wall_dashpot_power(true, p); add(p, body_wall_sliding_); }
     }
   }
@@ -2221,8 +2216,8 @@ class EngineImpl final : public Engine {
     dashpot_power(del, g_.radius[i], g_.radius[j], vr, wi, wj, &pair_fd_[e * kPairFd], p);
   }
   void wall_dashpot_power(std::size_t e, bool ahead, double* p) const {
-    const std::uint32_t i = wall_grain_[e];
-    const int w = wall_id_[e];
+    const std::uint32_t i = wall_contacts_.grain[e];
+    const int w = wall_contacts_.wall[e];
     double del[Dim] = {}, vr[Dim], wi[R];
     const double zero[R] = {};
     if (w == 0) del[V] = g_.x[V][i] - lo_[V];
@@ -2232,18 +2227,18 @@ class EngineImpl final : public Engine {
     }
     for (int d = 0; d < Dim; ++d) vr[d] = grain_v(d, i, ahead);
     for (int d = 0; d < R; ++d) wi[d] = grain_w(d, i, ahead);
-    dashpot_power(del, g_.radius[i], 0.0, vr, wi, zero, &wall_fd_[e * 3 * Dim], p);
+    dashpot_power(del, g_.radius[i], 0.0, vr, wi, zero, &wall_contacts_.fd[e * 3 * Dim], p);
   }
   void body_dashpot_power(std::size_t e, bool ahead, double* p) const {
-    const std::uint32_t i = body_grain_[e];
+    const std::uint32_t i = body_contacts_.grain[e];
     double del[Dim], vr[Dim], wi[R], wb[R];
     for (int d = 0; d < Dim; ++d) {
-      del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+      del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e * Dim + d]) * len_[d])
                             : g_.x[d][i] - body_.x[d];
       vr[d] = grain_v(d, i, ahead) - body_v(d, ahead);
     }
     for (int d = 0; d < R; ++d) { wi[d] = grain_w(d, i, ahead); wb[d] = body_w(d, ahead); }
-    dashpot_power(del, g_.radius[i], body_.radius, vr, wi, wb, &body_fd_[e * 3 * Dim], p);
+    dashpot_power(del, g_.radius[i], body_.radius, vr, wi, wb, &body_contacts_.fd[e * 3 * Dim], p);
   }
   void body_wall_dashpot_power(bool ahead, double* p) const {
     double del[Dim] = {}, vr[Dim], wb[R];
@@ -2275,11 +2270,11 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < R; ++d) body_.t[d] = 0;
     if (!body_.present) return;
     const double dt = cfg_.dt;
-    for (std::size_t e = 0; e < body_grain_.size(); ++e) {
-      const std::uint32_t i = body_grain_[e];
+    for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e) {
+      const std::uint32_t i = body_contacts_.grain[e];
       ContactInput<Dim> in;
       for (int d = 0; d < Dim; ++d)
-        in.del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d])
+        in.del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e * Dim + d]) * len_[d])
                                  : g_.x[d][i] - body_.x[d];
       in.rsq = rsq_of(in.del);
       const double radsum = g_.radius[i] + body_.radius;
@@ -2289,31 +2284,31 @@ class EngineImpl final : public Engine {
             double vr[Dim];
             for (int d = 0; d < Dim; ++d) vr[d] = g_.v[d][i] - body_.v[d];
             ledger_acc_.integration_loss += spring_loss<false>(in.del, vr, g_.radius[i], body_.radius, false);
-            if (body_touching_[e]) {
+            if (body_contacts_.touching[e]) {
               double wi[R];
               for (int d = 0; d < R; ++d) wi[d] = g_.w[d][i];
-              const double eb = broken_shear_energy(body_shear_.data() + e * H, in.del, g_.radius[i], body_.radius, vr, wi, body_.w);
+              const double eb = broken_shear_energy(body_contacts_.shear.data() + e * H, in.del, g_.radius[i], body_.radius, vr, wi, body_.w);
               g_.dissipated[i] += 0.5 * eb;
               body_.dissipated += 0.5 * eb;
             }
           }
         }
-        body_touching_[e] = 0;
-        if constexpr (Friction) for (int d = 0; d < Dim; ++d) body_shear_[e * H + d] = 0.0;
+        body_contacts_.touching[e] = 0;
+        if constexpr (Friction) for (int d = 0; d < Dim; ++d) body_contacts_.shear[e * H + d] = 0.0;
         continue;
       }
-      body_touching_[e] = 1;
+      body_contacts_.touching[e] = 1;
       in.radi = g_.radius[i];
       in.radj = body_.radius;
       for (int d = 0; d < Dim; ++d) in.vr[d] = g_.v[d][i] - body_.v[d];
       for (int d = 0; d < R; ++d) { in.wi[d] = g_.w[d][i]; in.wj[d] = body_.w[d]; }
       if constexpr (Law::full_step_dashpot) set_grain_dashpot_velocities(in, i, body_.vd, body_.wd);
       in.meff = g_.mass[i] * body_.mass / (g_.mass[i] + body_.mass);
-      double* sh = Friction ? &body_shear_[e * H] : nullptr;
+      double* sh = Friction ? &body_contacts_.shear[e * H] : nullptr;
       ContactOutput<Dim> co;
       evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
-      body_sliding_[e] = co.sliding;
-      auto& o = body_out_[e];
+      body_contacts_.sliding[e] = co.sliding;
+      auto& o = body_contacts_.out[e];
       for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
       for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
       const double frac = co.overlap / (2.0 * g_.radius[i]);
@@ -2325,7 +2320,7 @@ class EngineImpl final : public Engine {
           body_.dissipated += 0.5 * sl;
           ledger_acc_.integration_loss += spring_loss<false>(in.del, in.vr, in.radi, in.radj, true);
         }
-        store_dashpots(co, &body_fd_[e * 3 * Dim]);
+        store_dashpots(co, &body_contacts_.fd[e * 3 * Dim]);
       }
     }
     // the intruder against the bottom wall
@@ -2384,9 +2379,9 @@ class EngineImpl final : public Engine {
   void wall_forces(bool update) {
     for (int d = 0; d < Dim; ++d) wall_force_[d] = 0;
     const double dt = cfg_.dt;
-    for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
-      const std::uint32_t i = wall_grain_[e];
-      const int w = wall_id_[e];
+    for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e) {
+      const std::uint32_t i = wall_contacts_.grain[e];
+      const int w = wall_contacts_.wall[e];
       ContactInput<Dim> in;
       for (int d = 0; d < Dim; ++d) in.del[d] = 0;
       // LAMMPS fix wall/gran: del = x - wall on the wall's axis, 0 elsewhere
@@ -2403,30 +2398,30 @@ class EngineImpl final : public Engine {
             double vr[Dim];
             for (int d = 0; d < Dim; ++d) vr[d] = g_.v[d][i];
             ledger_acc_.integration_loss += spring_loss<true>(in.del, vr, rad, 0.0, false);
-            if (wall_touching_[e]) {
+            if (wall_contacts_.touching[e]) {
               double wi[R];
               const double zero[R] = {};
               for (int d = 0; d < R; ++d) wi[d] = g_.w[d][i];
-              g_.dissipated[i] += broken_shear_energy(wall_shear_.data() + e * H, in.del, rad, 0.0, vr, wi, zero);
+              g_.dissipated[i] += broken_shear_energy(wall_contacts_.shear.data() + e * H, in.del, rad, 0.0, vr, wi, zero);
             }
           }
         }
-        wall_touching_[e] = 0;
-        if constexpr (Friction) for (int d = 0; d < Dim; ++d) wall_shear_[e * H + d] = 0.0;
+        wall_contacts_.touching[e] = 0;
+        if constexpr (Friction) for (int d = 0; d < Dim; ++d) wall_contacts_.shear[e * H + d] = 0.0;
         continue;
       }
-      wall_touching_[e] = 1;
+      wall_contacts_.touching[e] = 1;
       in.radi = rad;
       in.radj = 0;
       for (int d = 0; d < Dim; ++d) in.vr[d] = g_.v[d][i];
       for (int d = 0; d < R; ++d) { in.wi[d] = g_.w[d][i]; in.wj[d] = 0; }
       if constexpr (Law::full_step_dashpot) set_grain_dashpot_velocities(in, i, nullptr, nullptr);
       in.meff = g_.mass[i];
-      double* sh = Friction ? &wall_shear_[e * H] : nullptr;
+      double* sh = Friction ? &wall_contacts_.shear[e * H] : nullptr;
       ContactOutput<Dim> co;
       evaluate_contact<Dim, Law, Friction, true, Ledger>(law_, in, sh, dt, update, co);
-      wall_sliding_[e] = co.sliding;
-      auto& o = wall_out_[e];
+      wall_contacts_.sliding[e] = co.sliding;
+      auto& o = wall_contacts_.out[e];
       for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; if (w == 0) wall_force_[d] -= co.f[d]; }
       for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= rad * co.tor[d]; }
       const double frac = co.overlap / (2.0 * rad);
@@ -2436,7 +2431,7 @@ class EngineImpl final : public Engine {
           g_.dissipated[i] += slide_loss(co, update);
           ledger_acc_.integration_loss += spring_loss<true>(in.del, in.vr, rad, 0.0, true);
         }
-        store_dashpots(co, &wall_fd_[e * 3 * Dim]);
+        store_dashpots(co, &wall_contacts_.fd[e * 3 * Dim]);
       }
     }
   }
@@ -2521,20 +2516,9 @@ class EngineImpl final : public Engine {
   bool spring_saved_ = false;        // save_history kept the cache in spring_history_
   PairHistoryTable<Dim + 1, Dim> spring_history_;  // force components flip with the pair, energy not
 
-  std::vector<std::uint32_t> wall_grain_;
-  std::vector<int> wall_id_;
-  std::vector<std::uint8_t> wall_touching_, wall_sliding_;
-  std::vector<double> wall_shear_;
-  std::vector<PairResult> wall_out_;
-  std::vector<double> wall_fd_;
+  WallContacts<Dim> wall_contacts_;
 
-  std::vector<std::uint32_t> body_grain_;
-  std::vector<std::int64_t> body_id_of_;
-  std::vector<std::int8_t> body_shift_;
-  std::vector<std::uint8_t> body_touching_, body_sliding_;
-  std::vector<double> body_shear_;
-  std::vector<PairResult> body_out_;
-  std::vector<double> body_fd_;
+  IntruderContacts<Dim> body_contacts_;
   bool body_wall_touching_ = false;
   double body_wall_shear_[Dim]{};
   double body_wall_fd_[3 * Dim]{};
@@ -2631,26 +2615,26 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       add(rs - r, g_.radius[i] * g_.radius[j] / rs, Law::pair_scale(rs - r, g_.radius[i], g_.radius[j], rs), Friction ? &shear_[e2 * H] : nullptr);
     }
   }
-  for (std::size_t e2 = 0; e2 < wall_grain_.size(); ++e2) {
-    if (!wall_touching_[e2]) continue;
-    const std::uint32_t i = wall_grain_[e2];
-    const int w = wall_id_[e2];
+  for (std::size_t e2 = 0; e2 < wall_contacts_.grain.size(); ++e2) {
+    if (!wall_contacts_.touching[e2]) continue;
+    const std::uint32_t i = wall_contacts_.grain[e2];
+    const int w = wall_contacts_.wall[e2];
     double dist = w == 0 ? g_.x[V][i] - lo_[V] : ((w % 2 == 1) ? g_.x[(w - 1) / 2][i] - lo_[(w - 1) / 2] : hi_[(w - 1) / 2] - g_.x[(w - 1) / 2][i]);
     const double ov = g_.radius[i] - std::fabs(dist);
     if (ov <= 0) continue;
-    add(ov, g_.radius[i], Law::wall_scale(ov, g_.radius[i]), Friction ? &wall_shear_[e2 * H] : nullptr);
+    add(ov, g_.radius[i], Law::wall_scale(ov, g_.radius[i]), Friction ? &wall_contacts_.shear[e2 * H] : nullptr);
   }
   if (body_.present) {
-    for (std::size_t e2 = 0; e2 < body_grain_.size(); ++e2) {
-      if (!body_touching_[e2]) continue;
-      const std::uint32_t i = body_grain_[e2];
+    for (std::size_t e2 = 0; e2 < body_contacts_.grain.size(); ++e2) {
+      if (!body_contacts_.touching[e2]) continue;
+      const std::uint32_t i = body_contacts_.grain[e2];
       double del[Dim];
       for (int d = 0; d < Dim; ++d)
-        del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e2 * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
+        del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e2 * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
       const double r = std::sqrt(rsq_of(del));
       const double rs = g_.radius[i] + body_.radius;
       if (r >= rs) continue;
-      add(rs - r, g_.radius[i] * body_.radius / rs, Law::pair_scale(rs - r, g_.radius[i], body_.radius, rs), Friction ? &body_shear_[e2 * H] : nullptr);
+      add(rs - r, g_.radius[i] * body_.radius / rs, Law::pair_scale(rs - r, g_.radius[i], body_.radius, rs), Friction ? &body_contacts_.shear[e2 * H] : nullptr);
     }
     if (body_wall_touching_) {
       const double ov = body_.radius - (body_.x[V] - lo_[V]);
@@ -2750,24 +2734,24 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
       push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), del, f, ov, sliding_[e]);
     }
   }
-  for (std::size_t e = 0; e < body_grain_.size(); ++e) {
-    if (!body_touching_[e]) continue;
-    const std::uint32_t i = body_grain_[e];
+  for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e) {
+    if (!body_contacts_.touching[e]) continue;
+    const std::uint32_t i = body_contacts_.grain[e];
     double del[Dim];
     for (int d = 0; d < Dim; ++d)
-      del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_shift_[e * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
+      del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
     double ov = g_.radius[i] + body_.radius - std::sqrt(rsq_of(del));
     if (ov <= 0) continue;
-    push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(n_), del, body_out_[e].f, ov, body_sliding_[e]);
+    push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(n_), del, body_contacts_.out[e].f, ov, body_contacts_.sliding[e]);
   }
-  for (std::size_t e = 0; e < wall_grain_.size(); ++e) {
-    if (!wall_touching_[e] || wall_id_[e] != 0) continue;
-    const std::uint32_t i = wall_grain_[e];
+  for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e) {
+    if (!wall_contacts_.touching[e] || wall_contacts_.wall[e] != 0) continue;
+    const std::uint32_t i = wall_contacts_.grain[e];
     double del[Dim] = {};
     del[V] = g_.x[V][i] - lo_[V];
     double ov = g_.radius[i] - del[V];
     if (ov <= 0) continue;
-    push(static_cast<std::int32_t>(i), kWallIndex, del, wall_out_[e].f, ov, wall_sliding_[e]);
+    push(static_cast<std::int32_t>(i), kWallIndex, del, wall_contacts_.out[e].f, ov, wall_contacts_.sliding[e]);
   }
 }
 
@@ -2816,10 +2800,10 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e : row_entries(i))
         if (touching_[e]) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
-    for (std::size_t e = 0; e < wall_grain_.size(); ++e)
-      if (wall_touching_[e]) put(g_.id[wall_grain_[e]], -2 - wall_id_[e], &wall_shear_[e * H]);
-    for (std::size_t e = 0; e < body_grain_.size(); ++e)
-      if (body_touching_[e]) put(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H]);
+    for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
+      if (wall_contacts_.touching[e]) put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
+    for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+      if (body_contacts_.touching[e]) put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
     if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
   }
   if (pair_damping_pending())
@@ -2916,7 +2900,7 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   }
   // lists without re-sorting: the order stays as saved, and the grain lists are built from
   // the positions the saved run built its lists from, so the continuation is bitwise
-  body_grain_.clear(); body_touching_.clear(); body_id_of_.clear();
+  body_contacts_.grain.clear(); body_contacts_.touching.clear(); body_contacts_.grain_id.clear();
   if (s.list_position.size() == n_ * Dim && n_ > 0) {
     std::array<std::vector<double>, Dim> now = g_.x;
     for (std::size_t i = 0; i < n_; ++i)
@@ -2938,9 +2922,9 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   refresh_spring_cache();
   if constexpr (Friction) {
     if (body_.present) {
-      body_shear_.assign(body_grain_.size() * H, 0.0);
-      for (std::size_t e = 0; e < body_grain_.size(); ++e)
-        if (history_.get(g_.id[body_grain_[e]], body_.id, &body_shear_[e * H])) body_touching_[e] = 1;
+      body_contacts_.shear.assign(body_contacts_.grain.size() * H, 0.0);
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+        if (history_.get(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H])) body_contacts_.touching[e] = 1;
     }
   }
   spring_absorbed_ = 0;
