@@ -19,6 +19,9 @@
 #   size-2d        4 speeds on the 2D 40000-disk bed: the size check of Fig. 2(c); OUT/2d_40000/
 #   stiff-2d       4 speeds on a 2D bed with k_n ten times larger: the stiffness check of
 #                  Fig. 2(c); OUT/2d_10000_stiff/
+#   early-3d       the same 8 speeds on the same beds, each run stopped 50 ms after the launch
+#                  (the early stage only: F_max, the pulse, the wall): Fig. 2(d), 3(c);
+#                  OUT/3d_50000_early/seed_K/
 #   peak-force-3d  8 speeds V0/V_a 0.008 .. 0.25 on the 3D 50000-sphere bed, seeds 1-3:
 #                  Fig. 2(b),(d), 3(c),(d), 5(b); OUT/3d_50000/seed_K/
 #   size-3d        4 speeds on the 3D 250000-sphere bed: the size check of Fig. 2(d);
@@ -27,8 +30,8 @@
 #                  OUT/3d_hertz_20000/
 #   videos         the study's supplemental set, 1920x1080 H.264: 1 the pulse in the 40000-disk
 #                  bed (B = 0.1, frames every 10 steps for 40 ms), 2-3 force chains at B = 0.01
-#                  and 0.1, 4 the displacement near the bottom, 5-6 velocity at low and high
-#                  speed (from frames-2d's runs); OUT/videos/
+#                  and 0.118, 4 the displacement near the bottom, 5-6 velocity at low and high
+#                  speed around the intruder (from frames-2d's runs); OUT/videos/
 #   claims         every claim's numbers from the sweeps above (bench/study/claims.py),
 #                  into OUT/claims.txt
 #   all            all of the above, in this order
@@ -48,7 +51,7 @@ unset DISPLAY
 
 usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ -n "$figure" ]] || usage
-figures="peak-force-2d frames-2d anisotropy-2d size-2d stiff-2d peak-force-3d size-3d hertz-3d videos claims"
+figures="peak-force-2d frames-2d anisotropy-2d size-2d stiff-2d early-3d peak-force-3d size-3d hertz-3d videos claims"
 case " $figures all " in
   *" $figure "*) ;;
   *) echo "reproduce.sh: unknown figure '$figure' (${figures// /, }, all)" >&2; exit 2 ;;
@@ -98,10 +101,12 @@ sweep() {  # scene (in bench/study, or a path) name speeds
   echo "$name: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt"
 }
 
-realisations() {  # scene name speeds seeds: one sweep per bed seed, pooled
+realisations() {  # scene name speeds seeds [sed expressions...]: one sweep per bed seed, pooled
   local scene=$1 name=$2 speeds=$3 seeds=$4 t0=$SECONDS
+  shift 4
+  local extra=("$@")
   for k in $seeds; do
-    local edits=(-e "s/^seed = 1$/seed = $k/" -e "s/^name = \"\\(.*\\)\"/name = \"\\1, bed seed $k\"/")
+    local edits=(-e "s/^seed = 1$/seed = $k/" -e "s/^name = \"\\(.*\\)\"/name = \"\\1, bed seed $k\"/" "${extra[@]}")
     # no frames and no energy ledger: a step is 4 to 6 times cheaper without them
     # (BENCHMARKS.md section 4); frames-2d runs the speeds that need them
     edits+=(-e '/^hdf5_interval/d' -e 's/^\[output\]$/[output]\nenergy_csv = false/')
@@ -126,6 +131,12 @@ case "$figure" in
       -e 's/^\[output\]$/[output]\nenergy_csv = false/' \
       -e 's/^name = .*/name = "2D stiff, 10000 disks, k_n = 2e6 N\/m"/')" 2d_10000_stiff "$speeds_check" ;;
   peak-force-3d) realisations 3d_50000.toml 3d_50000 "$speeds_3d" "1 2 3" ;;
+  early-3d)
+    # the early stage alone: every run stops 50 ms after the launch, a stated time, the same
+    # for all (the pulse's round trip through the 9.4 m bed takes about 15 ms)
+    realisations 3d_50000.toml 3d_50000_early "$speeds_3d" "1 2 3" \
+      -e 's/^max_time = 5.0 .*/max_time = 0.05                      # s: the early stage only, a stated time/' \
+      -e 's/^name = "3D reference, 50000 spheres/name = "3D reference, 50000 spheres, first 50 ms/' ;;
   size-3d) sweep 3d_250000.toml 3d_250000 "$speeds_check" ;;
   hertz-3d) sweep 3d_hertz_20000.toml 3d_hertz_20000 0.008,0.015,0.03,0.08,0.25 ;;
   videos)
@@ -151,8 +162,8 @@ case "$figure" in
     video "$f/v0va_0.0025" 2-force-chains-B0.01 --view force-chains --every 2
     video "$f/v0va_0.0300" 3-force-chains-B0.118 --view force-chains --every 2
     video "$f/v0va_0.0025" 4-displacement-bottom-x40-B0.01 --view displacement --magnify 40 --bottom 0.3 --every 2
-    video "$f/v0va_0.0025" 5-velocity-B0.01 --view velocity --every 2
-    video "$f/v0va_0.2500" 6-velocity-B0.98 --view velocity --every 2
+    video "$f/v0va_0.0025" 5-velocity-B0.01 --view velocity --camera follow --every 2
+    video "$f/v0va_0.2500" 6-velocity-B0.98 --view velocity --camera follow --every 2
     echo "videos: $((SECONDS - t0)) s" | tee -a "$out/run_times.txt" ;;
   claims)
     sweeps=()
@@ -163,7 +174,7 @@ case "$figure" in
     {
       python3 "$here/claims.py" "${sweeps[@]}"
       # the numbers over the bed realisations (mean +- sd per speed, intervals of the fits)
-      for r in 2d_10000 3d_50000; do
+      for r in 2d_10000 3d_50000_early 3d_50000; do
         if [[ -f "$out/$r/plots/realisations.csv" ]]; then python3 "$here/claims.py" --realisations "$out/$r"; fi
       done
       for group in "2d_10000/seed_1 2d_40000 2d_10000_stiff" "3d_50000/seed_1 3d_250000" "3d_50000/seed_1 3d_hertz_20000"; do
