@@ -7,6 +7,7 @@
 #   THREADS: crater prepare --threads (default: OpenMP's, one per core).
 #   SEEDS: the seeds of 2d_10000 and 3d_50000 (default 1-3; "2" or "2-3").
 #   REPORT_ONLY=1: prepare nothing, only write the tables from the beds already in WORK_DIR.
+#   CRATER: the crater binary (default build/app/crater).
 # Writes WORK_DIR/table.md (the beds, one row each) and WORK_DIR/cost.md (time against N).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ work=${1:-/tmp/crater_beds}
 shift || true
 beds=("$@")
 [ ${#beds[@]} -eq 0 ] && beds=(2d_10000 2d_40000 3d_50000 3d_250000)
-crater=$PWD/build/app/crater
+crater=${CRATER:-$PWD/build/app/crater}   # CRATER: another build of crater
 mkdir -p "$work"
 for bed in "${beds[@]}"; do
   case $bed in

@@ -31,6 +31,7 @@
 #include "sim/grain_state.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/pair_history_table.hpp"
+#include "sim/sphere_integrator.hpp"
 
 namespace crater {
 
@@ -56,6 +57,7 @@ class EngineImpl final : public Engine {
 
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
+    integrator_.configure(c.dt, c.inertia_factor, c.gravity);
     law_.k_n = c.k_n; law_.k_t = c.k_t; law_.gamma_n = c.gamma_n; law_.gamma_t = c.gamma_t; law_.mu = c.mu;
     law_.clip_normal = c.clip_normal_force;
     for (int d = 0; d < Dim; ++d) {
@@ -257,7 +259,7 @@ class EngineImpl final : public Engine {
       throw InputError("at most 4294967294 grains per run (" + std::to_string(n) + " given)");
     n_ = n;
     g_.resize(n);
-    kicks_valid_ = false;
+    integrator_.invalidate();
   }
 
   // omega: spin, rad/s (2D: its z component)
@@ -292,9 +294,11 @@ class EngineImpl final : public Engine {
     // step), unless local damping reads the whole force first; fixed within an advance()
     const bool gravity_in_kick = local_damping_ <= 0 && cfg_.gravity != 0.0;
     double maxdisp2;
-    if (!kick_pending_) maxdisp2 = kick_and_drift<false, false>(left_box);
-    else if (gravity_in_kick) maxdisp2 = kick_and_drift<true, true>(left_box);
-    else maxdisp2 = kick_and_drift<true, false>(left_box);
+    const BoxBounds box = box_bounds();
+    const bool parallel = n_ > kParallelMin;
+    if (!kick_pending_) maxdisp2 = integrator_.template kick_and_drift<false, false>(g_, box, parallel, left_box);
+    else if (gravity_in_kick) maxdisp2 = integrator_.template kick_and_drift<true, true>(g_, box, parallel, left_box);
+    else maxdisp2 = integrator_.template kick_and_drift<true, false>(g_, box, parallel, left_box);
     kick_pending_ = false;
     const std::int64_t bad = maxdisp2 <= std::numeric_limits<double>::max() ? -1 : find_bad_state();
     if (body_.present) {
@@ -323,8 +327,8 @@ class EngineImpl final : public Engine {
     if (more && !ledger_on() && !fire_.on() && mobile_by_id_.empty()) {
       kick_pending_ = true;
       kick_gravity_ = gravity_in_kick;
-    } else if (gravity_in_kick) kick<true>();
-    else kick<false>();
+    } else if (gravity_in_kick) integrator_.template kick<true>(g_, n_ > kParallelMin);
+    else integrator_.template kick<false>(g_, n_ > kParallelMin);
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
       for (int d = 0; d < Dim; ++d) body_.v[d] += dtfm * body_.f[d];
@@ -351,134 +355,9 @@ class EngineImpl final : public Engine {
   // in a step that ends an advance() (the intruder's kick does not depend on the grains').
   void finish_pending_kick() {
     if (!kick_pending_) return;
-    if (kick_gravity_) kick<true>();
-    else kick<false>();
+    if (kick_gravity_) integrator_.template kick<true>(g_, n_ > kParallelMin);
+    else integrator_.template kick<false>(g_, n_ > kParallelMin);
     kick_pending_ = false;
-  }
-
-  // The grains' first half kick and drift, with the box test folded in (left_box set if a
-  // grain is outside: box_bounds); returns the largest squared displacement since the last
-  // list build (NaN or infinite if the state is bad). Named per-axis pointers and
-  // straight-line axes (as in pair_lanes) so that GCC vectorises the loop; firstprivate,
-  // as shared pointers would be reloaded from the thread's frame every grain.
-  //
-  // PendingKick: the last step's second half kick (second_half_kick, with Gravity its
-  // gravity) first, in the same loop: the same operations on each grain in the same
-  // order, so bitwise the same as two loops, with one pass over the grains' arrays and one
-  // parallel region less per step.
-  template <bool PendingKick, bool Gravity>
-  double kick_and_drift(int& left_box_out) {
-    refresh_kick_factors();
-    const double dt = cfg_.dt;
-    const double* kick_v = kick_v_.data();
-    const double* kick_w = kick_w_.data();
-    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    double *x0 = g_.x[0].data(), *x1 = g_.x[D1].data(), *x2 = g_.x[D2].data();
-    double *v0 = g_.v[0].data(), *v1 = g_.v[D1].data(), *v2 = g_.v[D2].data();
-    double *w0 = g_.w[0].data(), *w1 = g_.w[R1].data(), *w2 = g_.w[R2].data();
-    double *f0 = g_.f[0].data(), *f1 = g_.f[D1].data(), *f2 = g_.f[D2].data();
-    const double *t0 = g_.t[0].data(), *t1 = g_.t[R1].data(), *t2 = g_.t[R2].data();
-    const double *b0 = g_.xbuild[0].data(), *b1 = g_.xbuild[D1].data(), *b2 = g_.xbuild[D2].data();
-    const double* rad = g_.radius.data();
-    const BoxBounds box = box_bounds();
-    const std::size_t n = n_;
-    const double* mass = g_.mass.data();
-    const double gacc = -cfg_.gravity;
-    double maxdisp2 = 0;
-    int left_box = 0;
-#pragma omp parallel for simd schedule(static) reduction(max : maxdisp2, left_box) if (n_ > kParallelMin) \
-    firstprivate(x0, x1, x2, v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, b0, b1, b2, rad, kick_v, kick_w, box, dt, \
-                 mass, gacc)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dtfm = kick_v[i];
-      const double r = rad[i];
-      if constexpr (PendingKick)
-        second_half_kick<Gravity>(i, f0, f1, f2, v0, v1, v2, w0, w1, w2, t0, t1, t2, dtfm, kick_w[i], mass[i] * gacc);
-      v0[i] += dtfm * f0[i];
-      x0[i] += dt * v0[i];
-      const double u0 = x0[i] - b0[i];
-      double disp2 = 0;
-      disp2 += u0 * u0;
-      int out = box.outside(0, x0[i], r);
-      v1[i] += dtfm * f1[i];
-      x1[i] += dt * v1[i];
-      const double u1 = x1[i] - b1[i];
-      disp2 += u1 * u1;
-      out |= box.outside(D1, x1[i], r);
-      if constexpr (Dim == 3) {
-        v2[i] += dtfm * f2[i];
-        x2[i] += dt * v2[i];
-        const double u2 = x2[i] - b2[i];
-        disp2 += u2 * u2;
-        out |= box.outside(D2, x2[i], r);
-      }
-      left_box = std::max(left_box, out);
-      const double dtirotate = kick_w[i];
-      w0[i] += dtirotate * t0[i];
-      if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
-      maxdisp2 = std::max(maxdisp2, disp2);
-    }
-    left_box_out = left_box;
-    return maxdisp2;
-  }
-
-  // The grains' second half kick (vectorised as kick_and_drift); with Gravity, first the
-  // gravity compute_forces left out (defer_gravity), f += m * (-g) along the vertical, the
-  // same operation in the same order (after every contact force).
-  template <bool Gravity>
-  void kick() {
-    refresh_kick_factors();  // stale if the grains were re-sorted since the first half
-    const double* kick_v = kick_v_.data();
-    const double* kick_w = kick_w_.data();
-    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0, R1 = R > 1 ? 1 : 0, R2 = R > 2 ? 2 : 0;
-    double *v0 = g_.v[0].data(), *v1 = g_.v[D1].data(), *v2 = g_.v[D2].data();
-    double *w0 = g_.w[0].data(), *w1 = g_.w[R1].data(), *w2 = g_.w[R2].data();
-    double *f0 = g_.f[0].data(), *f1 = g_.f[D1].data(), *f2 = g_.f[D2].data();
-    const double *t0 = g_.t[0].data(), *t1 = g_.t[R1].data(), *t2 = g_.t[R2].data();
-    const double* mass = g_.mass.data();
-    const double gacc = -cfg_.gravity;
-    const std::size_t n = n_;
-#pragma omp parallel for simd schedule(static) if (n_ > kParallelMin) \
-    firstprivate(v0, v1, v2, w0, w1, w2, f0, f1, f2, t0, t1, t2, kick_v, kick_w, mass, gacc)
-    for (std::size_t i = 0; i < n; ++i)
-      second_half_kick<Gravity>(i, f0, f1, f2, v0, v1, v2, w0, w1, w2, t0, t1, t2, kick_v[i], kick_w[i], mass[i] * gacc);
-  }
-  // Grain i's second half kick, with Gravity its weight mg (N, along the vertical) added to
-  // its force first (fix gravity after every contact force), on the per-axis pointers of
-  // kick() and kick_and_drift (f2, v2, w1, w2 are not touched when the axis is absent).
-  template <bool Gravity>
-  [[gnu::always_inline]] static inline void second_half_kick(std::size_t i, double* f0, double* f1, double* f2, double* v0,
-                                                             double* v1, double* v2, double* w0, double* w1, double* w2,
-                                                             const double* t0, const double* t1, const double* t2,
-                                                             double dtfm, double dtirotate, double mg) {
-    double fa[3] = {f0[i], f1[i], Dim == 3 ? f2[i] : 0.0};
-    if constexpr (Gravity) {
-      fa[V] += mg;
-      if constexpr (V == 1) f1[i] = fa[1];
-      else f2[i] = fa[2];
-    }
-    v0[i] += dtfm * fa[0];
-    v1[i] += dtfm * fa[1];
-    if constexpr (Dim == 3) v2[i] += dtfm * fa[2];
-    w0[i] += dtirotate * t0[i];
-    if constexpr (R == 3) { w1[i] += dtirotate * t1[i]; w2[i] += dtirotate * t2[i]; }
-  }
-
-  // Each grain's half-step kicks, dtf/m (s/kg) and dtf/(I_factor r^2 m) (s/(kg m^2)): the
-  // quotients LAMMPS's fix nve/sphere divides out every step, computed as it computes them
-  // (so bitwise the same) but once per grain order: two divisions per grain and half-step
-  // were a tenth of a 2D step. Stale after resize() and resort(), which clear kicks_valid_.
-  void refresh_kick_factors() {
-    if (kicks_valid_) return;
-    const double dtf = 0.5 * cfg_.dt;
-    const double dtfrotate = dtf / cfg_.inertia_factor;
-    kick_v_.resize(n_);
-    kick_w_.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i) {
-      kick_v_[i] = dtf / g_.mass[i];
-      kick_w_[i] = dtfrotate / (g_.radius[i] * g_.radius[i] * g_.mass[i]);
-    }
-    kicks_valid_ = true;
   }
 
   void fire_mix() {
@@ -506,10 +385,7 @@ class EngineImpl final : public Engine {
   // collide, binned in the top row of cells), as a LAMMPS box shrink-wrapped upward; the box
   // height only sizes the cell grid. One form for the threaded position update
   // (kick_and_drift) and for check_box, which then names the first such grain and stops.
-  struct BoxBounds {
-    double lo[3], hi[3];
-    bool outside(int d, double x, double r) const { return (x < lo[d] - r) | (x > hi[d] + r); }
-  };
+  using BoxBounds = typename SphereIntegrator<Dim>::BoxBounds;
   BoxBounds box_bounds() const {
     BoxBounds b{};
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -591,7 +467,7 @@ class EngineImpl final : public Engine {
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     g_.permute(order);
-    kicks_valid_ = false;
+    integrator_.invalidate();
     build_lists();
   }
 
@@ -2445,8 +2321,7 @@ class EngineImpl final : public Engine {
   GrainState<Dim> g_;
   std::array<std::vector<double>, Dim> vd_;  // Law::full_step_dashpot: predict_dashpot_velocities
   std::array<std::vector<double>, R> wd_;
-  std::vector<double> kick_v_, kick_w_;  // refresh_kick_factors()
-  bool kicks_valid_ = false;
+  SphereIntegrator<Dim> integrator_;
   double max_radius_ = 0, min_radius_ = 0;
   Body body_;
 
