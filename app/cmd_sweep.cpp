@@ -184,6 +184,9 @@ int cmd_sweep(const std::vector<std::string>& args) {
                                  "crater sweep");
     run_text.push_back(text);
   }
+  // Each run's archive and checkpoints hold the run's own scene (its speed), the text of its
+  // scene.toml, not the sweep's.
+  for (std::size_t k = 0; k < speeds.size(); ++k) scenes[k].source_text = run_text[k];
 
   // Resuming: each run's state, checked before anything is written.
   std::vector<SweepRunState> state(speeds.size());

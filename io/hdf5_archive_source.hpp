@@ -22,8 +22,8 @@ class Hdf5ArchiveSource : public SnapshotSource {
   std::string scene_text() const override;
   // The derived parameters stored as root attributes; has_derived() is false for an
   // archive written without them (RunInfo::derived was null), and derived() then throws.
-  bool has_derived() const;
-  DerivedParameters derived() const;
+  bool has_derived() const override;
+  DerivedParameters derived() const override;
 
  private:
   std::string path_;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "sim/derived_parameters.hpp"
 #include "sim/snapshot.hpp"
 
 namespace crater {
@@ -17,6 +18,10 @@ class SnapshotSource {
   // Run attributes as text (scene TOML, derived parameters), empty if unknown
   // (LAMMPS dumps).
   virtual std::string scene_text() const { return {}; }
+  // The derived parameters the run itself used (a crater run archive stores them), if known:
+  // the truth about the run, where scene_text() is the text it was given.
+  virtual bool has_derived() const { return false; }
+  virtual DerivedParameters derived() const { return {}; }
   // What of `needed` the frames do not hold, and how to get it; empty when they hold it
   // all (a crater run archive holds every field a view draws).
   virtual std::string missing(const SnapshotFields& /*needed*/) const { return {}; }

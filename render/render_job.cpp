@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "render/ffmpeg_video_writer.hpp"
 #include "render/frame_renderer.hpp"
@@ -12,17 +13,28 @@
 namespace crater {
 
 FrameLabels labels_for_source(const SnapshotSource& source, const std::string& fallback_title) {
+  std::string title = fallback_title;
+  std::optional<DerivedParameters> derived;
   const std::string text = source.scene_text();
   if (!text.empty()) {
     try {
       const Scene scene = parse_scene(text, "scene in " + fallback_title);
-      const DerivedParameters derived = derive_parameters(scene);
-      return labels_from(scene.name.empty() ? fallback_title : scene.name, &derived);
+      if (!scene.name.empty()) title = scene.name;
+      derived = derive_parameters(scene);
     } catch (const std::exception&) {
       // Not a scene we can parse (other version, other tool): the title alone is still right.
     }
   }
-  return labels_from(fallback_title, nullptr);
+  // V0/V_a and B as the run used them: an archive's own derived parameters over those of
+  // its scene text (the archives of sweeps by older crater binaries hold the sweep's scene,
+  // not the run's speed)
+  if (source.has_derived()) {
+    try {
+      derived = source.derived();
+    } catch (const std::exception&) {
+    }
+  }
+  return labels_from(title, derived ? &*derived : nullptr);
 }
 
 std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, const FrameProgress& progress) {

@@ -28,8 +28,9 @@ using FrameProgress = std::function<void(std::size_t, std::size_t)>;
 // for a still index beyond the source, std::runtime_error for render/ffmpeg failures.
 std::size_t run_render_job(const SnapshotSource& source, const RenderJob& job, const FrameProgress& progress);
 
-// Title, V0/V_a and B from the source's scene text when it has one (run.h5), else the
-// fallback title alone (LAMMPS dumps).
+// Title from the source's scene text when it has one (run.h5), else the fallback title
+// (LAMMPS dumps); V0/V_a and B from the derived parameters the archive stores, else from
+// the scene text.
 FrameLabels labels_for_source(const SnapshotSource& source, const std::string& fallback_title);
 
 }  // namespace crater

@@ -9,6 +9,7 @@ add_executable(test_render
   render_arguments_test.cpp
   view_camera_test.cpp
   headless_chart_test.cpp
+  frame_labels_test.cpp
 )
 target_link_libraries(test_render PRIVATE crater_render crater_render_cli GTest::gtest_main)
 target_compile_definitions(test_render PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
