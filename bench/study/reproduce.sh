@@ -28,6 +28,7 @@
 #                  OUT/3d_250000/
 #   hertz-3d       5 speeds on a 3D Hertzian bed of 20000 spheres: the law check of Fig. 2(d);
 #                  OUT/3d_hertz_20000/
+#   early-hertz-3d the same, each run stopped 50 ms after the launch; OUT/3d_hertz_20000_early/
 #   videos         the study's supplemental set, 1920x1080 H.264: 1 the pulse in the 40000-disk
 #                  bed (B = 0.1, frames every 10 steps for 40 ms), 2-3 force chains at B = 0.01
 #                  and 0.118, 4 the displacement near the bottom, 5-6 velocity at low and high
@@ -51,7 +52,7 @@ unset DISPLAY
 
 usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ -n "$figure" ]] || usage
-figures="peak-force-2d frames-2d anisotropy-2d size-2d stiff-2d early-3d peak-force-3d size-3d hertz-3d videos claims"
+figures="peak-force-2d frames-2d anisotropy-2d size-2d stiff-2d early-3d early-hertz-3d peak-force-3d size-3d hertz-3d videos claims"
 case " $figures all " in
   *" $figure "*) ;;
   *) echo "reproduce.sh: unknown figure '$figure' (${figures// /, }, all)" >&2; exit 2 ;;
@@ -139,6 +140,12 @@ case "$figure" in
       -e 's/^name = "3D reference, 50000 spheres/name = "3D reference, 50000 spheres, first 50 ms/' ;;
   size-3d) sweep 3d_250000.toml 3d_250000 "$speeds_check" ;;
   hertz-3d) sweep 3d_hertz_20000.toml 3d_hertz_20000 0.008,0.015,0.03,0.08,0.25 ;;
+  early-hertz-3d)
+    # as early-3d, for the Hertz law: its 5 speeds, each run stopped 50 ms after the launch
+    sweep "$(variant 3d_hertz_20000.toml 3d_hertz_20000_early "each run stopped 50 ms after the launch" \
+      -e 's/^max_time = 5.0 .*/max_time = 0.05                      # s: the early stage only, a stated time/' \
+      -e 's/^name = "3D Hertz, 20000 spheres/name = "3D Hertz, 20000 spheres, first 50 ms/')" \
+      3d_hertz_20000_early 0.008,0.015,0.03,0.08,0.25 ;;
   videos)
     t0=$SECONDS
     # 1: the pulse through the 40000-disk bed at B = 0.1, frames every 10 steps for 40 ms
