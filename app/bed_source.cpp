@@ -37,10 +37,7 @@ std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, R
       if (rep.max_check_move_over_dp > 1e-6)
         throw RunError("the prepared bed did not pass the undisturbed check (largest move " + std::to_string(rep.max_check_move_over_dp) +
                        " D_p > 1e-6); raise [bed] settle_time");
-      CheckpointState st = e->checkpoint();
-      st.scene_text = s.source_text;
-      st.bed_hash = hash;
-      st.derived_text = describe(s, p);
+      const CheckpointState st = scene_checkpoint(*e, s, p);
       std::filesystem::create_directories(bed_cache_dir());
       write_checkpoint(path, st);
       log.printf("bed: cached as %s", path.c_str());

@@ -11,12 +11,12 @@
 #include "app/command.hpp"
 #include "app/mpi_ranks.hpp"
 #include "app/run_directory.hpp"
-#include "sim/bed_hash.hpp"
 #include "sim/bed_preparation.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/lammps_data.hpp"
 #include "sim/lammps_input_script.hpp"
+#include "sim/run_setup.hpp"
 
 namespace crater {
 
@@ -111,10 +111,8 @@ PreparedBed prepare_into(const Scene& scene, const std::string& dir, bool quiet)
   log.printf("wrote %s/bed.in (LAMMPS input continuing the bed: lmp -in bed.in [-var steps N], %ld steps by default)", dir.c_str(),
              lammps_steps);
   if (const std::string diff = lammps_differences(scene); !diff.empty()) log.line("bed.in: not as in crater: " + diff);
-  CheckpointState st = engine->checkpoint();
-  st.scene_text = scene.source_text;
-  st.bed_hash = out.hash = bed_hash(scene, p);
-  st.derived_text = describe(scene, p);
+  const CheckpointState st = scene_checkpoint(*engine, scene, p);
+  out.hash = st.bed_hash;
   write_checkpoint(dir + "/bed.h5", st);
   log.printf("wrote %s/bed.h5 (checkpoint with contact history, bed hash %s)", dir.c_str(), st.bed_hash.c_str());
   write_text_file(dir + "/bed_report.csv", std::string(kReportHeader) + "\n" + report_row(out, p.grain_count) + "\n");

@@ -175,18 +175,16 @@ int cmd_sweep(const std::vector<std::string>& args) {
     params.push_back(derive_parameters(scenes.back()));
   }
   for (const auto& s : scenes) (void)scene_sinks(s);  // options checked before any work
-  std::vector<std::string> run_text;
-  for (double v : speeds) {
-    std::string text = scene_text_with_key(resolved_scene_text(base), "intruder", ratio ? "v0_over_va" : "v0", number_text(v),
+  for (std::size_t k = 0; k < speeds.size(); ++k) {
+    std::string text = scene_text_with_key(resolved_scene_text(base), "intruder", ratio ? "v0_over_va" : "v0", number_text(speeds[k]),
                                            {"v0", "v0_over_va"}, "crater sweep");
     if (base.time.reference_speed)
       text = scene_text_with_key(text, "time", "reference_speed", number_text(*base.time.reference_speed), {"reference_speed"},
                                  "crater sweep");
-    run_text.push_back(text);
+    // each run's scene.toml, archive and checkpoints hold the run's own scene (its speed),
+    // not the sweep's
+    scenes[k].source_text = text;
   }
-  // Each run's archive and checkpoints hold the run's own scene (its speed), the text of its
-  // scene.toml, not the sweep's.
-  for (std::size_t k = 0; k < speeds.size(); ++k) scenes[k].source_text = run_text[k];
 
   // Resuming: each run's state, checked before anything is written.
   std::vector<SweepRunState> state(speeds.size());
@@ -195,9 +193,9 @@ int cmd_sweep(const std::vector<std::string>& args) {
     const std::string sub = dir + "/" + sweep_run_name(speeds[k], ratio);
     std::error_code ec;
     if (!std::filesystem::exists(sub + "/scene.toml", ec)) continue;  // not started
-    if (read_scene_text(sub + "/scene.toml") != run_text[k])
+    if (read_scene_text(sub + "/scene.toml") != scenes[k].source_text)
       throw InputError(sub + "/scene.toml: not the scene this sweep gives the run (it differs at " +
-                       first_difference(read_scene_text(sub + "/scene.toml"), run_text[k]) + ")");
+                       first_difference(read_scene_text(sub + "/scene.toml"), scenes[k].source_text) + ")");
     if (run_finished(sub)) {
       std::istringstream rows(read_scene_text(sub + "/summary.csv"));
       std::string header;
@@ -237,14 +235,8 @@ int cmd_sweep(const std::vector<std::string>& args) {
     int status = kExitOk;
     if (root) {
       try {
-        std::unique_ptr<Engine> bed_engine = obtain_bed(scenes.front(), params.front(), log);
-        bed = bed_engine->checkpoint();
-        if (ranks::size() > 1) {
-          bed.scene_text = scenes.front().source_text;
-          bed.bed_hash = bed_hash(scenes.front(), params.front());
-          bed.derived_text = describe(scenes.front(), params.front());
-          write_checkpoint(handed, bed);
-        }
+        bed = scene_checkpoint(*obtain_bed(scenes.front(), params.front(), log), scenes.front(), params.front());
+        if (ranks::size() > 1) write_checkpoint(handed, bed);
       } catch (const RunError& e) {
         log.printf("sweep stopped: %s", e.what());
         status = kExitRunFailed;
@@ -322,7 +314,7 @@ int cmd_sweep(const std::vector<std::string>& args) {
           result = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log, &checkpoint->run);
         } else {
           prepare_run_directory(sub);
-          write_text_file(sub + "/scene.toml", run_text[k]);
+          write_text_file(sub + "/scene.toml", scenes[k].source_text);
           RunLog run_log(sub + "/log.txt", true);
           run_log.line(describe(scenes[k], params[k]));
           auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));

@@ -4,7 +4,6 @@
 
 #include "app/binary_identity.hpp"
 #include "app/run_directory.hpp"
-#include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/run_setup.hpp"
 
@@ -28,12 +27,8 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   plan.resume = resume;
   plan.checkpoint_interval = scene.output.checkpoint_interval;
   const std::string checkpoint_path = dir + "/checkpoint.h5";
-  const std::string hash = bed_hash(scene, p);
   plan.save_checkpoint = [&](const CheckpointState::RunProgress& progress) {
-    CheckpointState state = engine.checkpoint();
-    state.scene_text = scene.source_text;
-    state.bed_hash = hash;
-    state.derived_text = describe(scene, p);
+    CheckpointState state = scene_checkpoint(engine, scene, p);
     state.run = progress;
     state.run.crater_version = crater_binary_identity();
     state.run.scene_path = scene.path;
@@ -44,11 +39,7 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
     engine.snapshot(SnapshotFields{}, s);
     IntruderPlacement ip = place_intruder(scene, p, s);
     engine.set_reference();
-    CheckpointState ref = engine.checkpoint();
-    ref.scene_text = scene.source_text;
-    ref.bed_hash = hash;
-    ref.derived_text = describe(scene, p);
-    write_checkpoint(dir + "/reference.h5", ref);
+    write_checkpoint(dir + "/reference.h5", scene_checkpoint(engine, scene, p));
     engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity, ip.id, ip.omega);
     engine.reset_clock();
     plan.surface_height = ip.surface_height;

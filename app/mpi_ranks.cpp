@@ -105,17 +105,17 @@ TaskQueue::TaskQueue(long n, OutcomeHandler on_outcome) : n_(n), on_outcome_(std
 }
 
 TaskQueue::~TaskQueue() {
-  if (!finished_) {
-    // (unwinding: finish() was not reached; the dispatcher cannot be left running)
-    if (dispatcher_.joinable()) abort_all(1);
-  }
+  // unwinding before finish(): the dispatcher cannot be left running
+  if (dispatcher_.joinable()) abort_all(1);
+}
+
+long TaskQueue::take() {
+  const long t = next_++;
+  return t < n_ ? t : -1;
 }
 
 long TaskQueue::next(long previous, const std::string& outcome) {
-  if (g_size == 1 || g_rank == 0) {
-    const long t = next_++;
-    return t < n_ ? t : -1;
-  }
+  if (g_size == 1 || g_rank == 0) return take();
   const std::lock_guard<std::mutex> lock(request_mutex_);
   const std::string message = std::to_string(previous) + "\n" + outcome;
   MPI_Request r;
@@ -144,14 +144,12 @@ void TaskQueue::dispatch() {
     const std::size_t eol = message.find('\n');
     const long previous = std::strtol(message.substr(0, eol).c_str(), nullptr, 10);
     if (previous >= 0) on_outcome_(previous, from, eol == std::string::npos ? std::string() : message.substr(eol + 1));
-    long task = next_++;
-    if (task >= n_) task = -1;
+    long task = take();
     MPI_Send(&task, 1, MPI_LONG, from, kTagTask, channel_->comm);
   }
 }
 
 void TaskQueue::finish() {
-  finished_ = true;
   if (g_size == 1) return;
   if (g_rank == 0) dispatcher_.join();
   else {

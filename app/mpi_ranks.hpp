@@ -60,13 +60,13 @@ class TaskQueue {
  private:
   struct Channel;  // the queue's own communicator (mpi.h stays out of this header)
   void dispatch();
+  long take();  // the next task of the count, or -1
   long n_;
   OutcomeHandler on_outcome_;
   std::atomic<long> next_{0};
   std::mutex request_mutex_;  // one request to rank 0 at a time from this rank
   std::unique_ptr<Channel> channel_;
   std::thread dispatcher_;
-  bool finished_ = false;
 };
 
 }  // namespace crater::ranks

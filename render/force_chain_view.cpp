@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "render/colour_scale.hpp"
 #include "render/stick_layer.hpp"
@@ -59,12 +60,17 @@ class ForceChainView final : public View {
  private:
   void draw(const Snapshot& s, const FrameGeometry& g) override {
     if (draw_grains_) fill_grains(grains_, s, g, nullptr);
+    // each contact's |f| once per frame: its mean, the strongest, then the sticks
     const std::size_t m = s.contact_count();
-    double sum = 0;
-    for (std::size_t c = 0; c < m; ++c) sum += contact_force(s, c);
+    force_.resize(m);
+    double sum = 0, largest = 0;
+    for (std::size_t c = 0; c < m; ++c) {
+      force_[c] = contact_force(s, c);
+      sum += force_[c];
+      largest = std::max(largest, force_[c]);
+    }
     const double mean = m ? sum / static_cast<double>(m) : 0.0;
-    double strongest = 0;
-    for (std::size_t c = 0; mean > 0 && c < m; ++c) strongest = std::max(strongest, contact_force(s, c) / mean);
+    const double strongest = mean > 0 ? largest / mean : 0.0;
     table_->SetTableRange(kColourBottom, std::max(strongest, 10 * kColourBottom));
 
     double lift[3];
@@ -74,7 +80,7 @@ class ForceChainView final : public View {
     chains_.reserve(m);
     if (mean > 0) {
       for (std::size_t c = 0; c < m; ++c) {
-        const double f = contact_force(s, c);
+        const double f = force_[c];
         const double ratio = f / mean;
         if (ratio < options_.threshold || !(f > 0)) continue;
         const auto i = static_cast<std::size_t>(s.contact_i[c]);
@@ -101,6 +107,7 @@ class ForceChainView final : public View {
   SphereLayer grains_;
   StickLayer chains_;
   bool draw_grains_ = true;
+  std::vector<double> force_;  // this frame's |f| per contact (N)
 };
 
 }  // namespace

@@ -13,25 +13,25 @@
 namespace crater {
 
 FrameLabels labels_for_source(const SnapshotSource& source, const std::string& fallback_title) {
-  std::string title = fallback_title;
+  // V0/V_a and B as the run used them: an archive's own derived parameters over those of
+  // its scene text (the archives of sweeps by older crater binaries hold the sweep's scene,
+  // not the run's speed)
   std::optional<DerivedParameters> derived;
+  if (source.has_derived()) {
+    try {
+      derived = source.derived();
+    } catch (const std::exception&) {
+    }
+  }
+  std::string title = fallback_title;
   const std::string text = source.scene_text();
   if (!text.empty()) {
     try {
       const Scene scene = parse_scene(text, "scene in " + fallback_title);
       if (!scene.name.empty()) title = scene.name;
-      derived = derive_parameters(scene);
+      if (!derived) derived = derive_parameters(scene);
     } catch (const std::exception&) {
       // Not a scene we can parse (other version, other tool): the title alone is still right.
-    }
-  }
-  // V0/V_a and B as the run used them: an archive's own derived parameters over those of
-  // its scene text (the archives of sweeps by older crater binaries hold the sweep's scene,
-  // not the run's speed)
-  if (source.has_derived()) {
-    try {
-      derived = source.derived();
-    } catch (const std::exception&) {
     }
   }
   return labels_from(title, derived ? &*derived : nullptr);

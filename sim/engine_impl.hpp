@@ -293,12 +293,8 @@ class EngineImpl final : public Engine {
     // the grains' gravity goes into the second half kick's loop (one parallel region less per
     // step), unless local damping reads the whole force first; fixed within an advance()
     const bool gravity_in_kick = local_damping_ <= 0 && cfg_.gravity != 0.0;
-    double maxdisp2;
-    const BoxBounds box = box_bounds();
     const bool parallel = n_ > kParallelMin;
-    if (!kick_pending_) maxdisp2 = integrator_.template kick_and_drift<false, false>(g_, box, parallel, left_box);
-    else if (gravity_in_kick) maxdisp2 = integrator_.template kick_and_drift<true, true>(g_, box, parallel, left_box);
-    else maxdisp2 = integrator_.template kick_and_drift<true, false>(g_, box, parallel, left_box);
+    const double maxdisp2 = integrator_.kick_and_drift(g_, box_bounds(), parallel, kick_pending_, gravity_in_kick, left_box);
     kick_pending_ = false;
     const std::int64_t bad = maxdisp2 <= std::numeric_limits<double>::max() ? -1 : find_bad_state();
     if (body_.present) {
@@ -327,8 +323,7 @@ class EngineImpl final : public Engine {
     if (more && !ledger_on() && !fire_.on() && mobile_by_id_.empty()) {
       kick_pending_ = true;
       kick_gravity_ = gravity_in_kick;
-    } else if (gravity_in_kick) integrator_.template kick<true>(g_, n_ > kParallelMin);
-    else integrator_.template kick<false>(g_, n_ > kParallelMin);
+    } else integrator_.kick(g_, parallel, gravity_in_kick);
     if (body_.present) {
       const double dtfm = dtf / body_.mass;
       for (int d = 0; d < Dim; ++d) body_.v[d] += dtfm * body_.f[d];
@@ -355,8 +350,7 @@ class EngineImpl final : public Engine {
   // in a step that ends an advance() (the intruder's kick does not depend on the grains').
   void finish_pending_kick() {
     if (!kick_pending_) return;
-    if (kick_gravity_) integrator_.template kick<true>(g_, n_ > kParallelMin);
-    else integrator_.template kick<false>(g_, n_ > kParallelMin);
+    integrator_.kick(g_, n_ > kParallelMin, kick_gravity_);
     kick_pending_ = false;
   }
 

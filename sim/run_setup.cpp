@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/bed_hash.hpp"
 #include "sim/lammps_data.hpp"
 
 namespace crater {
@@ -231,6 +232,14 @@ IntruderPlacement place_intruder(const Scene& s, const DerivedParameters& p, con
       throw InputError(key + ": the intruder (radius " + number(ip.radius) + " m) at " + "xyz"[d] + " = " + number(ip.position[d]) +
                        " m crosses a side wall (0 and " + number(extent[d]) + " m)");
   return ip;
+}
+
+CheckpointState scene_checkpoint(const Engine& engine, const Scene& scene, const DerivedParameters& p) {
+  CheckpointState state = engine.checkpoint();
+  state.scene_text = scene.source_text;
+  state.bed_hash = bed_hash(scene, p);
+  state.derived_text = describe(scene, p);
+  return state;
 }
 
 }  // namespace crater

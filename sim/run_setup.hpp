@@ -24,6 +24,9 @@ std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const DerivedParam
 // An engine for the scene (ledger on or off) continuing from a saved state.
 std::unique_ptr<Engine> restored_scene_engine(const Scene& scene, const DerivedParameters& p, const CheckpointState& state,
                                               bool ledger);
+// The engine's state as a checkpoint of this scene: its text, its bed's hash and its derived
+// parameters with it (what read_checkpoint and a resume check it against).
+CheckpointState scene_checkpoint(const Engine& engine, const Scene& scene, const DerivedParameters& p);
 // The ledger costs time in every contact; it is kept when something reads it: energy.csv,
 // frames (run.h5, vtu/) that carry the per-grain dissipated energy, or a video of it.
 bool scene_needs_ledger(const Scene& scene);

@@ -35,6 +35,19 @@ class SphereIntegrator {
   // The grains were resized or re-sorted: the kick factors are recomputed before the next kick.
   void invalidate() { kicks_valid_ = false; }
 
+  // kick_and_drift and kick below with their template arguments chosen at run time, once a
+  // call (the loops carry no branch for them).
+  double kick_and_drift(GrainState<Dim>& g, const BoxBounds& box, bool parallel, bool pending_kick, bool gravity,
+                        int& left_box_out) {
+    if (!pending_kick) return kick_and_drift<false, false>(g, box, parallel, left_box_out);
+    return gravity ? kick_and_drift<true, true>(g, box, parallel, left_box_out)
+                   : kick_and_drift<true, false>(g, box, parallel, left_box_out);
+  }
+  void kick(GrainState<Dim>& g, bool parallel, bool gravity) {
+    if (gravity) kick<true>(g, parallel);
+    else kick<false>(g, parallel);
+  }
+
   // The grains' first half kick and drift, with the box test folded in (left_box set if a
   // grain is outside `box`); returns the largest squared displacement since the last
   // list build (NaN or infinite if the state is bad). Named per-axis pointers and
