@@ -175,6 +175,29 @@ PreparationLaw preparation_law(const Scene& s, const DerivedParameters& p) {
   return l;
 }
 
+// The Verlet skin of a bed in preparation, in D_p. Its grains move a few hundredths of a
+// diameter in all, so its lists take a thinner skin than a run's 0.3 D_p: every step scans
+// the far entries (pairs in the lists but apart) for new contacts, a third of a 3D settling
+// step at 0.3 D_p. Measured on the 3D 50000-sphere reference bed (two threads, its first
+// 20000 settling steps): 4.9 ms a step at 0.3, 4.0 at 0.1, 3.7 at 0.05 (the lists rebuilt
+// more often early on, when grains still fall). The grains keep a run's order (sort_skin):
+// the sums over all grains (FIRE's power) run in it.
+constexpr double kBedSkin = 0.05;
+
+std::unique_ptr<Engine> bed_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& grains) {
+  EngineConfig c = engine_config(s, p);
+  c.ledger = false;
+  c.sort_skin = c.skin;  // the grains in a run's order
+  c.skin = kBedSkin * p.d_p;
+  c.intruder_skin = c.skin + 1.0 * p.d_p;
+  return make_engine(s.dimension, s.contact.law, scene_has_friction(s), c, grains);
+}
+std::unique_ptr<Engine> bed_engine(const Scene& s, const DerivedParameters& p, const CheckpointState& state) {
+  auto e = bed_engine(s, p, ParticleInit{});
+  e->restore(state);
+  return e;
+}
+
 // The study's protocol: layers poured one after the other onto the bed below, each falling
 // as a block under Cundall's local damping.
 std::unique_ptr<Engine> pour_layers(const Scene& s, const DerivedParameters& p, const PreparationLaw& law, ParticleInit& all,
@@ -188,8 +211,9 @@ std::unique_ptr<Engine> pour_layers(const Scene& s, const DerivedParameters& p, 
   const Scene& ps = law.scene;
   const DerivedParameters& pp = law.p;
   log.printf("prepare: %zu grains poured in %d layers; estimated bed height %.4g m (%.4g D_p); Cundall local damping %.2g; "
-             "pouring at dt = %.4g s (t_col/%.3g) with friction mu = %.3g%s, checked at the run's dt with mu = %.3g",
-             n, layers, h_est, h_est / p.d_p, kAlpha, pp.dt, p.t_col / pp.dt, pp.mu, pp.k_t == 0 ? " (no shear springs)" : "", p.mu);
+             "pouring at dt = %.4g s (t_col/%.3g) with friction mu = %.3g%s, checked at the run's dt with mu = %.3g; Verlet skin %.3g D_p",
+             n, layers, h_est, h_est / p.d_p, kAlpha, pp.dt, p.t_col / pp.dt, pp.mu, pp.k_t == 0 ? " (no shear springs)" : "", p.mu,
+             kBedSkin);
   std::unique_ptr<Engine> e;
   CheckpointState state;
   double floor = 0;
@@ -204,7 +228,7 @@ std::unique_ptr<Engine> pour_layers(const Scene& s, const DerivedParameters& p, 
     for (std::size_t k = placed; k < placed + count; ++k)
       layer.add(all.id[k], ParticleKind::grain, all.radius[k], all.mass[k], &all.position[3 * k], &all.velocity[3 * k]);
     if (!e) {
-      e = make_scene_engine(ps, pp, layer, false);
+      e = bed_engine(ps, pp, layer);
       e->setup();
     } else {
       state = e->checkpoint();
@@ -221,7 +245,7 @@ std::unique_ptr<Engine> pour_layers(const Scene& s, const DerivedParameters& p, 
         }
         for (int d = 0; d < (dim == 2 ? 1 : 3); ++d) { state.omega.push_back(0); state.torque.push_back(0); }
       }
-      e = restored_scene_engine(ps, pp, state, false);
+      e = bed_engine(ps, pp, state);
     }
     placed += count;
     // The layer falls as a block onto the bed and compacts row by row: the time to fall
@@ -268,9 +292,9 @@ std::unique_ptr<Engine> pack_grains(const Scene& s, const DerivedParameters& p, 
   std::fill(all.velocity.begin(), all.velocity.end(), 0.0);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log.printf("pack: %lld iterations, no overlaps left (largest %.3g D_p), %.1f s elapsed; gravity and friction mu = %.3g on, "
-             "settling at dt = %.4g s (t_col/%.3g)",
-             static_cast<long long>(pk.iterations), pk.largest_overlap / p.d_p, wall, law.p.mu, law.p.dt, p.t_col / law.p.dt);
-  auto e = make_scene_engine(law.scene, law.p, all, false);
+             "settling at dt = %.4g s (t_col/%.3g), Verlet skin %.3g D_p",
+             static_cast<long long>(pk.iterations), pk.largest_overlap / p.d_p, wall, law.p.mu, law.p.dt, p.t_col / law.p.dt, kBedSkin);
+  auto e = bed_engine(law.scene, law.p, all);
   e->setup();
   return e;
 }
@@ -458,7 +482,7 @@ bool relax_loose_grains(const Scene& s, const DerivedParameters& p, CheckpointSt
     sub.history_id_j.push_back(j);
     for (int d = 0; d < dim; ++d) sub.history_shear.push_back(st.history_shear[h * dim + d]);
   }
-  auto e = restored_scene_engine(s, p, sub, false);
+  auto e = bed_engine(s, p, sub);
   e->set_mobile_grains(mobile);
   e->set_local_damping(0.0);
   const std::size_t ns = sub.id.size();
@@ -541,7 +565,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
   // held grains took up the moved ones' change of force: 1e-2 of a weight in the 3D
   // reference bed, which a few thousand steps of the whole bed remove)
   for (int round = 0; round < kLooseRounds && relax_loose_grains(law.scene, law.p, settled, log); ++round) {
-    e = restored_scene_engine(law.scene, law.p, settled, false);
+    e = bed_engine(law.scene, law.p, settled);
     rep.at_round_off_floor = settle(s, p, law.p.dt, *e, n, h_est, log, settled, steps_run);
   }
   // The run's dt and the scene's friction from here on. The bed at rest under the real law:
@@ -552,7 +576,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     en.setup();
     return en.grain_motion_stats()[1] / static_cast<double>(n) / weight;
   };
-  e = restored_scene_engine(s, p, settled, false);
+  e = bed_engine(s, p, settled);
   e->set_local_damping(0.0);
   const double relaxed = stop_and_weigh(*e);
   CheckpointState lowest = e->checkpoint();
@@ -566,7 +590,7 @@ std::unique_ptr<Engine> prepare_bed(const Scene& s, const DerivedParameters& p, 
     log.printf("settle: 2000 steps of the real law end at mean |F|/(m g) = %.3g, the settled state at %.3g: the settled one is the bed",
                after, relaxed);
   }
-  e = restored_scene_engine(s, p, lowest, false);
+  e = bed_engine(s, p, lowest);
   stop_and_weigh(*e);
   // check: undisturbed run with the real law, no grain moves more than 1e-6 D_p
   Snapshot& before = rep.bed;

@@ -412,30 +412,39 @@ class EngineImpl final : public Engine {
   }
 
   // --- neighbour search ----------------------------------------------------------------
-  // Cell index along d of coordinate x (periodic axes wrap, others clamp).
-  int cell_of(int d, double x) const {
-    int c = static_cast<int>(std::floor((x - lo_[d]) / cell_size_[d]));
+  // Cell index along d of coordinate x (periodic axes wrap, others clamp), in a grid of n
+  // cells of size `size` (the lists' grid, or the sort's).
+  int cell_index(int d, double x, double size, int n) const {
+    int c = static_cast<int>(std::floor((x - lo_[d]) / size));
     if (periodic_[d]) {
       // grains stray at most a little outside the box between sorts: one wrap, without the
       // integer division of % (a third of the time of binning the 3D bed)
-      const int n = ncell_[d];
       if (c < 0) c += n;
       else if (c >= n) c -= n;
       if (c < 0 || c >= n) { c %= n; if (c < 0) c += n; }
     } else {
-      c = std::clamp(c, 0, ncell_[d] - 1);
+      c = std::clamp(c, 0, n - 1);
     }
     return c;
   }
+  int cell_of(int d, double x) const { return cell_index(d, x, cell_size_[d], ncell_[d]); }
+
+  // cells of edge at least 2 r_max + skin along each axis: n and size
+  void grid_of(double skin, int* n, double* size) const {
+    const double want = 2.0 * max_radius_ + skin;
+    for (int d = 0; d < Dim; ++d) {
+      n[d] = std::max(1, static_cast<int>(std::floor(len_[d] / want)));
+      size[d] = len_[d] / n[d];
+    }
+  }
 
   void setup_cells() {
-    const double want = 2.0 * max_radius_ + cfg_.skin;
+    grid_of(cfg_.skin, ncell_, cell_size_);
+    grid_of(cfg_.sort_skin < 0 ? cfg_.skin : cfg_.sort_skin, sort_ncell_, sort_cell_size_);
     for (int d = 0; d < Dim; ++d) {
-      ncell_[d] = std::max(1, static_cast<int>(std::floor(len_[d] / want)));
       if (periodic_[d] && ncell_[d] < 3)
         throw InputError("the periodic box is narrower than 3 cells of (largest diameter + skin) along " +
                          std::string(1, "xyz"[d]) + "; widen the box");
-      cell_size_[d] = len_[d] / ncell_[d];
       image_half_[d] = periodic_[d] ? 0.5 * len_[d] : std::numeric_limits<double>::infinity();
       image_len_[d] = periodic_[d] ? len_[d] : 0.0;
     }
@@ -456,13 +465,22 @@ class EngineImpl final : public Engine {
     }
     if (ncells_total_ == 0) setup_cells();
     std::vector<std::size_t> key(n_);
-    for (std::size_t i = 0; i < n_; ++i) key[i] = linear_cell(i);
+    for (std::size_t i = 0; i < n_; ++i) key[i] = sort_cell(i);
     std::vector<std::uint32_t> order(n_);
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     g_.permute(order);
     integrator_.invalidate();
     build_lists();
+  }
+
+  // grain i's cell in the sort's grid, numbered as linear_cell numbers the lists'
+  std::size_t sort_cell(std::size_t i) const {
+    std::size_t c = 0;
+    for (int d = Dim - 1; d >= 0; --d)
+      c = c * static_cast<std::size_t>(sort_ncell_[d]) +
+          static_cast<std::size_t>(cell_index(d, g_.x[d][i], sort_cell_size_[d], sort_ncell_[d]));
+    return c;
   }
 
   std::size_t linear_cell(std::size_t i) const {
@@ -1774,22 +1792,27 @@ class EngineImpl final : public Engine {
     if (local_damping_ > 0) apply_local_damping();
   }
 
+  // Cundall's factor 1 - a sign(f v) as a select, not a branch: the sign of f v is a coin
+  // toss in a settling bed, and branches on it cost 11% of a 3D settling step in
+  // mispredictions. f * 1.0 is f (also -0), so a grain with f v = 0 keeps its bits.
   void apply_local_damping() {
-    const double a = local_damping_;
-#pragma omp parallel for schedule(static) if (n_ > kParallelMin)
-    for (std::size_t i = 0; i < n_; ++i) {
-      for (int d = 0; d < Dim; ++d) {
-        const double fv = g_.f[d][i] * g_.v[d][i];
-        if (fv > 0) g_.f[d][i] *= 1.0 - a;
-        else if (fv < 0) g_.f[d][i] *= 1.0 + a;
+    const double a = local_damping_, down = 1.0 - a, up = 1.0 + a;
+    const auto damp = [down, up](double* f, const double* v, std::size_t n) {
+#pragma omp simd
+      for (std::size_t i = 0; i < n; ++i) {
+        const double fv = f[i] * v[i];
+        f[i] *= fv > 0 ? down : (fv < 0 ? up : 1.0);
       }
-      for (int d = 0; d < R; ++d) {
-        const double tw = g_.t[d][i] * g_.w[d][i];
-        if (tw > 0) g_.t[d][i] *= 1.0 - a;
-        else if (tw < 0) g_.t[d][i] *= 1.0 + a;
-      }
+    };
+    const bool parallel = n_ > kParallelMin;
+#pragma omp parallel for schedule(static) if (parallel)
+    for (std::size_t c = 0; c < n_; c += kDampingChunk) {
+      const std::size_t m = std::min(kDampingChunk, n_ - c);
+      for (int d = 0; d < Dim; ++d) damp(g_.f[d].data() + c, g_.v[d].data() + c, m);
+      for (int d = 0; d < R; ++d) damp(g_.t[d].data() + c, g_.w[d].data() + c, m);
     }
   }
+  static constexpr std::size_t kDampingChunk = 4096;
 
   // |del|^2, left to right; T: double or lanes of them (pair_kernel). (From the first
   // square rather than from 0: squares are never -0, so 0 + s is s, bitwise.)
@@ -2321,6 +2344,8 @@ class EngineImpl final : public Engine {
 
   int ncell_[Dim]{};
   double cell_size_[Dim]{};
+  int sort_ncell_[Dim]{};         // the spatial sort's grid (cfg_.sort_skin)
+  double sort_cell_size_[Dim]{};
   double image_half_[Dim]{}, image_len_[Dim]{};  // setup_cells: image_shift's bounds
   std::size_t ncells_total_ = 0;
   std::vector<std::size_t> cell_start_, cell_of_, cell_fill_;

@@ -29,8 +29,9 @@ struct Result {
 };
 
 // step_by_step: every advance() one step long (else 3000 and 1500 steps in one call each)
+// skin: the grain list's Verlet skin (m; 0: column_config's 0.02 m, 0.1 D)
 Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = false, bool clip = false,
-           bool step_by_step = false) {
+           bool step_by_step = false, double skin = 0, int prep = 0) {  // prep: 1 Cundall's damping, 2 FIRE
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   // above the engine's kParallelMin (4000 grains), below which every loop runs on one thread
@@ -39,6 +40,7 @@ Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = f
   cfg.ledger = ledger;  // without it one thread adds each contact's force at once (engine_impl.hpp)
   cfg.full_step_dashpot = full_step;
   cfg.clip_normal_force = clip;
+  if (skin > 0) { cfg.skin = skin; cfg.sort_skin = 0.06; }  // the grains sorted as at 0.3 D
   if (law == ContactLaw::hertz) {  // Pa and 1/(s m): about the Hooke contact at 1 mm overlap
     cfg.k_n = 2e5 / std::sqrt(0.05 * 1e-3);
     cfg.k_t = cfg.k_n * 2.0 / 7.0;
@@ -46,6 +48,8 @@ Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = f
     cfg.gamma_t /= std::sqrt(0.05 * 1e-3);
   }
   auto e = build(dim, law, true, cfg, column(dim, cols, layers));
+  if (prep == 1) e->set_local_damping(0.7);
+  if (prep == 2) e->set_fire_relaxation(true);
   auto advance = [&](std::int64_t n) {
     if (!step_by_step) e->advance(n);
     else for (std::int64_t k = 0; k < n; ++k) e->advance(1);
@@ -175,3 +179,39 @@ TEST(PhysicsThreads, FireRelaxationBitwiseIndependentOfThreadCount) {
 }
 
 }  // namespace
+
+// The Verlet skin decides which pairs the lists hold, not which touch: a thinner skin (bed
+// preparation runs at 0.05 D_p, a run at 0.3 D_p) rebuilds the lists more often and must give
+// the same trajectory up to the order in which a grain's contacts are summed. That order is
+// the rows' (sorted by partner) but for a contact formed since the last build, which comes
+// after them until the next; with the grains sorted alike (sort_skin) the runs below came
+// out bitwise equal at t_col/50 (at t_col/25, 2.2e-16 m apart after 4500 steps: one such
+// contact). The bound, 1e-12 m (5e-12 D), is round-off that chaos has not yet grown; a
+// contact missed by a list would move a grain by far more within a few steps.
+// a per-particle field (3 a particle) in the order of the particles' ids: the lists' order of
+// the grains (sorted in space at each re-sort) is not the same at another skin
+std::vector<double> by_id(const Snapshot& s, const std::vector<double>& field) {
+  std::vector<std::size_t> order(s.particle_count());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  std::vector<double> out;
+  for (std::size_t k : order) out.insert(out.end(), &field[3 * k], &field[3 * k] + 3);
+  return out;
+}
+
+void check_skin(int dim, ContactLaw law, int threads, int prep = 0) {
+  const Result wide = run(threads, dim, law, false, false, false, false, 0.06, prep),
+               thin = run(threads, dim, law, false, false, false, false, 0.01, prep);
+  ASSERT_EQ(wide.snap.particle_count(), thin.snap.particle_count());
+  EXPECT_GT(thin.rebuilds, wide.rebuilds);
+  double worst = 0;
+  const auto a = by_id(wide.snap, wide.snap.position), b = by_id(thin.snap, thin.snap.position);
+  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::fabs(a[k] - b[k]));
+  EXPECT_LT(worst, 1e-12) << "m, the largest difference of a position";
+  std::printf("  %dD, %d threads: %lld list builds at skin 0.3 D, %lld at 0.05 D; largest position difference %.3g m\n", dim,
+              threads, static_cast<long long>(wide.rebuilds), static_cast<long long>(thin.rebuilds), worst);
+}
+TEST(PhysicsThreads, ThinSkinSameTrajectory2DHooke) { check_skin(2, ContactLaw::hooke, 1); }
+TEST(PhysicsThreads, ThinSkinSameTrajectory3DHookeTwoThreads) { check_skin(3, ContactLaw::hooke, 2); }
+TEST(PhysicsThreads, ThinSkinSameTrajectoryDamped) { check_skin(2, ContactLaw::hooke, 1, 1); check_skin(3, ContactLaw::hooke, 2, 1); }
+TEST(PhysicsThreads, ThinSkinSameTrajectoryFire) { check_skin(2, ContactLaw::hooke, 1, 2); check_skin(3, ContactLaw::hooke, 2, 2); }
