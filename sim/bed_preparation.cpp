@@ -336,6 +336,7 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
     e.set_local_damping(0.0);
     e.set_fire_relaxation(true);
   };
+  const auto started = std::chrono::steady_clock::now();
   double settled = 0, best = INFINITY, damped_best = INFINITY;
   bool best_whole = false;
   int chunks = 0, since_best = 0, since_damped_best = 0;
@@ -346,7 +347,8 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
     auto st = e.grain_motion_stats();
     const double fr = st[1] / static_cast<double>(n) / weight, fmax = st[3] / weight;
     if (++chunks % 10 == 0)
-      log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest %.3g, largest speed %.3g m/s", settled, fr, fmax, st[0]);
+      log.printf("settle: t = %.4g s, mean |F|/(m g) = %.3g, largest %.3g, largest speed %.3g m/s (%.0f s of wall time in this settling)",
+                 settled, fr, fmax, st[0], std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     // a state is whole if no grain is still on its way
     const bool whole = fmax <= kLargestForce;
     if (whole && fr < kSettleTarget) {
