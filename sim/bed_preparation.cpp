@@ -184,18 +184,18 @@ PreparationLaw preparation_law(const Scene& s, const DerivedParameters& p) {
 // the sums over all grains (FIRE's power) run in it.
 constexpr double kBedSkin = 0.05;
 
-std::unique_ptr<Engine> bed_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& grains) {
-  EngineConfig c = engine_config(s, p);
+// The engine's parameters in preparation: no ledger, the thin lists, the grains sorted as in a run.
+EngineConfig bed_config(const Scene& s, const DerivedParameters& p) {
+  EngineConfig c = engine_config(s, p, kBedSkin);
   c.ledger = false;
-  c.sort_skin = c.skin;  // the grains in a run's order
-  c.skin = kBedSkin * p.d_p;
-  c.intruder_skin = c.skin + 1.0 * p.d_p;
-  return make_engine(s.dimension, s.contact.law, scene_has_friction(s), c, grains);
+  c.sort_skin = kRunSkinOverDp * p.d_p;
+  return c;
+}
+std::unique_ptr<Engine> bed_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& grains) {
+  return make_scene_engine(s, bed_config(s, p), grains);
 }
 std::unique_ptr<Engine> bed_engine(const Scene& s, const DerivedParameters& p, const CheckpointState& state) {
-  auto e = bed_engine(s, p, ParticleInit{});
-  e->restore(state);
-  return e;
+  return restored_scene_engine(s, bed_config(s, p), state);
 }
 
 // The study's protocol: layers poured one after the other onto the bed below, each falling

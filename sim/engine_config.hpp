@@ -24,8 +24,8 @@ struct EngineConfig {
   double intruder_skin = 0;           // m, skin of the intruder's list
   // m, the skin that sizes the spatial sort's cells (2 r_max + sort_skin; < 0: the list's skin).
   // The grains' order is that of these cells, and the sums over all grains (FIRE's power, the
-  // bed statistics) run in it: a bed prepared with a thinner list skin keeps the order, so
-  // its trajectory, of a run's sort.
+  // bed statistics) run in it: with a run's sort_skin, an engine with thinner lists keeps a
+  // run's order of the grains.
   double sort_skin = -1;
   double max_overlap_fraction = 0.5;  // of the smaller diameter
   bool ledger = true;                 // keep the energy ledger

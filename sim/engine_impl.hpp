@@ -474,20 +474,16 @@ class EngineImpl final : public Engine {
     build_lists();
   }
 
-  // grain i's cell in the sort's grid, numbered as linear_cell numbers the lists'
-  std::size_t sort_cell(std::size_t i) const {
+  // grain i's cell, numbered with the vertical slowest, in the lists' grid (linear_cell) or
+  // the sort's (sort_cell)
+  std::size_t cell_number(std::size_t i, const int* n, const double* size) const {
     std::size_t c = 0;
     for (int d = Dim - 1; d >= 0; --d)
-      c = c * static_cast<std::size_t>(sort_ncell_[d]) +
-          static_cast<std::size_t>(cell_index(d, g_.x[d][i], sort_cell_size_[d], sort_ncell_[d]));
+      c = c * static_cast<std::size_t>(n[d]) + static_cast<std::size_t>(cell_index(d, g_.x[d][i], size[d], n[d]));
     return c;
   }
-
-  std::size_t linear_cell(std::size_t i) const {
-    std::size_t c = 0;
-    for (int d = Dim - 1; d >= 0; --d) c = c * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cell_of(d, g_.x[d][i]));
-    return c;
-  }
+  std::size_t linear_cell(std::size_t i) const { return cell_number(i, ncell_, cell_size_); }
+  std::size_t sort_cell(std::size_t i) const { return cell_number(i, sort_ncell_, sort_cell_size_); }
 
   // History of every touching contact before the lists change, and the ledger's spring
   // cache (cached_spring_loss), so that they survive the rebuild. When the grain order

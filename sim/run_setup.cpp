@@ -11,7 +11,7 @@ namespace crater {
 
 bool scene_has_friction(const Scene& s) { return s.contact.mu > 0 || s.contact.k_t > 0; }
 
-EngineConfig engine_config(const Scene& s, const DerivedParameters& p) {
+EngineConfig engine_config(const Scene& s, const DerivedParameters& p, double skin_over_dp) {
   EngineConfig c;
   c.dt = p.dt;
   c.gravity = s.gravity;
@@ -26,7 +26,7 @@ EngineConfig engine_config(const Scene& s, const DerivedParameters& p) {
   c.gamma_t = p.gamma_t;
   c.mu = p.mu;
   c.inertia_factor = p.inertia_factor;
-  c.skin = 0.3 * p.d_p;
+  c.skin = skin_over_dp * p.d_p;
   c.intruder_skin = c.skin + 1.0 * p.d_p;
   c.max_overlap_fraction = s.guards.max_overlap;
   c.clip_normal_force = s.contact.clip_normal_force;
@@ -49,12 +49,22 @@ std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameter
 std::unique_ptr<Engine> make_scene_engine(const Scene& s, const DerivedParameters& p, const ParticleInit& bed, bool ledger) {
   EngineConfig c = engine_config(s, p);
   c.ledger = ledger;
-  return make_engine(s.dimension, s.contact.law, scene_has_friction(s), c, bed);
+  return make_scene_engine(s, c, bed);
 }
 
 std::unique_ptr<Engine> restored_scene_engine(const Scene& s, const DerivedParameters& p, const CheckpointState& state,
                                               bool ledger) {
-  auto e = make_scene_engine(s, p, ParticleInit{}, ledger);
+  EngineConfig c = engine_config(s, p);
+  c.ledger = ledger;
+  return restored_scene_engine(s, c, state);
+}
+
+std::unique_ptr<Engine> make_scene_engine(const Scene& s, const EngineConfig& c, const ParticleInit& bed) {
+  return make_engine(s.dimension, s.contact.law, scene_has_friction(s), c, bed);
+}
+
+std::unique_ptr<Engine> restored_scene_engine(const Scene& s, const EngineConfig& c, const CheckpointState& state) {
+  auto e = make_scene_engine(s, c, ParticleInit{});
   e->restore(state);
   return e;
 }

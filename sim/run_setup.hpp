@@ -12,8 +12,11 @@
 
 namespace crater {
 
-// Verlet skin of the grain list (m): 0.3 D_p; the intruder's list: 1 D_p more.
-EngineConfig engine_config(const Scene& scene, const DerivedParameters& p);
+// A run's Verlet skin of the grain list, in D_p (the intruder's list: 1 D_p more).
+constexpr double kRunSkinOverDp = 0.3;
+// The engine's parameters for the scene, its lists at skin_over_dp D_p (bed preparation
+// takes thinner ones, sim/bed_preparation.cpp).
+EngineConfig engine_config(const Scene& scene, const DerivedParameters& p, double skin_over_dp = kRunSkinOverDp);
 
 // Whether the scene needs contact history (mu > 0 or k_t > 0).
 bool scene_has_friction(const Scene& scene);
@@ -24,6 +27,9 @@ std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const DerivedParam
 // An engine for the scene (ledger on or off) continuing from a saved state.
 std::unique_ptr<Engine> restored_scene_engine(const Scene& scene, const DerivedParameters& p, const CheckpointState& state,
                                               bool ledger);
+// The same two with the engine's parameters given (the scene picks the instantiation).
+std::unique_ptr<Engine> make_scene_engine(const Scene& scene, const EngineConfig& config, const ParticleInit& bed);
+std::unique_ptr<Engine> restored_scene_engine(const Scene& scene, const EngineConfig& config, const CheckpointState& state);
 // The engine's state as a checkpoint of this scene: its text, its bed's hash and its derived
 // parameters with it (what read_checkpoint and a resume check it against).
 CheckpointState scene_checkpoint(const Engine& engine, const Scene& scene, const DerivedParameters& p);

@@ -29,9 +29,12 @@ struct Result {
 };
 
 // step_by_step: every advance() one step long (else 3000 and 1500 steps in one call each)
+// How the column relaxes besides its own dashpots (the bed preparation's two ways).
+enum class Relaxation { none, cundall_damping, fire };
+
 // skin: the grain list's Verlet skin (m; 0: column_config's 0.02 m, 0.1 D)
 Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = false, bool clip = false,
-           bool step_by_step = false, double skin = 0, int prep = 0) {  // prep: 1 Cundall's damping, 2 FIRE
+           bool step_by_step = false, double skin = 0, Relaxation relaxation = Relaxation::none) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   // above the engine's kParallelMin (4000 grains), below which every loop runs on one thread
@@ -48,8 +51,8 @@ Result run(int threads, int dim, ContactLaw law, bool ledger, bool full_step = f
     cfg.gamma_t /= std::sqrt(0.05 * 1e-3);
   }
   auto e = build(dim, law, true, cfg, column(dim, cols, layers));
-  if (prep == 1) e->set_local_damping(0.7);
-  if (prep == 2) e->set_fire_relaxation(true);
+  if (relaxation == Relaxation::cundall_damping) e->set_local_damping(0.7);
+  if (relaxation == Relaxation::fire) e->set_fire_relaxation(true);
   auto advance = [&](std::int64_t n) {
     if (!step_by_step) e->advance(n);
     else for (std::int64_t k = 0; k < n; ++k) e->advance(1);
@@ -199,9 +202,9 @@ std::vector<double> by_id(const Snapshot& s, const std::vector<double>& field) {
   return out;
 }
 
-void check_skin(int dim, ContactLaw law, int threads, int prep = 0) {
-  const Result wide = run(threads, dim, law, false, false, false, false, 0.06, prep),
-               thin = run(threads, dim, law, false, false, false, false, 0.01, prep);
+void check_skin(int dim, ContactLaw law, int threads, Relaxation relaxation = Relaxation::none) {
+  const Result wide = run(threads, dim, law, false, false, false, false, 0.06, relaxation),
+               thin = run(threads, dim, law, false, false, false, false, 0.01, relaxation);
   ASSERT_EQ(wide.snap.particle_count(), thin.snap.particle_count());
   EXPECT_GT(thin.rebuilds, wide.rebuilds);
   double worst = 0;
@@ -213,5 +216,5 @@ void check_skin(int dim, ContactLaw law, int threads, int prep = 0) {
 }
 TEST(PhysicsThreads, ThinSkinSameTrajectory2DHooke) { check_skin(2, ContactLaw::hooke, 1); }
 TEST(PhysicsThreads, ThinSkinSameTrajectory3DHookeTwoThreads) { check_skin(3, ContactLaw::hooke, 2); }
-TEST(PhysicsThreads, ThinSkinSameTrajectoryDamped) { check_skin(2, ContactLaw::hooke, 1, 1); check_skin(3, ContactLaw::hooke, 2, 1); }
-TEST(PhysicsThreads, ThinSkinSameTrajectoryFire) { check_skin(2, ContactLaw::hooke, 1, 2); check_skin(3, ContactLaw::hooke, 2, 2); }
+TEST(PhysicsThreads, ThinSkinSameTrajectoryDamped) { check_skin(2, ContactLaw::hooke, 1, Relaxation::cundall_damping); check_skin(3, ContactLaw::hooke, 2, Relaxation::cundall_damping); }
+TEST(PhysicsThreads, ThinSkinSameTrajectoryFire) { check_skin(2, ContactLaw::hooke, 1, Relaxation::fire); check_skin(3, ContactLaw::hooke, 2, Relaxation::fire); }
