@@ -179,8 +179,9 @@ PreparationLaw preparation_law(const Scene& s, const DerivedParameters& p) {
 // diameter in all, so its lists take a thinner skin than a run's 0.3 D_p: every step scans
 // the far entries (pairs in the lists but apart) for new contacts, a third of a 3D settling
 // step at 0.3 D_p. Measured on the 3D 50000-sphere reference bed (two threads, its first
-// 20000 settling steps): 4.9 ms a step at 0.3, 4.0 at 0.1, 3.7 at 0.05 (the lists rebuilt
-// more often early on, when grains still fall). The grains keep a run's order (sort_skin):
+// 20000 settling steps, a scratch build with the skin from the environment): 4.9 ms a step at
+// 0.3, 4.0 at 0.1, 3.7 at 0.05 (the lists rebuilt more often early on, when grains still
+// fall); the whole beds: docs/beds.md. The grains keep a run's order (sort_skin):
 // the sums over all grains (FIRE's power) run in it.
 constexpr double kBedSkin = 0.05;
 

@@ -188,8 +188,8 @@ TEST(PhysicsThreads, FireRelaxationBitwiseIndependentOfThreadCount) {
 // the same trajectory up to the order in which a grain's contacts are summed. That order is
 // the rows' (sorted by partner) but for a contact formed since the last build, which comes
 // after them until the next; with the grains sorted alike (sort_skin) the runs below came
-// out bitwise equal at t_col/50 (at t_col/25, 2.2e-16 m apart after 4500 steps: one ulp of a
-// position). The bound, 1e-12 m (5e-12 D), is round-off that chaos has not yet grown; a
+// out bitwise equal at t_col/50 (a variant at t_col/25 ended 2.2e-16 m apart after 4500 steps:
+// one ulp of a position). The bound, 1e-12 m (5e-12 D), is round-off that chaos has not yet grown; a
 // contact missed by a list would move a grain by far more within a few steps.
 // a per-particle field (3 a particle) in the order of the particles' ids: the lists' order of
 // the grains (sorted in space at each re-sort) is not the same at another skin
