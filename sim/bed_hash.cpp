@@ -28,9 +28,11 @@ std::string bed_hash(const Scene& s, const DerivedParameters& p) {
   // v3: settling at min(t_col/6, dt_s/4), no grain above 1e-5 of its weight, the grains on a
   // hinge relaxed on their own; v4: a damped settling whose mean stops falling near rest goes
   // on under FIRE; v5: lists of skin 0.05 D_p (the same physics, but a contact that forms
-  // between two list builds is summed in another order, so the bed differs in its bits)
+  // between two list builds is summed in another order, so the bed differs in its bits);
+  // v6: grains sorted by (cell, id), ties no longer by their order before the sort (the
+  // order of a decomposed run, grain_halo.hpp; again other bits)
   // (a bed cached by an earlier protocol is prepared again)
-  o << "|settle-v5";
+  o << "|settle-v6";
   // FNV-1a, 64 bit
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : o.str()) { h ^= c; h *= 1099511628211ull; }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/checkpoint_state.hpp"
+#include "sim/grain_halo.hpp"
 #include "sim/energy_ledger.hpp"
 #include "sim/engine_config.hpp"
 #include "sim/particle_init.hpp"
@@ -89,6 +90,14 @@ class Engine {
   // the continued run is bitwise identical to one never stopped.
   virtual CheckpointState checkpoint() const = 0;
   virtual void restore(const CheckpointState& state) = 0;
+
+  // A run over several MPI ranks (slab_decomposition.hpp): from the next list build on, the
+  // engine keeps the grains the halo gives it, integrates them all but reads the ghosts'
+  // state from their owners every step, and sums the intruder's and the wall's forces over
+  // the owned grains of every rank. Call before setup(), with the same particles on every
+  // rank; checkpoint() then holds this rank's owned grains. Not with the energy ledger,
+  // FIRE or held grains (their sums over all grains are not distributed).
+  virtual void set_halo(GrainHaloBase* halo) = 0;
 };
 
 std::unique_ptr<Engine> make_engine(int dimension, ContactLaw law, bool friction, const EngineConfig& config,

@@ -9,7 +9,9 @@
 // them. So results are bitwise independent of the thread count; particles are re-sorted
 // (and wrapped into the periodic box) only at fixed step multiples, and a checkpoint holds
 // the positions the lists were built from, so a restart reproduces an uninterrupted run
-// bitwise.
+// bitwise. The sort orders the grains by cell and then by id, a function of the positions
+// alone: the ranks of a decomposed run (set_halo, grain_halo.hpp) each keep their grains in
+// this global order, so their sums run as on one rank, and such a run is bitwise one rank's.
 #include <omp.h>
 
 #include <algorithm>
@@ -193,12 +195,26 @@ class EngineImpl final : public Engine {
       next = std::max(next, i + 1);
       if (i == id) throw InputError("the intruder's atom id " + std::to_string(id) + " is a grain's id too");
     }
+    if (halo_ != nullptr) next = static_cast<std::int64_t>(halo_->max_over_ranks(static_cast<double>(next)));
     add_intruder_with_id(radius, mass, position, velocity, id >= 0 ? id : next, omega);
     build_intruder_list();
+    // over several ranks the ghosts' velocities and spins are the owners' after the drift;
+    // the forces below need them after the last kick
+    if (halo_ != nullptr) halo_->refresh(g_);
     // the grains' forces are recomputed unchanged (same state), so the dashpot and spring
     // charges of the last step stand, with their pending halves
     compute_forces(false);
     rebase_sliding();
+  }
+
+  void set_halo(GrainHaloBase* halo) override {
+    halo_ = dynamic_cast<GrainHalo<Dim>*>(halo);
+    if (halo != nullptr && halo_ == nullptr) throw InputError("the decomposition is of another dimension than the engine");
+    if (halo_ != nullptr && ledger_on())
+      throw InputError("the energy ledger is not built for a run over several MPI ranks; run on one rank or without [output] energy");
+    // a restored or set-up engine goes over to the ranks now, its lists built again where
+    // they were (as restore() builds them), so that it continues as on one rank
+    if (halo_ != nullptr && lists_built()) migrate(true);
   }
 
   void freeze_grains() override {
@@ -207,6 +223,7 @@ class EngineImpl final : public Engine {
   }
   void set_local_damping(double alpha) override { local_damping_ = alpha; }
   void set_fire_relaxation(bool on) override {
+    if (on && halo_ != nullptr) throw InputError("FIRE relaxation is not built for a run over several MPI ranks");
     fire_.set(on);
   }
   void set_mobile_grains(const std::vector<std::int64_t>& ids) override {
@@ -241,6 +258,7 @@ class EngineImpl final : public Engine {
   void snapshot(const SnapshotFields& fields, Snapshot& out) const override;
   CheckpointState checkpoint() const override;
   void restore(const CheckpointState& s) override;
+  void keep_owned(CheckpointState& s) const;
 
  private:
   struct Body {
@@ -294,7 +312,7 @@ class EngineImpl final : public Engine {
     // step), unless local damping reads the whole force first; fixed within an advance()
     const bool gravity_in_kick = local_damping_ <= 0 && cfg_.gravity != 0.0;
     const bool parallel = n_ > kParallelMin;
-    const double maxdisp2 = integrator_.kick_and_drift(g_, box_bounds(), parallel, kick_pending_, gravity_in_kick, left_box);
+    double maxdisp2 = integrator_.kick_and_drift(g_, box_bounds(), parallel, kick_pending_, gravity_in_kick, left_box);
     kick_pending_ = false;
     const std::int64_t bad = maxdisp2 <= std::numeric_limits<double>::max() ? -1 : find_bad_state();
     if (body_.present) {
@@ -306,6 +324,8 @@ class EngineImpl final : public Engine {
     ++step_;
     time_ = static_cast<double>(step_ - clock_origin_) * dt;
     if (bad >= 0) fail_state(bad);
+    // the ghosts' state from their owners (their own integration above used partial forces)
+    if (halo_ != nullptr) maxdisp2 = halo_->refresh(g_);
     if (left_box) check_box();
 
     if (step_ % kSortInterval == 0) {
@@ -454,7 +474,7 @@ class EngineImpl final : public Engine {
 
   // Wraps periodic coordinates into the box and orders the grains by cell (spatial sort).
   void resort() {
-    save_history(false);
+    if (halo_ == nullptr) save_history(false);  // (migrate() carries them over several ranks)
     for (int d = 0; d < Dim; ++d) {
       if (!periodic_[d]) continue;
       for (std::size_t i = 0; i < n_; ++i) {
@@ -464,14 +484,73 @@ class EngineImpl final : public Engine {
       }
     }
     if (ncells_total_ == 0) setup_cells();
-    std::vector<std::size_t> key(n_);
-    for (std::size_t i = 0; i < n_; ++i) key[i] = sort_cell(i);
+    for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = sort_cell(i);
+    if (halo_ != nullptr) {
+      migrate();
+      return;
+    }
+    // by cell, then by id: the order is a function of the positions alone, so that every
+    // rank of a decomposed run keeps its grains in the order of one rank (grain_halo.hpp)
     std::vector<std::uint32_t> order(n_);
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return g_.sort_cell[a] != g_.sort_cell[b] ? g_.sort_cell[a] < g_.sort_cell[b] : g_.id[a] < g_.id[b];
+    });
     g_.permute(order);
     integrator_.invalidate();
     build_lists();
+  }
+
+  // A list build over several ranks: the contact histories leave with their grains, the
+  // halo hands back the rank's new grains (in global order), and the lists are built anew,
+  // the histories found by id pair as after a sort.
+  void migrate(bool at_build_positions = false) {
+    history_records_.clear();
+    if constexpr (Friction) {
+      auto put = [&](std::int64_t a, std::int64_t b, const double* sh) {
+        HistoryRecord h;
+        h.a = a;
+        h.b = b;
+        for (int d = 0; d < Dim; ++d) h.shear[d] = sh[d];
+        history_records_.push_back(h);
+      };
+      if (lists_built())
+        for (std::size_t i = 0; i < n_; ++i)
+          for (std::size_t e : row_entries(i))
+            if (carries_shear(touching_, shear_, e)) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
+      for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
+        if (wall_contacts_.touching[e]) put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
+      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+        if (body_contacts_.touching[e]) put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
+    }
+    halo_->exchange(g_, history_records_);
+    n_ = g_.size();
+    integrator_.invalidate();
+    old_rows_ = false;
+    if constexpr (Friction) {
+      // the grain and wall histories go by id pair (finish_row, build_wall_list), the
+      // intruder's through its own list (build_intruder_list keeps what it holds)
+      history_.clear_and_reserve(history_records_.size());
+      body_contacts_.grain.clear(); body_contacts_.grain_id.clear(); body_contacts_.touching.clear(); body_contacts_.shear.clear();
+      for (const HistoryRecord& h : history_records_) {
+        if (body_.present && h.b == body_.id) {
+          body_contacts_.grain.push_back(0);
+          body_contacts_.grain_id.push_back(h.a);
+          body_contacts_.touching.push_back(1);
+          for (int d = 0; d < Dim; ++d) body_contacts_.shear.push_back(h.shear[d]);
+          continue;
+        }
+        history_.put(h.a, h.b, h.shear);
+      }
+    }
+    if (at_build_positions) {
+      std::array<std::vector<double>, Dim> now = g_.x;
+      g_.x = g_.xbuild;
+      build_lists();
+      g_.x = std::move(now);
+    } else {
+      build_lists();
+    }
   }
 
   // grain i's cell, numbered with the vertical slowest, in the lists' grid (linear_cell) or
@@ -521,6 +600,10 @@ class EngineImpl final : public Engine {
   }
 
   void rebuild() {
+    if (halo_ != nullptr) {
+      migrate();
+      return;
+    }
     save_history(true);
     build_lists();
   }
@@ -2159,6 +2242,10 @@ class EngineImpl final : public Engine {
     for (int d = 0; d < R; ++d) body_.t[d] = 0;
     if (!body_.present) return;
     const double dt = cfg_.dt;
+    // over several ranks each contact's share of the intruder's forces goes through the
+    // halo, which puts every rank's in global order (the order of one rank's list)
+    const std::uint8_t* owned = halo_ != nullptr ? halo_->owned().data() : nullptr;
+    body_shares_.clear();
     for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e) {
       const std::uint32_t i = body_contacts_.grain[e];
       ContactInput<Dim> in;
@@ -2198,8 +2285,21 @@ class EngineImpl final : public Engine {
       evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
       body_contacts_.sliding[e] = co.sliding;
       auto& o = body_contacts_.out[e];
-      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
-      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
+      if (owned == nullptr) {
+        for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
+        for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
+      } else {
+        for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; }
+        for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; }
+        if (owned[i]) {
+          BodyShare sh;
+          sh.sort_cell = g_.sort_cell[i];
+          sh.id = g_.id[i];
+          for (int d = 0; d < Dim; ++d) sh.f[d] = co.f[d];
+          for (int d = 0; d < R; ++d) sh.tor[d] = co.tor[d];
+          body_shares_.push_back(sh);
+        }
+      }
       const double frac = co.overlap / (2.0 * g_.radius[i]);
       if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, g_.id[i], body_.id);
       if constexpr (Ledger) {
@@ -2210,6 +2310,13 @@ class EngineImpl final : public Engine {
           ledger_acc_.integration_loss += spring_loss<false>(in.del, in.vr, in.radi, in.radj, true);
         }
         store_dashpots(co, &body_contacts_.fd[e * 3 * Dim]);
+      }
+    }
+    if (owned != nullptr) {
+      halo_->gather_shares(body_shares_);
+      for (const BodyShare& sh : body_shares_) {
+        for (int d = 0; d < Dim; ++d) { body_.f[d] -= sh.f[d]; body_.fc[d] -= sh.f[d]; }
+        for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * sh.tor[d];
       }
     }
     // the intruder against the bottom wall
@@ -2267,6 +2374,7 @@ class EngineImpl final : public Engine {
   template <bool Ledger>
   void wall_forces(bool update) {
     for (int d = 0; d < Dim; ++d) wall_force_[d] = 0;
+    wall_shares_.clear();
     const double dt = cfg_.dt;
     for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e) {
       const std::uint32_t i = wall_contacts_.grain[e];
@@ -2311,7 +2419,14 @@ class EngineImpl final : public Engine {
       evaluate_contact<Dim, Law, Friction, true, Ledger>(law_, in, sh, dt, update, co);
       wall_contacts_.sliding[e] = co.sliding;
       auto& o = wall_contacts_.out[e];
-      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; if (w == 0) wall_force_[d] -= co.f[d]; }
+      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; if (w == 0 && halo_ == nullptr) wall_force_[d] -= co.f[d]; }
+      if (w == 0 && halo_ != nullptr && halo_->owned()[i]) {
+        BodyShare sh;
+        sh.sort_cell = g_.sort_cell[i];
+        sh.id = g_.id[i];
+        for (int d = 0; d < Dim; ++d) sh.f[d] = co.f[d];
+        wall_shares_.push_back(sh);
+      }
       for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= rad * co.tor[d]; }
       const double frac = co.overlap / (2.0 * rad);
       if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, g_.id[i], -1);
@@ -2322,6 +2437,11 @@ class EngineImpl final : public Engine {
         }
         store_dashpots(co, &wall_contacts_.fd[e * 3 * Dim]);
       }
+    }
+    if (halo_ != nullptr) {  // the bottom wall's force, summed over the ranks in one rank's order
+      halo_->gather_shares(wall_shares_);
+      for (const BodyShare& sh : wall_shares_)
+        for (int d = 0; d < Dim; ++d) wall_force_[d] -= sh.f[d];
     }
   }
 
@@ -2434,6 +2554,10 @@ class EngineImpl final : public Engine {
   double local_damping_ = 0.0;
   std::vector<std::uint8_t> mobile_by_id_;  // set_mobile_grains: 1 for a grain that moves, by id
   FireRelaxation fire_;
+  GrainHalo<Dim>* halo_ = nullptr;  // set_halo: a run over several ranks
+  std::vector<HistoryRecord> history_records_;  // migrate()
+  std::vector<BodyShare> body_shares_;          // intruder_forces over several ranks
+  std::vector<BodyShare> wall_shares_;          // wall_forces over several ranks
 };
 
 }  // namespace crater
@@ -2454,7 +2578,11 @@ EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
   double kt = 0, kr = 0, pg = 0, kc = 0;
   const double g = cfg_.gravity;
   const double h2 = cfg_.dt * cfg_.dt / 8.0;
+  // over several ranks: this rank's owned grains, the intruder's terms on one rank
+  const std::uint8_t* owned = halo_ != nullptr ? halo_->owned().data() : nullptr;
+  const bool body_here = body_.present && (halo_ == nullptr || halo_->counts_body());
   for (std::size_t i = 0; i < n_; ++i) {
+    if (owned != nullptr && !owned[i]) continue;
     double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
     for (int d = 0; d < Dim; ++d) { v2 += g_.v[d][i] * g_.v[d][i]; f2 += g_.f[d][i] * g_.f[d][i]; }
     for (int d = 0; d < R; ++d) { w2 += g_.w[d][i] * g_.w[d][i]; t2 += g_.t[d][i] * g_.t[d][i]; }
@@ -2464,7 +2592,7 @@ EnergyLedger EngineImpl<Dim, Law, Friction>::energy() const {
     kc -= h2 * (f2 / g_.mass[i] + t2 / inertia);
     pg += g_.mass[i] * g * (g_.x[V][i] - lo_[V]);
   }
-  if (body_.present) {
+  if (body_here) {
     double v2 = 0, w2 = 0, f2 = 0, t2 = 0;
     for (int d = 0; d < Dim; ++d) { v2 += body_.v[d] * body_.v[d]; f2 += body_.f[d] * body_.f[d]; }
     for (int d = 0; d < R; ++d) { w2 += body_.w[d] * body_.w[d]; t2 += body_.t[d] * body_.t[d]; }
@@ -2493,7 +2621,9 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
     if constexpr (Friction) et += shear_energy(sh, scale);
     (void)sh; (void)scale;
   };
+  const std::uint8_t* owned = halo_ != nullptr ? halo_->owned().data() : nullptr;
   for (std::size_t i = 0; i < n_; ++i) {
+    if (owned != nullptr && !owned[i]) continue;  // each pair on the rank owning its row's grain
     for (std::size_t e2 : row_entries(i)) {
       if (!touching_[e2]) continue;
       const Index j = nbr_j_[e2];
@@ -2508,6 +2638,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
   for (std::size_t e2 = 0; e2 < wall_contacts_.grain.size(); ++e2) {
     if (!wall_contacts_.touching[e2]) continue;
     const std::uint32_t i = wall_contacts_.grain[e2];
+    if (owned != nullptr && !owned[i]) continue;
     const int w = wall_contacts_.wall[e2];
     double dist = w == 0 ? g_.x[V][i] - lo_[V] : ((w % 2 == 1) ? g_.x[(w - 1) / 2][i] - lo_[(w - 1) / 2] : hi_[(w - 1) / 2] - g_.x[(w - 1) / 2][i]);
     const double ov = g_.radius[i] - std::fabs(dist);
@@ -2518,6 +2649,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
     for (std::size_t e2 = 0; e2 < body_contacts_.grain.size(); ++e2) {
       if (!body_contacts_.touching[e2]) continue;
       const std::uint32_t i = body_contacts_.grain[e2];
+      if (owned != nullptr && !owned[i]) continue;
       double del[Dim];
       for (int d = 0; d < Dim; ++d)
         del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e2 * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
@@ -2526,7 +2658,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       if (r >= rs) continue;
       add(rs - r, g_.radius[i] * body_.radius / rs, Law::pair_scale(rs - r, g_.radius[i], body_.radius, rs), Friction ? &body_contacts_.shear[e2 * H] : nullptr);
     }
-    if (body_wall_touching_) {
+    if (body_wall_touching_ && (halo_ == nullptr || halo_->counts_body())) {
       const double ov = body_.radius - (body_.x[V] - lo_[V]);
       if (ov > 0) add(ov, body_.radius, Law::wall_scale(ov, body_.radius), Friction ? body_wall_shear_ : nullptr);
     }
@@ -2536,6 +2668,8 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
 
 template <int Dim, class Law, bool Friction>
 void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snapshot& out) const {
+  if (halo_ != nullptr && fields.contacts)
+    throw InputError("frames with contacts (force chains) are not built for a run over several MPI ranks; run on one rank");
   const std::size_t np = n_ + (body_.present ? 1 : 0);
   out.dimension = Dim;
   out.step = step_;
@@ -2643,6 +2777,21 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     if (ov <= 0) continue;
     push(static_cast<std::int32_t>(i), kWallIndex, del, wall_contacts_.out[e].f, ov, wall_contacts_.sliding[e]);
   }
+  if (halo_ != nullptr) {  // this rank's owned grains and the intruder (no contacts: refused above)
+    const std::vector<std::uint8_t>& owned = halo_->owned();
+    const std::size_t rows = out.id.size();
+    const auto filter = [&](auto& v, std::size_t stride) {
+      if (v.size() != rows * stride) return;
+      std::size_t at = 0;
+      for (std::size_t k = 0; k < rows; ++k)
+        if (k >= n_ || owned[k])
+          for (std::size_t c = 0; c < stride; ++c) v[at++] = v[k * stride + c];
+      v.resize(at);
+    };
+    filter(out.kind, 1); filter(out.radius, 1); filter(out.mass, 1); filter(out.dissipated, 1);
+    filter(out.position, 3); filter(out.velocity, 3); filter(out.omega, 3); filter(out.displacement, 3);
+    filter(out.id, 1);
+  }
 }
 
 template <int Dim, class Law, bool Friction>
@@ -2704,6 +2853,7 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
           s.damping_id_j.push_back(g_.id[nbr_j_[e]]);
           s.damping_pending.push_back(pair_damp_[e]);
         }
+  if (halo_ != nullptr) keep_owned(s);
   s.has_records = true;
   s.peak_force = body_.peak_force;
   s.peak_time = body_.peak_time;
@@ -2721,6 +2871,46 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   if constexpr (Friction)
     if (ledger_on()) s.ledger.insert(s.ledger.end(), {l.dissipated_sliding, spring_absorbed_, sliding_offset_});
   return s;
+}
+
+// Over several ranks: only the rank's owned grains, and the histories of their contacts.
+template <int Dim, class Law, bool Friction>
+void EngineImpl<Dim, Law, Friction>::keep_owned(CheckpointState& s) const {
+  const std::vector<std::uint8_t>& owned = halo_->owned();
+  const std::size_t np = s.id.size();
+  std::vector<std::uint8_t> keep(np, 1);
+  std::vector<std::int64_t> owned_ids;
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (owned[i]) owned_ids.push_back(g_.id[i]);
+    else keep[i] = 0;
+  }
+  std::sort(owned_ids.begin(), owned_ids.end());
+  // the intruder's own (against the wall) go with every rank's
+  const auto mine = [&](std::int64_t id) {
+    return (body_.present && id == body_.id) || std::binary_search(owned_ids.begin(), owned_ids.end(), id);
+  };
+  const auto filter = [&](auto& v, std::size_t stride, std::size_t rows) {
+    if (v.size() != rows * stride) return;
+    std::size_t out = 0;
+    for (std::size_t k = 0; k < rows; ++k)
+      if (k >= keep.size() || keep[k])
+        for (std::size_t c = 0; c < stride; ++c) v[out++] = v[k * stride + c];
+    v.resize(out);
+  };
+  filter(s.id, 1, np); filter(s.kind, 1, np); filter(s.radius, 1, np); filter(s.mass, 1, np); filter(s.dissipated, 1, np);
+  filter(s.position, Dim, np); filter(s.velocity, Dim, np); filter(s.force, Dim, np); filter(s.reference_position, Dim, np);
+  filter(s.image, Dim, np); filter(s.omega, R, np); filter(s.torque, R, np);
+  filter(s.list_position, Dim, n_);
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < s.history_id_i.size(); ++k) {
+    const std::int64_t a = s.history_id_i[k], b = s.history_id_j[k];
+    if (!mine(a) && !(b >= 0 && b != body_.id && mine(b))) continue;
+    s.history_id_i[out] = s.history_id_i[k];
+    s.history_id_j[out] = s.history_id_j[k];
+    for (int d = 0; d < Dim; ++d) s.history_shear[out * Dim + d] = s.history_shear[k * Dim + d];
+    ++out;
+  }
+  s.history_id_i.resize(out); s.history_id_j.resize(out); s.history_shear.resize(out * Dim);
 }
 
 template <int Dim, class Law, bool Friction>

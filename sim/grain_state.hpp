@@ -21,6 +21,9 @@ struct GrainState {
   std::vector<double> radius, mass;              // m, kg
   std::vector<double> dissipated;                // J dissipated in the grain's contacts (ledger map)
   std::vector<std::int64_t> id;
+  // the grain's cell in the spatial sort's grid at the last sort: with the id, its place in
+  // the engine's order (sorted by (sort_cell, id)), the same on every rank of a decomposed run
+  std::vector<std::uint64_t> sort_cell;
 
   std::size_t size() const { return radius.size(); }
 
@@ -31,7 +34,7 @@ struct GrainState {
       image[d].assign(n, 0);
     }
     for (int d = 0; d < R; ++d) { w[d].assign(n, 0); t[d].assign(n, 0); }
-    radius.assign(n, 0); mass.assign(n, 0); id.assign(n, 0); dissipated.assign(n, 0);
+    radius.assign(n, 0); mass.assign(n, 0); id.assign(n, 0); dissipated.assign(n, 0); sort_cell.assign(n, 0);
   }
 
   // Grain k of the new order is grain order[k] of the old. xbuild is left as it is: a new
@@ -45,7 +48,7 @@ struct GrainState {
     };
     for (int d = 0; d < Dim; ++d) { perm(x[d]); perm(v[d]); perm(f[d]); perm(xref[d]); perm(image[d]); }
     for (int d = 0; d < R; ++d) { perm(w[d]); perm(t[d]); }
-    perm(radius); perm(mass); perm(id); perm(dissipated);
+    perm(radius); perm(mass); perm(id); perm(dissipated); perm(sort_cell);
   }
 };
 

@@ -1,0 +1,179 @@
+// One run over several MPI ranks (slab_decomposition.hpp) against the same run on one rank,
+// bitwise: every rank evaluates the contacts of its owned grains with the same numbers and
+// sums each grain's forces, and the intruder's, in the order of one rank (grain_halo.hpp),
+// so positions, velocities and spins must agree to the last bit (no tolerance: an order
+// that depended on the rank count would show within a few hundred steps of this chaotic
+// run). The run: threads_test's column of bidisperse grains collapsing under gravity with
+// friction in a box periodic along x, then an intruder falling into it: list builds (each
+// one an exchange of grains and histories between ranks), the spatial sort every 1000
+// steps, grains crossing the slabs and the periodic boundary, the intruder across slabs.
+// Run under mpirun with 2 and 3 ranks (tests/mpi/CMakeLists.txt); each rank also runs the
+// one-rank reference itself.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "sim/slab_decomposition.hpp"
+#include "tests/physics/physics_helpers.hpp"
+
+using namespace crater;
+using namespace crater::physics;
+
+namespace {
+
+struct GrainRecord {
+  std::array<double, 3> x{}, v{}, w{};
+};
+struct Outcome {
+  std::map<std::int64_t, GrainRecord> grains;  // this rank's owned grains (all, on one rank)
+  CheckpointState body;                        // the intruder's row of the checkpoint
+  std::size_t ghosts = 0;
+  std::int64_t arrivals = 0;  // grains that changed rank
+  std::int64_t rebuilds = 0;
+};
+
+double top_of(const CheckpointState& s, int dim) {
+  double h = 0;
+  for (std::size_t k = 0; k < s.id.size(); ++k)
+    if (s.kind[k] == 0) h = std::max(h, s.position[k * dim + dim - 1] + s.radius[k]);
+  return h;
+}
+
+template <int Dim>
+Outcome run(ContactLaw law, bool distributed, int steps_before, int steps_after) {
+  const int cols = Dim == 2 ? 80 : 18, layers = Dim == 2 ? 52 : 13;
+  EngineConfig cfg = column_config(Dim, cols, layers);
+  cfg.ledger = false;
+  if (law == ContactLaw::hertz) {  // as threads_test: about the Hooke contact at 1 mm overlap
+    cfg.k_n = 2e5 / std::sqrt(0.05 * 1e-3);
+    cfg.k_t = cfg.k_n * 2.0 / 7.0;
+    cfg.gamma_n /= std::sqrt(0.05 * 1e-3);
+    cfg.gamma_t /= std::sqrt(0.05 * 1e-3);
+  }
+  ParticleInit p;
+  std::int64_t id = 0;
+  // at t_col/12.5 (the column falls about 0.9 m in the 3000 steps), the whole bed drifting
+  // along x (and y) over the bottom wall, whose friction shears it: grains cross the slabs'
+  // boundaries and the periodic one
+  cfg.dt *= 4.0;
+  for (Grain g : column(Dim, cols, layers)) {
+    g.v[0] += 1.0;
+    if (Dim == 3) g.v[1] += 0.5;
+    p.add(id++, ParticleKind::grain, g.radius, g.mass, g.x.data(), g.v.data(), g.w.data());
+  }
+  auto e = make_engine(Dim, law, true, cfg, p);
+  SlabDecomposition<Dim> halo(MPI_COMM_WORLD, cfg.box_lo[0], cfg.box_hi[0], cfg.periodic[0], 2 * 0.14 + cfg.skin);
+  if (distributed) e->set_halo(&halo);
+  e->setup();
+  e->advance(steps_before);
+  const CheckpointState mid = e->checkpoint();
+  double h = top_of(mid, Dim);
+  if (distributed) h = halo.max_over_ranks(h);
+  std::array<double, 3> x{cols * 0.15, cols * 0.15, 0.0}, v{};
+  x[Dim - 1] = h + 0.55;
+  v[Dim - 1] = -5.0;
+  e->add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
+  e->advance(steps_after);
+  const CheckpointState s = e->checkpoint();
+  Outcome out;
+  constexpr int R = Dim == 2 ? 1 : 3;
+  for (std::size_t k = 0; k < s.id.size(); ++k) {
+    if (s.kind[k] != 0) {
+      out.body.position.assign(s.position.begin() + k * Dim, s.position.begin() + (k + 1) * Dim);
+      out.body.velocity.assign(s.velocity.begin() + k * Dim, s.velocity.begin() + (k + 1) * Dim);
+      out.body.force.assign(s.force.begin() + k * Dim, s.force.begin() + (k + 1) * Dim);
+      out.body.omega.assign(s.omega.begin() + k * R, s.omega.begin() + (k + 1) * R);
+      continue;
+    }
+    GrainRecord g;
+    for (int d = 0; d < Dim; ++d) { g.x[d] = s.position[k * Dim + d]; g.v[d] = s.velocity[k * Dim + d]; }
+    for (int d = 0; d < R; ++d) g.w[d] = s.omega[k * R + d];
+    out.grains[s.id[k]] = g;
+  }
+  out.ghosts = distributed ? halo.ghost_count() : 0;
+  out.arrivals = halo.arrivals();
+  out.rebuilds = e->rebuild_count();
+  return out;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+template <int Dim>
+void expect_same_as_one_rank(ContactLaw law) {
+  int ranks = 1, rank = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  const Outcome one = run<Dim>(law, false, 1500, 1500);
+  const Outcome many = run<Dim>(law, true, 1500, 1500);
+  // every grain is owned by exactly one rank
+  long mine = static_cast<long>(many.grains.size()), total = 0;
+  MPI_Allreduce(&mine, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(total, static_cast<long>(one.grains.size()));
+  if (ranks > 1) {
+    EXPECT_GT(many.ghosts, 0u);
+    EXPECT_GT(many.arrivals, 0);
+  }
+  EXPECT_EQ(many.rebuilds, one.rebuilds);
+  int differ = 0;
+  double worst = 0;
+  for (const auto& [gid, g] : many.grains) {
+    const auto it = one.grains.find(gid);
+    ASSERT_NE(it, one.grains.end()) << "grain " << gid;
+    for (int d = 0; d < 3; ++d) {
+      const bool same = same_bits(g.x[d], it->second.x[d]) && same_bits(g.v[d], it->second.v[d]) && same_bits(g.w[d], it->second.w[d]);
+      if (!same) ++differ;
+      worst = std::max(worst, std::fabs(g.x[d] - it->second.x[d]));
+    }
+  }
+  EXPECT_EQ(differ, 0) << "rank " << rank << " of " << ranks << ": largest position difference " << worst << " m";
+  ASSERT_EQ(many.body.position.size(), one.body.position.size());
+  for (std::size_t d = 0; d < one.body.position.size(); ++d) {
+    EXPECT_TRUE(same_bits(many.body.position[d], one.body.position[d])) << many.body.position[d] - one.body.position[d];
+    EXPECT_TRUE(same_bits(many.body.velocity[d], one.body.velocity[d]));
+    EXPECT_TRUE(same_bits(many.body.force[d], one.body.force[d]));
+  }
+  for (std::size_t d = 0; d < one.body.omega.size(); ++d) EXPECT_TRUE(same_bits(many.body.omega[d], one.body.omega[d]));
+}
+
+TEST(SlabDecomposition, OwnerAndDistanceOnAPeriodicBox) {
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  SlabDecomposition<2> s(MPI_COMM_WORLD, 0.0, 12.0, true, 0.5);
+  const double w = 12.0 / ranks;
+  EXPECT_EQ(s.owner_of(0.0), 0);
+  EXPECT_EQ(s.owner_of(11.999), ranks - 1);
+  EXPECT_EQ(s.owner_of(12.0 + 0.25 * w), 0);   // an image past the top end
+  EXPECT_EQ(s.owner_of(-0.25 * w), ranks - 1);  // and before the bottom one
+  EXPECT_DOUBLE_EQ(s.distance_to_slab(0.5 * w, 0), 0.0);
+  if (ranks > 1) {
+    EXPECT_NEAR(s.distance_to_slab(w + 0.1, 0), 0.1, 1e-12);          // just past slab 0's end
+    EXPECT_NEAR(s.distance_to_slab(12.0 - 0.1, 0), 0.1, 1e-12);       // across the periodic boundary
+  }
+}
+
+TEST(SlabDecomposition, Hooke2DSameAsOneRankBitwise) { expect_same_as_one_rank<2>(ContactLaw::hooke); }
+TEST(SlabDecomposition, Hooke3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hooke); }
+TEST(SlabDecomposition, Hertz3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hertz); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  // one rank's report is the run's (the others' failures show in theirs, and in the exit code)
+  if (rank != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int failed = RUN_ALL_TESTS();
+  int any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return any;
+}
