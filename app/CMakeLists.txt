@@ -18,4 +18,4 @@ add_executable(crater
 # `crater render`'s argument parsing is a library of its own so tests can use it.
 add_library(crater_render_cli STATIC render_arguments.cpp)
 target_link_libraries(crater_render_cli PUBLIC crater_render)
-target_link_libraries(crater PRIVATE crater_sim crater_io crater_render_cli crater_analysis MPI::MPI_C)
+target_link_libraries(crater PRIVATE crater_sim crater_parallel crater_io crater_render_cli crater_analysis MPI::MPI_C)

@@ -155,7 +155,7 @@ int cmd_prepare(const std::vector<std::string>& args) {
   derive_parameters(scene);  // a bad scene stops here, before any directory is made
   if (threads > 0) omp_set_num_threads(threads);
   if (seeds.empty() && ranks::size() > 1)
-    throw InputError("one bed is prepared on one rank (crater has no domain decomposition): start crater prepare without "
+    throw InputError("one bed is prepared on one rank (the domain decomposition does not run the preparation's FIRE and held grains): start crater prepare without "
                      "mpirun, its OpenMP threads use the node's cores, or give --seeds to spread several beds over the " +
                      std::to_string(ranks::size()) + " ranks");
   if (seeds.empty()) {

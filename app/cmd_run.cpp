@@ -9,12 +9,14 @@
 #include "app/command.hpp"
 #include "app/bed_source.hpp"
 #include "app/impact.hpp"
+#include "app/mpi_ranks.hpp"
 #include "app/binary_identity.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
+#include "sim/decomposed_engine.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/impact_run.hpp"
 #include "sim/run_setup.hpp"
@@ -89,11 +91,98 @@ int resume_run(const RunArgs& a) {
   }
   return kExitOk;
 }
+
+// What a run over several MPI ranks cannot write, refused by its key; energy.csv, on by
+// default, is dropped (the log says so). Returns whether it was asked for.
+bool refuse_outputs_not_built_over_ranks(Scene& scene) {
+  const auto refuse = [&](const char* section, const char* key, const std::string& what) {
+    throw InputError(scene.where(section, key) + ": " + what + " is not built for a run over several MPI ranks; remove it or run on one rank");
+  };
+  if (scene.output.hdf5_interval > 0) refuse("output", "hdf5_interval", "run.h5");
+  if (scene.output.vtu_interval > 0) refuse("output", "vtu_interval", "vtu/");
+  if (!scene.videos.empty()) refuse("video", "view", "an in-situ video");
+  const bool energy = scene.output.energy_csv;
+  scene.output.energy_csv = false;  // the energy ledger is not built over ranks
+  return energy;
+}
+
+// crater run under mpirun: one run shared among the ranks (sim/decomposed_engine.hpp). Every
+// rank runs the same loop; rank 0 alone writes the run directory. --resume restarts a run
+// from its checkpoint, whichever rank count wrote it.
+int decomposed_run(const RunArgs& a) {
+  const bool root = ranks::root();
+  const bool resuming = !a.resume.empty();
+  const std::string dir = resuming ? a.resume : a.dir;
+  CheckpointState checkpoint;
+  Scene scene;
+  if (resuming) {
+    require_run_directory(dir);
+    const std::string text = read_scene_text(dir + "/scene.toml");
+    checkpoint = read_run_checkpoint(dir);
+    scene = scene_as_begun(text, checkpoint.scene_text, checkpoint.run.scene_path,
+                           dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
+  } else {
+    scene = load_scene(a.scene);
+  }
+  const DerivedParameters p = derive_parameters(scene);
+  if (!p.has_intruder && p.steps == 0)
+    throw InputError(scene.where("time", "steps") + ": a scene without an [intruder] needs [time] steps or duration");
+  const bool energy = refuse_outputs_not_built_over_ranks(scene);
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  if (root && !resuming) {
+    const std::size_t cleared = prepare_run_directory(dir);
+    write_text_file(dir + "/scene.toml", resolved_scene_text(scene));
+    RunLog log(dir + "/log.txt", a.quiet);
+    log.line(describe(scene, p));
+    log_cleared(log, cleared, dir);
+  }
+  if (root && resuming) {
+    std::error_code ec;
+    std::filesystem::remove(dir + "/FAILED", ec);  // running again
+  }
+  RunLog log(root ? dir + "/log.txt" : std::string(), !root || a.quiet, true);
+  if (resuming)
+    log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", dir.c_str(), static_cast<long long>(checkpoint.step),
+               checkpoint.time, crater_binary_identity().c_str());
+  log.printf("ranks            %d MPI ranks x %d threads: slabs of %.6g m along x (docs/parallel.md)", ranks::size(),
+             omp_get_max_threads(), (scene.box.width) / ranks::size());
+  if (energy) log.line("energy.csv       not written: the energy ledger is not built for a run over several MPI ranks");
+  std::unique_ptr<Engine> engine;
+  if (resuming) {
+    engine = decompose(restored_scene_engine(scene, p, checkpoint, false), engine_config(scene, p), MPI_COMM_WORLD);
+  } else {
+    // the bed: rank 0 prepares it if it is not cached, then every rank reads it
+    int status = kExitOk;
+    if (root) {
+      try {
+        obtain_bed(scene, p, log);
+      } catch (const RunError& e) {
+        record_stop(log, dir, "run", e.what());
+        std::fprintf(stderr, "crater run: %s\n", e.what());
+        status = kExitRunFailed;
+      }
+    }
+    status = ranks::broadcast(status);
+    if (status != kExitOk) return status;
+    RunLog quiet(std::string(), true);
+    engine = decompose(obtain_bed(scene, p, quiet), engine_config(scene, p), MPI_COMM_WORLD);
+  }
+  try {
+    run_impact(scene, p, *engine, root ? dir : std::string(), {}, log, resuming ? &checkpoint.run : nullptr);
+  } catch (const RunError& e) {
+    // a guard on one rank: its message, its stop in the run directory, every rank stopped
+    if (!root) write_text_file(dir + "/FAILED", std::string(e.what()) + " (rank " + std::to_string(ranks::rank()) + ")\n");
+    std::fprintf(stderr, "crater run: %s%s\n", e.what(), root ? "" : (" (rank " + std::to_string(ranks::rank()) + ")").c_str());
+    ranks::abort_all(kExitRunFailed);
+  }
+  return kExitOk;
+}
 }  // namespace
 
 int cmd_run(const std::vector<std::string>& args) {
   install_interrupt_handlers();  // Ctrl-C / SIGTERM stop between steps, outputs closed
   RunArgs a = parse_run_args(args);
+  if (ranks::size() > 1) return decomposed_run(a);
   if (!a.resume.empty()) return resume_run(a);
   Scene scene = load_scene(a.scene);
   DerivedParameters p = derive_parameters(scene);

@@ -5,10 +5,11 @@
 
 namespace crater {
 
-// What a command does when MPI started it on several ranks (app/mpi_ranks.hpp): refuse (one
-// run is one rank's: crater has no domain decomposition), run on rank 0 alone (it only
-// prints), or spread its independent runs over the ranks.
-enum class UnderRanks { refuse, rank0_alone, spread };
+// What a command does when MPI started it on several ranks (app/mpi_ranks.hpp): refuse (it
+// has nothing to share out), run on rank 0 alone (it only prints), spread its independent
+// runs over the ranks, or share one run among them (the domain decomposition,
+// sim/decomposed_engine.hpp).
+enum class UnderRanks { refuse, rank0_alone, spread, decomposed };
 
 struct Command {
   const char* name;

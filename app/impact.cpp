@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "app/binary_identity.hpp"
+#include "app/mpi_ranks.hpp"
 #include "app/run_directory.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/run_setup.hpp"
@@ -26,20 +27,26 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   plan.sinks = std::move(sinks);
   plan.resume = resume;
   plan.checkpoint_interval = scene.output.checkpoint_interval;
+  // over several ranks every rank runs this with the engine's collective calls (the
+  // checkpoint gathers the run), and rank 0 alone writes (dir empty elsewhere)
+  const bool writes = !dir.empty();
+  const bool shared = ranks::size() > 1;
+  plan.checkpoint_at_stop = !shared;
   const std::string checkpoint_path = dir + "/checkpoint.h5";
   plan.save_checkpoint = [&](const CheckpointState::RunProgress& progress) {
     CheckpointState state = scene_checkpoint(engine, scene, p);
     state.run = progress;
     state.run.crater_version = crater_binary_identity();
     state.run.scene_path = scene.path;
-    write_checkpoint(checkpoint_path, state);
+    if (writes) write_checkpoint(checkpoint_path, state);
   };
   if (p.has_intruder && !resume) {
     Snapshot s;
     engine.snapshot(SnapshotFields{}, s);
     IntruderPlacement ip = place_intruder(scene, p, s);
     engine.set_reference();
-    write_checkpoint(dir + "/reference.h5", scene_checkpoint(engine, scene, p));
+    const CheckpointState reference = scene_checkpoint(engine, scene, p);
+    if (writes) write_checkpoint(dir + "/reference.h5", reference);
     engine.add_intruder(ip.radius, ip.mass, ip.position, ip.velocity, ip.id, ip.omega);
     engine.reset_clock();
     plan.surface_height = ip.surface_height;
@@ -61,16 +68,18 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   } catch (const std::exception& e) {
     // A guard (RunError), or an output failing mid-run (ffmpeg, a full disk): either way the
     // directory must not look like a finished run.
-    record_stop(log, dir, "run", e.what());
-    log_overlap(log, engine);
+    if (writes) record_stop(log, dir, "run", e.what());
+    if (!shared) log_overlap(log, engine);  // (a collective call over ranks: the others may be elsewhere)
     throw;
   }
   std::error_code ec;
-  std::filesystem::remove(checkpoint_path, ec);  // finished: nothing to resume
-  if (p.has_intruder) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
+  if (writes) std::filesystem::remove(checkpoint_path, ec);  // finished: nothing to resume
+  if (p.has_intruder && writes) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
   log.line(summary_line(sum));  // marks the run finished (run_finished)
   log_overlap(log, engine);
-  if (scene_needs_ledger(scene))
+  if (shared)
+    log.line("energy ledger: not kept (not built for a run over several MPI ranks)");
+  else if (scene_needs_ledger(scene))
     log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial,
                sum.energy_final, (sum.energy_final - sum.energy_initial) / sum.energy_initial);
   else

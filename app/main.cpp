@@ -65,8 +65,14 @@ const std::vector<Command>& commands() {
        "                (SCENE, when given, must be DIR's), and a corrupt checkpoint\n\n"
        "Exit status 0 done, 1 a guard stopped the run (DIR/FAILED says why), 2 bad input,\n"
        "130 / 143 stopped by Ctrl-C / SIGTERM between two steps (outputs closed, DIR/FAILED,\n"
-       "a checkpoint to resume from).\n",
-       cmd_run},
+       "a checkpoint to resume from).\n\n"
+       "Under mpirun or srun the run is shared among the ranks: each integrates the grains of\n"
+       "one slab of the box along x (docs/parallel.md), and intruder.csv, wall.csv and\n"
+       "summary.csv are those of the run on one rank to the byte; checkpoints are taken every\n"
+       "[output] checkpoint_interval steps (not at a signal, which stops every rank) and --resume\n"
+       "goes on from one on any number of ranks. Not built over several ranks: energy.csv (not\n"
+       "written), run.h5, vtu/ and videos (refused).\n",
+       cmd_run, UnderRanks::decomposed},
       {"sweep", "impacts at several speeds from one bed, with sweep.csv",
        "usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR [--jobs N]\n"
        "       crater sweep SCENE.toml --v0 5,10,20 -o DIR\n"
@@ -157,10 +163,10 @@ int run_command(int argc, char** argv) {
     if (ranks::size() > 1 && c.under_ranks == crater::UnderRanks::refuse) {
       if (ranks::root())
         std::fprintf(stderr,
-                     "crater %s: error: one %s runs on one rank and mpirun started %d (crater has no domain decomposition): "
-                     "start it without mpirun, its OpenMP threads use the node's cores; crater sweep and crater prepare "
-                     "--seeds spread their runs over MPI ranks\n",
-                     c.name, first == "run" ? "run" : first == "render" ? "rendering" : "analysis", ranks::size());
+                     "crater %s: error: one %s runs on one rank and mpirun started %d: start it without mpirun, its "
+                     "OpenMP threads use the node's cores; crater run shares one run among MPI ranks, crater sweep and "
+                     "crater prepare --seeds spread their runs over them\n",
+                     c.name, first == "render" ? "rendering" : "analysis", ranks::size());
       return crater::kExitBadInput;
     }
     if (ranks::size() > 1 && c.under_ranks == crater::UnderRanks::rank0_alone && !ranks::root()) return 0;

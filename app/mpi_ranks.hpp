@@ -1,9 +1,10 @@
 #pragma once
 // The MPI ranks a crater process runs among. crater joins MPI only when a launcher started
 // it (mpirun, mpiexec, srun: their environment says so), so a plain `crater ...` has no MPI
-// start-up at all. One impact runs on one rank (crater has no domain decomposition); the
-// commands made of independent runs spread them over the ranks: `crater sweep` its speeds,
-// `crater prepare --seeds` its beds (docs/parallel.md).
+// start-up at all. `crater run` shares one impact among the ranks (the domain
+// decomposition, sim/decomposed_engine.hpp); the commands made of independent runs spread
+// them over the ranks: `crater sweep` its speeds, `crater prepare --seeds` its beds
+// (docs/parallel.md).
 //
 // Every wait on other ranks sleeps between tests of a non-blocking call instead of spinning:
 // a rank waiting for a bed or a run on another rank leaves its core to the computing ones.

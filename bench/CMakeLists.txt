@@ -15,7 +15,7 @@ target_link_libraries(crater_lammps_reference PUBLIC crater_sim)
 # crater against LAMMPS on the same data file (BENCHMARKS.md table 1).
 add_executable(lammps_comparison lammps_comparison.cpp)
 target_link_libraries(crater_lammps_reference PUBLIC crater_sim)
-target_link_libraries(lammps_comparison PRIVATE crater_lammps_reference crater_sim)
+target_link_libraries(lammps_comparison PRIVATE crater_lammps_reference crater_sim crater_parallel)
 
 # Cost of a rendered frame (docs/rendering.md) for synthetic beds of reference size.
 add_executable(render_bench render_bench.cpp)

@@ -9,6 +9,11 @@
 //                          [--crater-only CORES]
 // --crater-only times crater alone at CORES threads (for profiling) and prints a digest of
 // the final positions, so that two builds can be checked for bitwise-equal trajectories.
+// --decomposed THREADS, under mpirun: crater alone, the run shared among the MPI ranks
+// (sim/decomposed_engine.hpp), THREADS threads each; rank 0 prints the slowest rank's
+// advance() time and the digest of the final positions ordered by id, which --crater-only
+// prints too (the same for a trajectory bitwise one rank's).
+#include <mpi.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -22,6 +27,7 @@
 
 #include "bench/lammps_reference.hpp"
 #include "bench/spread.hpp"
+#include "sim/decomposed_engine.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/lammps_data.hpp"
 #include "sim/run_setup.hpp"
@@ -37,7 +43,7 @@ int main(int argc, char** argv) {
   std::string scene_path = argv[1], bed_path = argv[2], work = "/tmp/crater_lammps_comparison";
   long steps = 10000;
   int repeats = 5;
-  int crater_only = 0;
+  int crater_only = 0, decomposed = 0;
   for (int k = 3; k + 1 < argc; k += 2) {
     std::string o = argv[k];
     if (o == "--steps") steps = std::atol(argv[k + 1]);
@@ -47,8 +53,29 @@ int main(int argc, char** argv) {
       crater_only = std::atoi(argv[k + 1]);
       if (crater_only < 1) { std::fprintf(stderr, "--crater-only: a thread count >= 1, got '%s'\n", argv[k + 1]); return 2; }
     }
+    else if (o == "--decomposed") {
+      decomposed = std::atoi(argv[k + 1]);
+      if (decomposed < 1) { std::fprintf(stderr, "--decomposed: a thread count >= 1, got '%s'\n", argv[k + 1]); return 2; }
+    }
     else { std::fprintf(stderr, "unknown option %s\n", o.c_str()); return 2; }
   }
+  int rank = 0, ranks = 1;
+  if (decomposed > 0) {
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    work += "/rank" + std::to_string(rank);  // every rank writes its own copy of the start
+  }
+  // the final positions ordered by id, summed as crater_only's digest is
+  const auto id_digest = [](const Snapshot& s) {
+    std::vector<std::size_t> order(s.particle_count());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+    double digest = 0;
+    for (std::size_t k : order)
+      for (int d = 0; d < 3; ++d) digest = digest * 0.999 + s.position[3 * k + d];
+    return digest;
+  };
   try {
     Scene scene = load_scene(scene_path);
     scene.bed.source = BedSource::lammps_data;
@@ -105,6 +132,31 @@ int main(int argc, char** argv) {
       e->snapshot(SnapshotFields{}, s);
       return CraterRun{sec, e->rebuild_count()};
     };
+    if (decomposed > 0) {
+      std::vector<double> secs;
+      for (int rep = 0; rep < repeats; ++rep) {
+        omp_set_num_threads(decomposed);
+        auto e = make_scene_engine(scene, p, start_read, false);
+        e->setup();
+        e = decompose(std::move(e), cfg, MPI_COMM_WORLD);
+        MPI_Barrier(MPI_COMM_WORLD);
+        auto t0 = std::chrono::steady_clock::now();
+        e->advance(steps);
+        double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), slowest = 0;
+        MPI_Allreduce(&sec, &slowest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        Snapshot s;
+        e->snapshot(SnapshotFields{}, s);
+        secs.push_back(slowest);
+        if (rank == 0)
+          std::printf("crater, %d rank(s) x %d thread(s): %.4f s, %.4e atom-steps/s, %lld list builds, id-ordered digest %.17g\n", ranks,
+                      decomposed, slowest, atoms * static_cast<double>(steps) / slowest, static_cast<long long>(e->rebuild_count()),
+                      id_digest(s));
+      }
+      const bench::Spread c = bench::spread(secs);
+      if (rank == 0) std::printf("median %.4f s [%.4f, %.4f]\n", c.median, c.min, c.max);
+      MPI_Finalize();
+      return 0;
+    }
     if (crater_only > 0) {
       std::vector<double> secs;
       for (int rep = 0; rep < repeats; ++rep) {
@@ -113,9 +165,9 @@ int main(int argc, char** argv) {
         secs.push_back(run.seconds);
         double digest = 0;  // order-dependent, so any change of any bit shows
         for (std::size_t k = 0; k < s.position.size(); ++k) digest = digest * 0.999 + s.position[k];
-        std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, %lld list builds, position digest %.17g\n",
+        std::printf("crater, %d thread(s): %.4f s, %.4e atom-steps/s, %lld list builds, position digest %.17g, id-ordered digest %.17g\n",
                     crater_only, secs.back(), atoms * static_cast<double>(steps) / secs.back(),
-                    static_cast<long long>(run.list_builds), digest);
+                    static_cast<long long>(run.list_builds), digest, id_digest(s));
       }
       const bench::Spread c = bench::spread(secs);
       std::printf("median %.4f s [%.4f, %.4f]\n", c.median, c.min, c.max);

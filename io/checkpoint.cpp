@@ -260,7 +260,7 @@ CheckpointState read_sealed_or_not(const std::string& path, const std::string& e
   const hdf5::Shape reference = hdf5::read_dataset(f, "reference_position", s.reference_position, path);
   if (reference.rows != 0 && (reference.rows != n || reference.columns != dim))
     throw InputError(path + ": dataset 'reference_position' does not match the particle count");
-  if (hdf5::has_link(f, "list_position")) {  // absent from checkpoints of before session 8
+  if (hdf5::has_link(f, "list_position")) {  // absent from the oldest checkpoints
     const hdf5::Shape listed = hdf5::read_dataset(f, "list_position", s.list_position, path);
     if (listed.rows > n || (listed.rows != 0 && listed.columns != dim))
       throw InputError(path + ": dataset 'list_position' does not match the particle count");

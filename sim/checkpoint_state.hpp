@@ -28,6 +28,10 @@ struct CheckpointState {
   // a bitwise continuation needs (the lists' split into near and far entries fixes the
   // order in which each grain's forces are summed; sim/engine_impl.hpp split_lists).
   std::vector<double> list_position;
+  // In memory only, not in the file: each grain's key in the engine's order (its sort cell,
+  // or its place in a restored order; grain_halo.hpp), by which a run over MPI ranks puts
+  // the grains of its gathered checkpoint in one rank's order (decomposed_engine.cpp).
+  std::vector<std::uint64_t> sort_cell;
 
   // Contact history: one entry per touching pair, keyed by particle ids; shear has
   // `dimension` components, from id_i's side. id_j = -1 for the bottom wall.

@@ -259,6 +259,7 @@ class EngineImpl final : public Engine {
   CheckpointState checkpoint() const override;
   void restore(const CheckpointState& s) override;
   void keep_owned(CheckpointState& s) const;
+  void keep_owned(Snapshot& out) const;
 
  private:
   struct Body {
@@ -2730,7 +2731,10 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
 
   out.contact_i.clear(); out.contact_j.clear(); out.force_normal.clear(); out.force_tangential.clear();
   out.overlap.clear(); out.sliding.clear();
-  if (!fields.contacts) return;
+  if (!fields.contacts) {
+    if (halo_ != nullptr) keep_owned(out);
+    return;
+  }
   auto push = [&](std::int32_t a, std::int32_t b, const double* del, const double* f, double overlap, bool slid) {
     double rsq = rsq_of(del);
     double fdot = 0;
@@ -2777,21 +2781,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     if (ov <= 0) continue;
     push(static_cast<std::int32_t>(i), kWallIndex, del, wall_contacts_.out[e].f, ov, wall_contacts_.sliding[e]);
   }
-  if (halo_ != nullptr) {  // this rank's owned grains and the intruder (no contacts: refused above)
-    const std::vector<std::uint8_t>& owned = halo_->owned();
-    const std::size_t rows = out.id.size();
-    const auto filter = [&](auto& v, std::size_t stride) {
-      if (v.size() != rows * stride) return;
-      std::size_t at = 0;
-      for (std::size_t k = 0; k < rows; ++k)
-        if (k >= n_ || owned[k])
-          for (std::size_t c = 0; c < stride; ++c) v[at++] = v[k * stride + c];
-      v.resize(at);
-    };
-    filter(out.kind, 1); filter(out.radius, 1); filter(out.mass, 1); filter(out.dissipated, 1);
-    filter(out.position, 3); filter(out.velocity, 3); filter(out.omega, 3); filter(out.displacement, 3);
-    filter(out.id, 1);
-  }
+  if (halo_ != nullptr) keep_owned(out);  // (no contacts over ranks: refused above)
 }
 
 template <int Dim, class Law, bool Friction>
@@ -2806,6 +2796,7 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   s.omega.resize(np * R); s.torque.resize(np * R); s.reference_position.resize(np * Dim);
   s.image.assign(np * Dim, 0);
   s.dissipated.resize(np);
+  s.sort_cell.assign(g_.sort_cell.begin(), g_.sort_cell.end());
   if (lists_built()) {
     s.list_position.resize(n_ * Dim);
     for (std::size_t i = 0; i < n_; ++i)
@@ -2873,6 +2864,24 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   return s;
 }
 
+// Over several ranks: the rank's owned grains and the intruder of a snapshot.
+template <int Dim, class Law, bool Friction>
+void EngineImpl<Dim, Law, Friction>::keep_owned(Snapshot& out) const {
+  const std::vector<std::uint8_t>& owned = halo_->owned();
+  const std::size_t rows = out.id.size();
+  const auto filter = [&](auto& v, std::size_t stride) {
+    if (v.size() != rows * stride) return;
+    std::size_t at = 0;
+    for (std::size_t k = 0; k < rows; ++k)
+      if (k >= n_ || owned[k])
+        for (std::size_t c = 0; c < stride; ++c) v[at++] = v[k * stride + c];
+    v.resize(at);
+  };
+  filter(out.kind, 1); filter(out.radius, 1); filter(out.mass, 1); filter(out.dissipated, 1);
+  filter(out.position, 3); filter(out.velocity, 3); filter(out.omega, 3); filter(out.displacement, 3);
+  filter(out.id, 1);
+}
+
 // Over several ranks: only the rank's owned grains, and the histories of their contacts.
 template <int Dim, class Law, bool Friction>
 void EngineImpl<Dim, Law, Friction>::keep_owned(CheckpointState& s) const {
@@ -2901,6 +2910,7 @@ void EngineImpl<Dim, Law, Friction>::keep_owned(CheckpointState& s) const {
   filter(s.position, Dim, np); filter(s.velocity, Dim, np); filter(s.force, Dim, np); filter(s.reference_position, Dim, np);
   filter(s.image, Dim, np); filter(s.omega, R, np); filter(s.torque, R, np);
   filter(s.list_position, Dim, n_);
+  filter(s.sort_cell, 1, n_);
   std::size_t out = 0;
   for (std::size_t k = 0; k < s.history_id_i.size(); ++k) {
     const std::int64_t a = s.history_id_i[k], b = s.history_id_j[k];
@@ -2954,6 +2964,9 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   }
   max_radius_ = 0;
   for (double r : g_.radius) max_radius_ = std::max(max_radius_, r);
+  // until the next sort the order is the saved one: as keys, their places in it (the same
+  // on every rank restoring this state, grain_halo.hpp)
+  for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = i;
   step_ = s.step;
   time_ = s.time;
   clock_origin_ = s.step - std::llround(s.time / cfg_.dt);

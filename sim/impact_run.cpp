@@ -174,7 +174,7 @@ RunSummary run_to_end(const Scene& s, const DerivedParameters& p, Engine& e, Run
     // Stopped by a signal between two steps, the outputs written up to the last event
     // before: the run can go on from here.
     log.end_progress();
-    if (advancing && plan.save_checkpoint) {
+    if (advancing && plan.save_checkpoint && plan.checkpoint_at_stop) {
       try {
         take_checkpoint();
         log.printf("checkpoint at step %lld (t = %.6g s): crater run --resume %s continues the run", static_cast<long long>(e.step()),

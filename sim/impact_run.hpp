@@ -40,6 +40,9 @@ struct RunPlan {
   // taken without it).
   std::int64_t checkpoint_interval = 0;
   std::function<void(const CheckpointState::RunProgress&)> save_checkpoint;
+  // false over several MPI ranks: a signal reaches the ranks at different steps, and the
+  // checkpoint is a collective call (the periodic ones are taken at the same step on all)
+  bool checkpoint_at_stop = true;
   // A resumed run: the progress of the checkpoint the engine was restored from. The CSV
   // series and the sinks then continue their files from its step instead of starting them.
   const CheckpointState::RunProgress* resume = nullptr;

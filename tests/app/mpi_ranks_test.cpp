@@ -1,11 +1,13 @@
 // crater under mpirun (app/mpi_ranks.hpp): a sweep over 2 and 3 ranks, and prepare --seeds
 // over 2, give the files of one process byte for byte (each run is one rank's, so nothing
-// but its timing can differ); a run, which has no domain decomposition, is refused.
+// but its timing can differ); one run shared among 2 and 3 ranks (the domain decomposition)
+// writes the files of one rank; what is not built over ranks is refused with its key.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -100,15 +102,60 @@ TEST(MpiRanks, PrepareSeedsOverTwoRanksGivesTheOneProcessBeds) {
   }
 }
 
-TEST(MpiRanks, OneRunOnTwoRanksIsRefusedWithTheReason) {
+TEST(MpiRanks, OneRunOverTwoAndThreeRanksGivesTheOneRankFiles) {
+  // the run shared among the ranks (domain decomposition): its trajectory is bitwise one
+  // rank's, so are the files it writes (the run's wall time aside)
   const fs::path dir = fs::temp_directory_path() / "crater_mpi_run_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string cmd = mpirun(2) + CRATER_BINARY + " run " + CRATER_SOURCE_DIR + "/tests/data/sweep_small_2d.toml -o '" +
-                          (dir / "run").string() + "' > '" + (dir / "out.txt").string() + "' 2>&1";
+  const std::string scene = std::string(CRATER_SOURCE_DIR) + "/tests/data/sweep_small_2d.toml";
+  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
+  auto crater_run = [&](const std::string& launcher, const std::string& name) {
+    return run(launcher + cache + CRATER_BINARY + " run " + scene + " -o '" + (dir / name).string() + "' > '" +
+               (dir / (name + ".txt")).string() + "' 2>&1");
+  };
+  ASSERT_EQ(crater_run("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
+  for (int ranks : {2, 3}) {
+    const std::string name = "ranks" + std::to_string(ranks);
+    ASSERT_EQ(crater_run(mpirun(ranks), name), 0) << read_text(dir / (name + ".txt"));
+    for (const char* f : {"intruder.csv", "wall.csv"})
+      EXPECT_EQ(read_text(dir / name / f), read_text(dir / "one" / f)) << name << "/" << f;
+    EXPECT_EQ(without_column(read_text(dir / name / "summary.csv"), "run_time"),
+              without_column(read_text(dir / "one" / "summary.csv"), "run_time"));
+    const std::string log = read_text(dir / name / "log.txt");
+    EXPECT_NE(log.find("ranks            " + std::to_string(ranks) + " MPI ranks"), std::string::npos) << log;
+    EXPECT_NE(log.find("energy.csv       not written"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / name / "energy.csv"));
+    const std::string out = read_text(dir / (name + ".txt"));
+    EXPECT_EQ(out.find("summary:"), out.rfind("summary:")) << "printed once, by rank 0:\n" << out;
+  }
+}
+
+TEST(MpiRanks, OutputsNotBuiltOverRanksAreRefusedByTheirKey) {
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_run_refused_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
+  text.replace(text.find("interval = 20"), 13, "interval = 20\nvtu_interval = 100");
+  const fs::path scene = dir / "scene.toml";
+  { std::ofstream(scene) << text; }
+  const std::string cmd = mpirun(2) + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / "run").string() + "' > '" +
+                          (dir / "out.txt").string() + "' 2>&1";
+  EXPECT_EQ(run(cmd), 2);
+  const std::string out = read_text(dir / "out.txt");
+  EXPECT_NE(out.find("[output] vtu_interval"), std::string::npos) << out;
+  EXPECT_NE(out.find("not built for a run over several MPI ranks"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "run")) << "nothing written";
+}
+
+TEST(MpiRanks, RenderingOnTwoRanksIsRefusedWithTheReason) {
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_render_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd = mpirun(2) + CRATER_BINARY + " render '" + (dir / "nothing").string() + "' > '" + (dir / "out.txt").string() +
+                          "' 2>&1";
   EXPECT_NE(run(cmd), 0);
   const std::string out = read_text(dir / "out.txt");
-  EXPECT_NE(out.find("crater run: error: one run runs on one rank and mpirun started 2"), std::string::npos) << out;
-  EXPECT_EQ(out.find("crater run: error", out.find("crater run: error") + 1), std::string::npos) << "said once, by rank 0:\n" << out;
-  EXPECT_FALSE(fs::exists(dir / "run")) << "nothing written";
+  EXPECT_NE(out.find("crater render: error: one rendering runs on one rank and mpirun started 2"), std::string::npos) << out;
+  EXPECT_EQ(out.find("crater render: error", out.find("crater render: error") + 1), std::string::npos) << "said once:\n" << out;
 }

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <map>
 
+#include "sim/decomposed_engine.hpp"
 #include "sim/slab_decomposition.hpp"
 #include "tests/physics/physics_helpers.hpp"
 
@@ -158,6 +159,129 @@ TEST(SlabDecomposition, OwnerAndDistanceOnAPeriodicBox) {
 TEST(SlabDecomposition, Hooke2DSameAsOneRankBitwise) { expect_same_as_one_rank<2>(ContactLaw::hooke); }
 TEST(SlabDecomposition, Hooke3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hooke); }
 TEST(SlabDecomposition, Hertz3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hertz); }
+
+// The 2D column of expect_same_as_one_rank's runs, drifting at 1 m/s along x, at t_col/12.5.
+void drifting_column_2d(int cols, EngineConfig& cfg, ParticleInit& p) {
+  const int layers = 52;
+  cfg = column_config(2, cols, layers);
+  cfg.ledger = false;
+  cfg.dt *= 4.0;
+  std::int64_t id = 0;
+  for (Grain g : column(2, cols, layers)) {
+    g.v[0] += 1.0;
+    p.add(id++, ParticleKind::grain, g.radius, g.mass, g.x.data(), g.v.data(), g.w.data());
+  }
+}
+
+// The run as decompose() shows it (sim/decomposed_engine.hpp): frames and checkpoints hold
+// every grain once, with one rank's bits; the overlap record and the wall force are the run's.
+TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
+  const int cols = 80;
+  EngineConfig cfg;
+  ParticleInit p;
+  drifting_column_2d(cols, cfg, p);
+  auto one = make_engine(2, ContactLaw::hooke, true, cfg, p);
+  one->setup();
+  auto inner = make_engine(2, ContactLaw::hooke, true, cfg, p);
+  inner->setup();
+  auto many = decompose(std::move(inner), cfg, MPI_COMM_WORLD);  // after set-up, as crater run does
+  one->advance(1200);
+  many->advance(1200);
+  EXPECT_EQ(many->particle_count(), one->particle_count());
+  SnapshotFields all;
+  all.velocities = all.spins = true;
+  Snapshot a, b;
+  one->snapshot(all, a);
+  many->snapshot(all, b);
+  ASSERT_EQ(b.particle_count(), a.particle_count());
+  std::map<std::int64_t, std::size_t> at;
+  for (std::size_t k = 0; k < a.particle_count(); ++k) at[a.id[k]] = k;
+  int differ = 0;
+  for (std::size_t k = 0; k < b.particle_count(); ++k) {
+    const std::size_t j = at.at(b.id[k]);
+    for (int d = 0; d < 3; ++d)
+      differ += !same_bits(a.position[3 * j + d], b.position[3 * k + d]) || !same_bits(a.velocity[3 * j + d], b.velocity[3 * k + d]) ||
+                !same_bits(a.omega[3 * j + d], b.omega[3 * k + d]);
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_TRUE(std::is_sorted(b.id.begin(), b.id.end()));
+  const CheckpointState ca = one->checkpoint(), cb = many->checkpoint();
+  EXPECT_EQ(cb.id.size(), ca.id.size());
+  EXPECT_EQ(cb.list_position.size(), ca.list_position.size());
+  EXPECT_EQ(cb.history_id_i.size(), ca.history_id_i.size());
+  const auto wa = one->wall_force(), wb = many->wall_force();
+  for (int d = 0; d < 3; ++d) EXPECT_TRUE(same_bits(wa[d], wb[d])) << wa[d] << " " << wb[d];
+  EXPECT_GT(-wa[1], 0.0);
+  const OverlapRecord oa = one->largest_overlap(), ob = many->largest_overlap();
+  EXPECT_EQ(ob.fraction, oa.fraction);
+  EXPECT_EQ(ob.id_i, oa.id_i);
+  EXPECT_EQ(ob.id_j, oa.id_j);
+}
+
+// A checkpoint of a run over the ranks restarts bitwise on one rank and on the ranks, and one
+// of a run on one rank restarts bitwise on the ranks: the run never stopped, to the last bit.
+TEST(SlabDecomposition, CheckpointRestartsOnAnyRankCount) {
+  const int cols = 80;
+  EngineConfig cfg;
+  ParticleInit p;
+  drifting_column_2d(cols, cfg, p);
+  const std::array<double, 3> x{cols * 0.15, 18.0, 0.0}, v{0.0, -8.0, 0.0};
+  // 1000 steps, the intruder, 300 steps: the checkpoint; then 1200 more (two sorts on the way)
+  const auto first_part = [&](Engine& e) {
+    e.advance(1000);
+    e.add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
+    e.advance(300);
+  };
+  const auto fresh = [&] {
+    auto e = make_engine(2, ContactLaw::hooke, true, cfg, p);
+    return e;
+  };
+  auto one = fresh();
+  one->setup();
+  first_part(*one);
+  const CheckpointState one_at = one->checkpoint();
+  one->advance(1200);
+  auto many = decompose(fresh(), cfg, MPI_COMM_WORLD);
+  many->setup();
+  first_part(*many);
+  const CheckpointState many_at = many->checkpoint();
+  ASSERT_EQ(many_at.id.size(), one_at.id.size());
+  Snapshot reference;
+  SnapshotFields all;
+  all.velocities = all.spins = true;
+  one->snapshot(all, reference);
+  std::map<std::int64_t, std::size_t> at;
+  for (std::size_t k = 0; k < reference.particle_count(); ++k) at[reference.id[k]] = k;
+  const auto differing = [&](Engine& e) {
+    e.advance(1200);
+    Snapshot s;
+    e.snapshot(all, s);
+    EXPECT_EQ(s.particle_count(), reference.particle_count());
+    int differ = 0;
+    for (std::size_t k = 0; k < s.particle_count(); ++k) {
+      const std::size_t j = at.at(s.id[k]);
+      for (int d = 0; d < 3; ++d)
+        differ += !same_bits(s.position[3 * k + d], reference.position[3 * j + d]) ||
+                  !same_bits(s.velocity[3 * k + d], reference.velocity[3 * j + d]) || !same_bits(s.omega[3 * k + d], reference.omega[3 * j + d]);
+    }
+    return differ;
+  };
+  {  // the ranks' checkpoint on one rank
+    auto e = fresh();
+    e->restore(many_at);
+    EXPECT_EQ(differing(*e), 0);
+  }
+  {  // ... and on the ranks
+    auto e = decompose(fresh(), cfg, MPI_COMM_WORLD);
+    e->restore(many_at);
+    EXPECT_EQ(differing(*e), 0);
+  }
+  {  // one rank's checkpoint on the ranks
+    auto e = decompose(fresh(), cfg, MPI_COMM_WORLD);
+    e->restore(one_at);
+    EXPECT_EQ(differing(*e), 0);
+  }
+}
 
 }  // namespace
 

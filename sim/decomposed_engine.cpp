@@ -1,0 +1,263 @@
+#include "sim/decomposed_engine.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "sim/slab_decomposition.hpp"
+
+namespace crater {
+
+namespace {
+
+// Concatenates every rank's values (rank order) on every rank.
+template <class T>
+std::vector<T> all_gather(const std::vector<T>& mine, MPI_Comm comm) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  const std::size_t p = static_cast<std::size_t>(ranks);
+  std::vector<int> count(p), at(p + 1, 0);
+  const int bytes = static_cast<int>(mine.size() * sizeof(T));
+  MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, comm);
+  for (std::size_t r = 0; r < p; ++r) at[r + 1] = at[r] + count[r];
+  std::vector<T> all(static_cast<std::size_t>(at[p]) / sizeof(T));
+  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), count.data(), at.data(), MPI_BYTE, comm);
+  return all;
+}
+
+// The rows of `v` (stride values each) in the order `order` (indices into the rows).
+template <class T>
+void reorder(std::vector<T>& v, std::size_t stride, const std::vector<std::size_t>& order) {
+  if (v.empty()) return;
+  std::vector<T> out;
+  out.reserve(order.size() * stride);
+  for (std::size_t k : order)
+    for (std::size_t c = 0; c < stride; ++c) out.push_back(v[k * stride + c]);
+  v.swap(out);
+}
+
+// Rows gathered from every rank, each keeping its rows (keep[k]) only.
+template <class T>
+void gather_rows(std::vector<T>& v, std::size_t stride, const std::vector<std::uint8_t>& keep, MPI_Comm comm) {
+  std::vector<T> mine;
+  for (std::size_t k = 0; k < keep.size(); ++k)
+    if (keep[k] && v.size() >= (k + 1) * stride)
+      for (std::size_t c = 0; c < stride; ++c) mine.push_back(v[k * stride + c]);
+  v = all_gather(mine, comm);
+}
+
+template <int Dim>
+class DecomposedEngine final : public Engine {
+  static constexpr int R = Dim == 2 ? 1 : 3;
+
+ public:
+  DecomposedEngine(std::unique_ptr<Engine> inner, const EngineConfig& c, MPI_Comm comm) : inner_(std::move(inner)), comm_(comm) {
+    MPI_Comm_rank(comm_, &rank_);
+    Snapshot all;
+    inner_->snapshot(SnapshotFields{}, all);
+    double rmax = 0;
+    for (std::size_t k = 0; k < all.particle_count(); ++k)
+      if (all.kind[k] == ParticleKind::grain) rmax = std::max(rmax, all.radius[k]);
+    lo_ = c.box_lo[0];
+    hi_ = c.box_hi[0];
+    periodic_ = c.periodic[0];
+    reach_ = 2.0 * rmax + c.skin;
+    halo_ = std::make_unique<SlabDecomposition<Dim>>(comm_, lo_, hi_, periodic_, reach_);
+    inner_->set_halo(halo_.get());
+  }
+
+  void setup() override { inner_->setup(); }
+  void advance(std::int64_t n) override { inner_->advance(n); }
+  std::int64_t step() const override { return inner_->step(); }
+  double time() const override { return inner_->time(); }
+  int dimension() const override { return Dim; }
+  std::size_t particle_count() const override {
+    Snapshot s;
+    inner_->snapshot(SnapshotFields{}, s);
+    long mine = 0, all = 0;
+    for (auto k : s.kind) mine += k == ParticleKind::grain;
+    MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, comm_);
+    return static_cast<std::size_t>(all) + (inner_->intruder().present ? 1 : 0);
+  }
+
+  void snapshot(const SnapshotFields& fields, Snapshot& out) const override {
+    inner_->snapshot(fields, out);
+    // the intruder (on every rank) from rank 0's only
+    std::vector<std::uint8_t> keep(out.id.size(), 1);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+      if (out.kind[k] != ParticleKind::grain && rank_ != 0) keep[k] = 0;
+    gather_rows(out.id, 1, keep, comm_);
+    gather_rows(out.kind, 1, keep, comm_);
+    gather_rows(out.radius, 1, keep, comm_);
+    gather_rows(out.mass, 1, keep, comm_);
+    gather_rows(out.position, 3, keep, comm_);
+    if (fields.velocities) gather_rows(out.velocity, 3, keep, comm_);
+    if (fields.spins) gather_rows(out.omega, 3, keep, comm_);
+    if (fields.displacements) gather_rows(out.displacement, 3, keep, comm_);
+    if (fields.dissipation) gather_rows(out.dissipated, 1, keep, comm_);
+    const std::vector<std::size_t> order = by_id(out.id, out.kind);
+    reorder(out.id, 1, order);
+    reorder(out.kind, 1, order);
+    reorder(out.radius, 1, order);
+    reorder(out.mass, 1, order);
+    reorder(out.position, 3, order);
+    reorder(out.velocity, 3, order);
+    reorder(out.omega, 3, order);
+    reorder(out.displacement, 3, order);
+    reorder(out.dissipated, 1, order);
+  }
+
+  EnergyLedger energy() const override {
+    const EnergyLedger e = inner_->energy();
+    double mine[11] = {e.kinetic_translation, e.kinetic_rotation, e.gravitational, e.elastic_normal, e.elastic_tangential,
+                       e.dissipated_normal_damping, e.dissipated_tangential_damping, e.dissipated_sliding,
+                       e.verlet_kinetic_correction, e.integration_loss, 0.0};
+    double all[11];
+    MPI_Allreduce(mine, all, 11, MPI_DOUBLE, MPI_SUM, comm_);
+    EnergyLedger out = e;
+    out.kinetic_translation = all[0]; out.kinetic_rotation = all[1]; out.gravitational = all[2];
+    out.elastic_normal = all[3]; out.elastic_tangential = all[4];
+    out.dissipated_normal_damping = all[5]; out.dissipated_tangential_damping = all[6]; out.dissipated_sliding = all[7];
+    out.verlet_kinetic_correction = all[8]; out.integration_loss = all[9];
+    return out;
+  }
+  BodyState intruder() const override { return inner_->intruder(); }
+  std::array<double, 3> wall_force() const override { return inner_->wall_force(); }
+  OverlapRecord largest_overlap() const override {
+    // the largest of the ranks' records (a ghost's contacts are its owner's too), the first
+    // rank's on a tie
+    const OverlapRecord mine = inner_->largest_overlap();
+    struct { double fraction; int rank; } in{mine.fraction, rank_}, best{};
+    MPI_Allreduce(&in, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_);
+    std::int64_t rec[3] = {mine.step, mine.id_i, mine.id_j};
+    MPI_Bcast(rec, 3, MPI_INT64_T, best.rank, comm_);
+    return OverlapRecord{best.fraction, rec[0], rec[1], rec[2]};
+  }
+  std::int64_t rebuild_count() const override { return inner_->rebuild_count(); }
+  void set_reference() override { inner_->set_reference(); }
+  void reset_clock() override { inner_->reset_clock(); }
+  void add_intruder(double radius, double mass, const std::array<double, 3>& position, const std::array<double, 3>& velocity,
+                    std::int64_t id, const std::array<double, 3>& omega) override {
+    inner_->add_intruder(radius, mass, position, velocity, id, omega);
+  }
+  void freeze_grains() override { inner_->freeze_grains(); }
+  void scale_grain_velocities(double factor) override { inner_->scale_grain_velocities(factor); }
+  void set_local_damping(double alpha) override { inner_->set_local_damping(alpha); }
+  void set_fire_relaxation(bool on) override { inner_->set_fire_relaxation(on); }
+  void set_mobile_grains(const std::vector<std::int64_t>& ids) override {
+    if (!ids.empty()) throw InputError("held grains (bed preparation) are not built for a run over several MPI ranks");
+    inner_->set_mobile_grains(ids);
+  }
+  std::array<double, 4> grain_motion_stats() const override {
+    // (the sums over ranks are not in one rank's order: bed preparation does not run here)
+    const std::array<double, 4> mine = inner_->grain_motion_stats();
+    double mx[2] = {mine[0], mine[3]}, sums[2] = {mine[1], mine[2]}, mx_all[2], sums_all[2];
+    MPI_Allreduce(mx, mx_all, 2, MPI_DOUBLE, MPI_MAX, comm_);
+    MPI_Allreduce(sums, sums_all, 2, MPI_DOUBLE, MPI_SUM, comm_);
+    return {mx_all[0], sums_all[0], sums_all[1], mx_all[1]};
+  }
+
+  CheckpointState checkpoint() const override {
+    CheckpointState s = inner_->checkpoint();  // this rank's owned grains, the intruder
+    const std::size_t np = s.id.size();
+    std::vector<std::uint8_t> keep(np, 1), grains(np, 0);
+    for (std::size_t k = 0; k < np; ++k) {
+      if (s.kind[k] != 0 && rank_ != 0) keep[k] = 0;
+      grains[k] = s.kind[k] == 0;
+    }
+    // list positions: the grains' rows only, in the same order as theirs
+    std::vector<std::uint8_t> keep_lists;
+    for (std::size_t k = 0; k < np; ++k)
+      if (s.kind[k] == 0) keep_lists.push_back(1);
+    gather_rows(s.list_position, Dim, keep_lists, comm_);
+    gather_rows(s.sort_cell, 1, keep_lists, comm_);
+    gather_rows(s.id, 1, keep, comm_);
+    gather_rows(s.kind, 1, keep, comm_);
+    gather_rows(s.radius, 1, keep, comm_);
+    gather_rows(s.mass, 1, keep, comm_);
+    gather_rows(s.position, Dim, keep, comm_);
+    gather_rows(s.velocity, Dim, keep, comm_);
+    gather_rows(s.force, Dim, keep, comm_);
+    gather_rows(s.omega, R, keep, comm_);
+    gather_rows(s.torque, R, keep, comm_);
+    gather_rows(s.reference_position, Dim, keep, comm_);
+    gather_rows(s.image, Dim, keep, comm_);
+    gather_rows(s.dissipated, 1, keep, comm_);
+    // histories: a pair across two ranks comes from both (the same bits), once kept
+    std::vector<std::uint8_t> all_h(s.history_id_i.size(), 1);
+    gather_rows(s.history_id_i, 1, all_h, comm_);
+    gather_rows(s.history_id_j, 1, all_h, comm_);
+    gather_rows(s.history_shear, Dim, all_h, comm_);
+    std::vector<std::size_t> h(s.history_id_i.size());
+    std::iota(h.begin(), h.end(), 0);
+    const auto pair = [&](std::size_t k) { return std::make_pair(s.history_id_i[k], s.history_id_j[k]); };
+    std::stable_sort(h.begin(), h.end(), [&](std::size_t a, std::size_t b) { return pair(a) < pair(b); });
+    h.erase(std::unique(h.begin(), h.end(), [&](std::size_t a, std::size_t b) { return pair(a) == pair(b); }), h.end());
+    reorder(s.history_id_i, 1, h);
+    reorder(s.history_id_j, 1, h);
+    reorder(s.history_shear, Dim, h);
+    // the grains in one rank's order, (sort cell, id), so that a restart from this state on
+    // any number of ranks continues bitwise; the list positions and keys go with them (they
+    // are the grains' rows, in order); the intruder last
+    std::vector<std::size_t> grain_rows, body_rows;
+    for (std::size_t k = 0; k < s.id.size(); ++k) (s.kind[k] == 0 ? grain_rows : body_rows).push_back(k);
+    std::vector<std::size_t> lists(grain_rows.size());
+    std::iota(lists.begin(), lists.end(), 0);
+    const bool keyed = s.sort_cell.size() == grain_rows.size();
+    std::sort(lists.begin(), lists.end(), [&](std::size_t a, std::size_t b) {
+      if (keyed && s.sort_cell[a] != s.sort_cell[b]) return s.sort_cell[a] < s.sort_cell[b];
+      return s.id[grain_rows[a]] < s.id[grain_rows[b]];
+    });
+    if (s.list_position.size() == grain_rows.size() * Dim) reorder(s.list_position, Dim, lists);
+    if (keyed) reorder(s.sort_cell, 1, lists);
+    std::vector<std::size_t> order;
+    for (std::size_t k : lists) order.push_back(grain_rows[k]);
+    order.insert(order.end(), body_rows.begin(), body_rows.end());
+    reorder(s.id, 1, order); reorder(s.kind, 1, order); reorder(s.radius, 1, order); reorder(s.mass, 1, order);
+    reorder(s.position, Dim, order); reorder(s.velocity, Dim, order); reorder(s.force, Dim, order);
+    reorder(s.omega, R, order); reorder(s.torque, R, order); reorder(s.reference_position, Dim, order);
+    reorder(s.image, Dim, order); reorder(s.dissipated, 1, order);
+    // the damping records belong to the ledger, which is not kept here
+    s.damping_id_i.clear(); s.damping_id_j.clear(); s.damping_pending.clear();
+    const OverlapRecord ov = largest_overlap();
+    s.overlap_fraction = ov.fraction; s.overlap_step = ov.step; s.overlap_id_i = ov.id_i; s.overlap_id_j = ov.id_j;
+    return s;
+  }
+  // The whole state on every rank, as one rank restores it, then over to the ranks again (a
+  // fresh decomposition: every rank holds every grain until the exchange).
+  void restore(const CheckpointState& state) override {
+    inner_->set_halo(nullptr);
+    inner_->restore(state);
+    halo_ = std::make_unique<SlabDecomposition<Dim>>(comm_, lo_, hi_, periodic_, reach_);
+    inner_->set_halo(halo_.get());
+  }
+  void set_halo(GrainHaloBase*) override { throw std::logic_error("a decomposed engine is decomposed once"); }
+
+ private:
+  // grains by id, then the intruder
+  static std::vector<std::size_t> by_id(const std::vector<std::int64_t>& id, const std::vector<ParticleKind>& kind) {
+    std::vector<std::size_t> order(id.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const bool ga = kind[a] == ParticleKind::grain, gb = kind[b] == ParticleKind::grain;
+      return ga != gb ? ga : id[a] < id[b];
+    });
+    return order;
+  }
+
+  std::unique_ptr<Engine> inner_;
+  MPI_Comm comm_;
+  int rank_ = 0;
+  double lo_ = 0, hi_ = 0, reach_ = 0;  // the slabs' box along x and the ghosts' reach (m)
+  bool periodic_ = false;
+  std::unique_ptr<SlabDecomposition<Dim>> halo_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm) {
+  if (engine->dimension() == 2) return std::make_unique<DecomposedEngine<2>>(std::move(engine), config, comm);
+  return std::make_unique<DecomposedEngine<3>>(std::move(engine), config, comm);
+}
+
+}  // namespace crater
