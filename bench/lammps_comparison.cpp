@@ -13,6 +13,8 @@
 // (sim/decomposed_engine.hpp), THREADS threads each; rank 0 prints the slowest rank's
 // advance() time and the digest of the final positions ordered by id, which --crater-only
 // prints too (the same for a trajectory bitwise one rank's).
+// --tile N: the bed N times side by side along x (a periodic axis), the box N times as wide,
+// the intruder at its middle: a bed of N times the grains for the size benchmarks.
 #include <mpi.h>
 #include <omp.h>
 
@@ -43,7 +45,7 @@ int main(int argc, char** argv) {
   std::string scene_path = argv[1], bed_path = argv[2], work = "/tmp/crater_lammps_comparison";
   long steps = 10000;
   int repeats = 5;
-  int crater_only = 0, decomposed = 0;
+  int crater_only = 0, decomposed = 0, tile = 1;
   for (int k = 3; k + 1 < argc; k += 2) {
     std::string o = argv[k];
     if (o == "--steps") steps = std::atol(argv[k + 1]);
@@ -52,6 +54,10 @@ int main(int argc, char** argv) {
     else if (o == "--crater-only") {
       crater_only = std::atoi(argv[k + 1]);
       if (crater_only < 1) { std::fprintf(stderr, "--crater-only: a thread count >= 1, got '%s'\n", argv[k + 1]); return 2; }
+    }
+    else if (o == "--tile") {
+      tile = std::atoi(argv[k + 1]);
+      if (tile < 1) { std::fprintf(stderr, "--tile: a count >= 1, got '%s'\n", argv[k + 1]); return 2; }
     }
     else if (o == "--decomposed") {
       decomposed = std::atoi(argv[k + 1]);
@@ -84,6 +90,25 @@ int main(int argc, char** argv) {
     EngineConfig cfg = engine_config(scene, p);
     cfg.ledger = false;  // LAMMPS keeps no energy ledger either
     ParticleInit bed = bed_from_lammps_data(scene, p).grains;
+    if (tile > 1) {
+      if (!scene.box.periodic_x) throw InputError("--tile: the scene's box is not periodic along x");
+      const double w = scene.box.width;
+      std::int64_t top = 0;
+      for (auto i : bed.id) top = std::max(top, i);
+      ParticleInit tiled;
+      for (int t = 0; t < tile; ++t)
+        for (std::size_t k = 0; k < bed.size(); ++k) {
+          double x[3] = {bed.position[3 * k], bed.position[3 * k + 1], bed.position[3 * k + 2]};
+          x[0] = x[0] - w * std::floor(x[0] / w) + t * w;
+          tiled.add(bed.id[k] + t * top, bed.kind[k], bed.radius[k], bed.mass[k], x, &bed.velocity[3 * k], &bed.omega[3 * k]);
+        }
+      bed = std::move(tiled);
+      scene.box.width *= tile;
+      scene.grains.count *= tile;
+      p = derive_parameters(scene);
+      cfg = engine_config(scene, p);
+      cfg.ledger = false;
+    }
     std::filesystem::create_directories(work);
 
     // Place and launch the intruder as crater run does, then write the common start.

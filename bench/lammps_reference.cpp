@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>  // environ
+
 #include "sim/lammps_input_script.hpp"
 
 namespace crater::testing {
@@ -47,7 +49,20 @@ LammpsResult run_lammps_input(const std::string& input, const std::string& work_
   {
     std::ofstream(fs::path(work_dir) / "in.crater") << input;
   }
-  std::string cmd = "cd '" + work_dir + "' && " +
+  // a caller that is itself an MPI rank (the parity test under mpirun) hands its launcher's
+  // variables down, with which LAMMPS's own MPI start-up fails: LAMMPS starts without them
+  const bool under_mpi = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
+  std::string clean;
+  if (under_mpi) {
+    clean = "env";
+    for (char** e = environ; *e != nullptr; ++e) {
+      const std::string v(*e), name = v.substr(0, v.find('='));
+      if (name.rfind("OMPI_", 0) == 0 || name.rfind("PMIX_", 0) == 0 || name.rfind("PMI_", 0) == 0 || name.rfind("OPAL_", 0) == 0)
+        clean += " -u " + name;
+    }
+    clean += " ";
+  }
+  std::string cmd = "cd '" + work_dir + "' && " + clean +
                     (ranks > 1 ? "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " : std::string()) +
                     "lmp -in in.crater -log log.lammps -screen none > lmp.out 2>&1";
   int st = std::system(cmd.c_str());

@@ -1,7 +1,15 @@
 // LAMMPS parity: the same data file run by the Debian `lmp` and by crater with the same
 // parameters; after 1000 steps every position agrees to 1e-8 of a diameter and the summed
 // force on the bottom wall to 1e-6 relative. Friction, rotation, the wall and gravity are on.
+// Built a second time for mpirun (CRATER_PARITY_OVER_RANKS, tests/mpi/CMakeLists.txt): the
+// same test with crater's run shared among the ranks (sim/decomposed_engine.hpp), each rank
+// against its own LAMMPS run, without the ledger (not distributed).
 #include <gtest/gtest.h>
+#ifdef CRATER_PARITY_OVER_RANKS
+#include <mpi.h>
+
+#include "sim/decomposed_engine.hpp"
+#endif
 
 #include <cmath>
 #include <filesystem>
@@ -76,7 +84,13 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
   const double density = 100.0;
   std::array<double, 3> lo{}, hi{};
   ParticleInit bed = make_bed(c.dim, c.model, lo, hi, c.intruder, density);
-  fs::path dir = fs::temp_directory_path() / (std::string("crater_parity_") + c.name);
+  std::string name = std::string("crater_parity_") + c.name;
+#ifdef CRATER_PARITY_OVER_RANKS
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  name += "_rank" + std::to_string(rank);
+#endif
+  fs::path dir = fs::temp_directory_path() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string data = (dir / "bed.data").string();
@@ -120,11 +134,18 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
 
   // Both force loops: the ledger's per-entry one and the lane loop (no ledger, as in the
   // speed comparison against LAMMPS, BENCHMARKS.md table 1).
+#ifdef CRATER_PARITY_OVER_RANKS
+  for (bool ledger : {false}) {
+#else
   for (bool ledger : {true, false}) {
+#endif
     SCOPED_TRACE(ledger ? "with the energy ledger" : "without the ledger (lane loop)");
     cfg.ledger = ledger;
     auto engine = make_engine(c.dim, c.law, true, cfg, particles);
     engine->setup();
+#ifdef CRATER_PARITY_OVER_RANKS
+    engine = decompose(std::move(engine), cfg, MPI_COMM_WORLD);
+#endif
     engine->advance(lr.steps);
     Snapshot s;
     SnapshotFields all;
