@@ -102,7 +102,13 @@ bool refuse_outputs_not_built_over_ranks(Scene& scene) {
   if (scene.output.vtu_interval > 0) refuse("output", "vtu_interval", "vtu/");
   if (!scene.videos.empty()) refuse("video", "view", "an in-situ video");
   const bool energy = scene.output.energy_csv;
-  scene.output.energy_csv = false;  // the energy ledger is not built over ranks
+  if (energy) {
+    // the energy ledger is not built over ranks: the run is one without energy.csv, and its
+    // scene.toml and checkpoints say so, so that it resumes so on any number of ranks
+    scene.output.energy_csv = false;
+    scene.source_text = scene_text_with_key(scene.source_text, "output", "energy_csv", "false", {"energy_csv"},
+                                            "crater: energy.csv is not built for a run over several MPI ranks");
+  }
   return energy;
 }
 
@@ -128,6 +134,9 @@ int decomposed_run(const RunArgs& a) {
   if (!p.has_intruder && p.steps == 0)
     throw InputError(scene.where("time", "steps") + ": a scene without an [intruder] needs [time] steps or duration");
   const bool energy = refuse_outputs_not_built_over_ranks(scene);
+  if (resuming && energy)
+    throw InputError(dir + ": the run writes energy.csv ([output] energy_csv), which a run over several MPI ranks does not; "
+                     "resume it on one rank");
   if (a.threads > 0) omp_set_num_threads(a.threads);
   if (root && !resuming) {
     const std::size_t cleared = prepare_run_directory(dir);

@@ -2827,9 +2827,11 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
       s.history_id_i.push_back(a); s.history_id_j.push_back(b);
       for (int d = 0; d < Dim; ++d) s.history_shear.push_back(sh[d]);
     };
+    // (carries_shear, not the touching flags: without the ledger those are written only at
+    // the last step of an advance(), and a stop by a signal checkpoints in the middle of one)
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t e : row_entries(i))
-        if (touching_[e]) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
+        if (carries_shear(touching_, shear_, e)) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
     for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
       if (wall_contacts_.touching[e]) put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
     for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)

@@ -131,6 +131,52 @@ TEST(MpiRanks, OneRunOverTwoAndThreeRanksGivesTheOneRankFiles) {
   }
 }
 
+TEST(MpiRanks, ARunStoppedOnSomeRanksResumesOnOthersAsNeverStopped) {
+  // a checkpoint holds the whole run in one rank's order: it goes on over any rank count
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_resume_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
+  // (without energy.csv, which a run over ranks does not write: a run begun on one rank with
+  // it resumes on one rank only)
+  text.replace(text.find("interval = 20"), 13, "interval = 20\ncheckpoint_interval = 2000\nenergy_csv = false");
+  text += "\n[time]\nsteps = 60000\n";  // the stop comes well before the end
+  const fs::path scene = dir / "scene.toml";
+  { std::ofstream(scene) << text; }
+  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
+  ASSERT_EQ(run("OMP_NUM_THREADS=1 " + cache + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / "whole").string() +
+                "' -q > '" + (dir / "whole.txt").string() + "' 2>&1"),
+            0)
+      << read_text(dir / "whole.txt");
+  // SIGTERM to the launcher once the first checkpoint is on disk, then the rest on other ranks
+  for (const auto& [stop_on, resume_on] : {std::pair<int, int>{2, 1}, std::pair<int, int>{1, 2}}) {
+    const std::string name = "stopped_on_" + std::to_string(stop_on);
+    const fs::path stopped = dir / name;
+    const std::string launcher = stop_on > 1 ? mpirun(stop_on) : std::string("OMP_NUM_THREADS=1 ");
+    const std::string stop = "bash -c '" + launcher + cache + CRATER_BINARY + " run " + scene.string() + " -o " + stopped.string() +
+                             " -q > " + (dir / (name + ".txt")).string() + " 2>&1 & pid=$!; while [ ! -f " +
+                             (stopped / "checkpoint.h5").string() + " ]; do kill -0 $pid 2>/dev/null || exit 3; sleep 0.01; done; " +
+                             "kill -TERM $pid; wait $pid; exit 0'";
+    ASSERT_EQ(run(stop), 0) << "the run ended before its first checkpoint:\n" << read_text(dir / (name + ".txt"));
+    ASSERT_TRUE(fs::exists(stopped / "checkpoint.h5"));
+    EXPECT_FALSE(fs::exists(stopped / "summary.csv")) << "stopped, not finished";
+    const std::string again = resume_on > 1 ? mpirun(resume_on) : std::string("OMP_NUM_THREADS=1 ");
+    ASSERT_EQ(run(again + cache + CRATER_BINARY + " run --resume '" + stopped.string() + "' -q > '" + (dir / (name + "_resumed.txt")).string() +
+                  "' 2>&1"),
+              0)
+        << read_text(dir / (name + "_resumed.txt"));
+    for (const char* f : {"intruder.csv", "wall.csv"})
+      EXPECT_EQ(read_text(stopped / f), read_text(dir / "whole" / f)) << name << "/" << f;
+    EXPECT_EQ(without_column(read_text(stopped / "summary.csv"), "run_time"),
+              without_column(read_text(dir / "whole" / "summary.csv"), "run_time"));
+    const std::string log = read_text(stopped / "log.txt");
+    EXPECT_NE(log.find("resumed from"), std::string::npos) << log;
+    if (resume_on > 1) {
+      EXPECT_NE(log.find("ranks            2 MPI ranks"), std::string::npos) << log;
+    }
+  }
+}
+
 TEST(MpiRanks, OutputsNotBuiltOverRanksAreRefusedByTheirKey) {
   const fs::path dir = fs::temp_directory_path() / "crater_mpi_run_refused_test";
   fs::remove_all(dir);
