@@ -140,7 +140,8 @@ TEST(MpiRanks, ARunStoppedOnSomeRanksResumesOnOthersAsNeverStopped) {
   // (without energy.csv, which a run over ranks does not write: a run begun on one rank with
   // it resumes on one rank only)
   text.replace(text.find("interval = 20"), 13, "interval = 20\ncheckpoint_interval = 2000\nenergy_csv = false");
-  text += "\n[time]\nsteps = 60000\n";  // the stop comes well before the end
+  // (mpirun passes SIGTERM on to its ranks a second or so late: the run must last longer)
+  text += "\n[time]\nsteps = 200000\n";
   const fs::path scene = dir / "scene.toml";
   { std::ofstream(scene) << text; }
   const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
