@@ -60,9 +60,14 @@ RunArgs parse_run_args(const std::vector<std::string>& a) {
   return r;
 }
 
-// crater run --resume DIR [SCENE]: the run in DIR from its checkpoint (app/run_resume.hpp).
-int resume_run(const RunArgs& a) {
-  const std::string dir = a.resume;
+// The run in DIR (--resume DIR [SCENE]): its scene as it began and the checkpoint to go on
+// from (app/run_resume.hpp); SCENE, when given, must be DIR's.
+struct RunToResume {
+  Scene scene;
+  CheckpointState checkpoint;
+};
+RunToResume run_to_resume(const RunArgs& a) {
+  const std::string& dir = a.resume;
   require_run_directory(dir);
   const std::string text = read_scene_text(dir + "/scene.toml");
   if (!a.scene.empty()) {  // (compared as DIR keeps it: the [bed] file made absolute)
@@ -71,9 +76,32 @@ int resume_run(const RunArgs& a) {
       throw InputError(a.scene + ": not the scene of the run in " + dir + " (it differs from " + dir + "/scene.toml at " +
                        first_difference(given, text) + "); crater run --resume " + dir + " resumes that run");
   }
-  CheckpointState checkpoint = read_run_checkpoint(dir);
-  const Scene scene = scene_as_begun(text, checkpoint.scene_text, checkpoint.run.scene_path,
-                                     dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
+  RunToResume r;
+  r.checkpoint = read_run_checkpoint(dir);
+  r.scene = scene_as_begun(text, r.checkpoint.scene_text, r.checkpoint.run.scene_path,
+                           dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
+  return r;
+}
+
+// A run needs something that ends it: refused before the bed is made.
+void refuse_endless_run(const Scene& scene, const DerivedParameters& p) {
+  if (!p.has_intruder && p.steps == 0)
+    throw InputError(scene.where("time", "steps") +
+                     ": a scene without an [intruder] needs [time] steps or duration (crater prepare makes its bed)");
+}
+
+// The log's line for a resumed run.
+void log_resumed(RunLog& log, const std::string& dir, const CheckpointState& checkpoint) {
+  log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s, %d threads", dir.c_str(),
+             static_cast<long long>(checkpoint.step), checkpoint.time, crater_binary_identity().c_str(), omp_get_max_threads());
+}
+
+// crater run --resume DIR [SCENE]: the run in DIR from its checkpoint.
+int resume_run(const RunArgs& a) {
+  const std::string dir = a.resume;
+  RunToResume r = run_to_resume(a);
+  const Scene& scene = r.scene;
+  CheckpointState& checkpoint = r.checkpoint;
   const DerivedParameters p = derive_parameters(scene);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
@@ -81,8 +109,7 @@ int resume_run(const RunArgs& a) {
   std::error_code ec;
   std::filesystem::remove(dir + "/FAILED", ec);  // running again
   RunLog log(dir + "/log.txt", a.quiet, true);
-  log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s, %d threads", dir.c_str(),
-             static_cast<long long>(checkpoint.step), checkpoint.time, crater_binary_identity().c_str(), omp_get_max_threads());
+  log_resumed(log, dir, checkpoint);
   try {
     run_impact(scene, p, *engine, dir, std::move(sinks), log, &checkpoint.run);
   } catch (const RunError& e) {
@@ -119,20 +146,13 @@ int decomposed_run(const RunArgs& a) {
   const bool root = ranks::root();
   const bool resuming = !a.resume.empty();
   const std::string dir = resuming ? a.resume : a.dir;
-  CheckpointState checkpoint;
-  Scene scene;
-  if (resuming) {
-    require_run_directory(dir);
-    const std::string text = read_scene_text(dir + "/scene.toml");
-    checkpoint = read_run_checkpoint(dir);
-    scene = scene_as_begun(text, checkpoint.scene_text, checkpoint.run.scene_path,
-                           dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
-  } else {
-    scene = load_scene(a.scene);
-  }
+  RunToResume r;
+  if (resuming) r = run_to_resume(a);
+  else r.scene = load_scene(a.scene);
+  Scene& scene = r.scene;
+  CheckpointState& checkpoint = r.checkpoint;
   const DerivedParameters p = derive_parameters(scene);
-  if (!p.has_intruder && p.steps == 0)
-    throw InputError(scene.where("time", "steps") + ": a scene without an [intruder] needs [time] steps or duration");
+  refuse_endless_run(scene, p);
   const bool energy = refuse_outputs_not_built_over_ranks(scene);
   if (resuming && energy)
     throw InputError(dir + ": the run writes energy.csv ([output] energy_csv), which a run over several MPI ranks does not; "
@@ -150,9 +170,7 @@ int decomposed_run(const RunArgs& a) {
     std::filesystem::remove(dir + "/FAILED", ec);  // running again
   }
   RunLog log(root ? dir + "/log.txt" : std::string(), !root || a.quiet, true);
-  if (resuming)
-    log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", dir.c_str(), static_cast<long long>(checkpoint.step),
-               checkpoint.time, crater_binary_identity().c_str());
+  if (resuming) log_resumed(log, dir, checkpoint);
   log.printf("ranks            %d MPI ranks x %d threads: slabs of %.6g m along x (docs/parallel.md)", ranks::size(),
              omp_get_max_threads(), (scene.box.width) / ranks::size());
   if (energy) log.line("energy.csv       not written: the energy ledger is not built for a run over several MPI ranks");
@@ -195,9 +213,7 @@ int cmd_run(const std::vector<std::string>& args) {
   if (!a.resume.empty()) return resume_run(a);
   Scene scene = load_scene(a.scene);
   DerivedParameters p = derive_parameters(scene);
-  if (!p.has_intruder && p.steps == 0)  // nothing would end the run: refuse it before the bed is made
-    throw InputError(scene.where("time", "steps") +
-                     ": a scene without an [intruder] needs [time] steps or duration (crater prepare makes its bed)");
+  refuse_endless_run(scene, p);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   // sinks are built (and their options checked) before anything is written
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);

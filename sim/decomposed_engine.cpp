@@ -4,26 +4,13 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "sim/keep_rows.hpp"
+#include "sim/mpi_all_gather.hpp"
 #include "sim/slab_decomposition.hpp"
 
 namespace crater {
 
 namespace {
-
-// Concatenates every rank's values (rank order) on every rank.
-template <class T>
-std::vector<T> all_gather(const std::vector<T>& mine, MPI_Comm comm) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  const std::size_t p = static_cast<std::size_t>(ranks);
-  std::vector<int> count(p), at(p + 1, 0);
-  const int bytes = static_cast<int>(mine.size() * sizeof(T));
-  MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, comm);
-  for (std::size_t r = 0; r < p; ++r) at[r + 1] = at[r] + count[r];
-  std::vector<T> all(static_cast<std::size_t>(at[p]) / sizeof(T));
-  MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), count.data(), at.data(), MPI_BYTE, comm);
-  return all;
-}
 
 // The rows of `v` (stride values each) in the order `order` (indices into the rows).
 template <class T>
@@ -36,22 +23,13 @@ void reorder(std::vector<T>& v, std::size_t stride, const std::vector<std::size_
   v.swap(out);
 }
 
-// Rows gathered from every rank, each keeping its rows (keep[k]) only.
-template <class T>
-void gather_rows(std::vector<T>& v, std::size_t stride, const std::vector<std::uint8_t>& keep, MPI_Comm comm) {
-  std::vector<T> mine;
-  for (std::size_t k = 0; k < keep.size(); ++k)
-    if (keep[k] && v.size() >= (k + 1) * stride)
-      for (std::size_t c = 0; c < stride; ++c) mine.push_back(v[k * stride + c]);
-  v = all_gather(mine, comm);
-}
-
 template <int Dim>
 class DecomposedEngine final : public Engine {
   static constexpr int R = Dim == 2 ? 1 : 3;
 
  public:
-  DecomposedEngine(std::unique_ptr<Engine> inner, const EngineConfig& c, MPI_Comm comm) : inner_(std::move(inner)), comm_(comm) {
+  DecomposedEngine(std::unique_ptr<Engine> inner, const EngineConfig& c, MPI_Comm comm)
+      : inner_(std::move(inner)), comm_(comm), gather_(comm) {
     MPI_Comm_rank(comm_, &rank_);
     Snapshot all;
     inner_->snapshot(SnapshotFields{}, all);
@@ -72,29 +50,24 @@ class DecomposedEngine final : public Engine {
   double time() const override { return inner_->time(); }
   int dimension() const override { return Dim; }
   std::size_t particle_count() const override {
-    Snapshot s;
-    inner_->snapshot(SnapshotFields{}, s);
-    long mine = 0, all = 0;
-    for (auto k : s.kind) mine += k == ParticleKind::grain;
+    long mine = static_cast<long>(halo_->owned().size() - halo_->ghost_count()), all = 0;
     MPI_Allreduce(&mine, &all, 1, MPI_LONG, MPI_SUM, comm_);
     return static_cast<std::size_t>(all) + (inner_->intruder().present ? 1 : 0);
   }
 
   void snapshot(const SnapshotFields& fields, Snapshot& out) const override {
-    inner_->snapshot(fields, out);
-    // the intruder (on every rank) from rank 0's only
-    std::vector<std::uint8_t> keep(out.id.size(), 1);
-    for (std::size_t k = 0; k < keep.size(); ++k)
-      if (out.kind[k] != ParticleKind::grain && rank_ != 0) keep[k] = 0;
-    gather_rows(out.id, 1, keep, comm_);
-    gather_rows(out.kind, 1, keep, comm_);
-    gather_rows(out.radius, 1, keep, comm_);
-    gather_rows(out.mass, 1, keep, comm_);
-    gather_rows(out.position, 3, keep, comm_);
-    if (fields.velocities) gather_rows(out.velocity, 3, keep, comm_);
-    if (fields.spins) gather_rows(out.omega, 3, keep, comm_);
-    if (fields.displacements) gather_rows(out.displacement, 3, keep, comm_);
-    if (fields.dissipation) gather_rows(out.dissipated, 1, keep, comm_);
+    inner_->snapshot(fields, out);  // this rank's owned grains, then the intruder
+    const std::size_t rows = out.id.size();
+    const std::vector<std::uint8_t> keep = without_intruder(rows, [&](std::size_t k) { return out.kind[k] == ParticleKind::grain; });
+    gather(out.id, 1, rows, keep);
+    gather(out.kind, 1, rows, keep);
+    gather(out.radius, 1, rows, keep);
+    gather(out.mass, 1, rows, keep);
+    gather(out.position, 3, rows, keep);
+    if (fields.velocities) gather(out.velocity, 3, rows, keep);
+    if (fields.spins) gather(out.omega, 3, rows, keep);
+    if (fields.displacements) gather(out.displacement, 3, rows, keep);
+    if (fields.dissipation) gather(out.dissipated, 1, rows, keep);
     const std::vector<std::size_t> order = by_id(out.id, out.kind);
     reorder(out.id, 1, order);
     reorder(out.kind, 1, order);
@@ -158,36 +131,31 @@ class DecomposedEngine final : public Engine {
   }
 
   CheckpointState checkpoint() const override {
-    CheckpointState s = inner_->checkpoint();  // this rank's owned grains, the intruder
+    CheckpointState s = inner_->checkpoint();  // this rank's owned grains, then the intruder
     const std::size_t np = s.id.size();
-    std::vector<std::uint8_t> keep(np, 1), grains(np, 0);
-    for (std::size_t k = 0; k < np; ++k) {
-      if (s.kind[k] != 0 && rank_ != 0) keep[k] = 0;
-      grains[k] = s.kind[k] == 0;
-    }
-    // list positions: the grains' rows only, in the same order as theirs
-    std::vector<std::uint8_t> keep_lists;
-    for (std::size_t k = 0; k < np; ++k)
-      if (s.kind[k] == 0) keep_lists.push_back(1);
-    gather_rows(s.list_position, Dim, keep_lists, comm_);
-    gather_rows(s.sort_cell, 1, keep_lists, comm_);
-    gather_rows(s.id, 1, keep, comm_);
-    gather_rows(s.kind, 1, keep, comm_);
-    gather_rows(s.radius, 1, keep, comm_);
-    gather_rows(s.mass, 1, keep, comm_);
-    gather_rows(s.position, Dim, keep, comm_);
-    gather_rows(s.velocity, Dim, keep, comm_);
-    gather_rows(s.force, Dim, keep, comm_);
-    gather_rows(s.omega, R, keep, comm_);
-    gather_rows(s.torque, R, keep, comm_);
-    gather_rows(s.reference_position, Dim, keep, comm_);
-    gather_rows(s.image, Dim, keep, comm_);
-    gather_rows(s.dissipated, 1, keep, comm_);
+    const std::vector<std::uint8_t> keep = without_intruder(np, [&](std::size_t k) { return s.kind[k] == 0; });
+    // the grains' rows (list positions and keys) and the histories from every rank, whole
+    const std::vector<std::uint8_t> all;
+    const std::size_t grains = s.sort_cell.size();
+    gather(s.list_position, Dim, grains, all);
+    gather(s.sort_cell, 1, grains, all);
+    gather(s.id, 1, np, keep);
+    gather(s.kind, 1, np, keep);
+    gather(s.radius, 1, np, keep);
+    gather(s.mass, 1, np, keep);
+    gather(s.position, Dim, np, keep);
+    gather(s.velocity, Dim, np, keep);
+    gather(s.force, Dim, np, keep);
+    gather(s.omega, R, np, keep);
+    gather(s.torque, R, np, keep);
+    gather(s.reference_position, Dim, np, keep);
+    gather(s.image, Dim, np, keep);
+    gather(s.dissipated, 1, np, keep);
     // histories: a pair across two ranks comes from both (the same bits), once kept
-    std::vector<std::uint8_t> all_h(s.history_id_i.size(), 1);
-    gather_rows(s.history_id_i, 1, all_h, comm_);
-    gather_rows(s.history_id_j, 1, all_h, comm_);
-    gather_rows(s.history_shear, Dim, all_h, comm_);
+    const std::size_t histories = s.history_id_i.size();
+    gather(s.history_id_i, 1, histories, all);
+    gather(s.history_id_j, 1, histories, all);
+    gather(s.history_shear, Dim, histories, all);
     std::vector<std::size_t> h(s.history_id_i.size());
     std::iota(h.begin(), h.end(), 0);
     const auto pair = [&](std::size_t k) { return std::make_pair(s.history_id_i[k], s.history_id_j[k]); };
@@ -203,13 +171,11 @@ class DecomposedEngine final : public Engine {
     for (std::size_t k = 0; k < s.id.size(); ++k) (s.kind[k] == 0 ? grain_rows : body_rows).push_back(k);
     std::vector<std::size_t> lists(grain_rows.size());
     std::iota(lists.begin(), lists.end(), 0);
-    const bool keyed = s.sort_cell.size() == grain_rows.size();
     std::sort(lists.begin(), lists.end(), [&](std::size_t a, std::size_t b) {
-      if (keyed && s.sort_cell[a] != s.sort_cell[b]) return s.sort_cell[a] < s.sort_cell[b];
-      return s.id[grain_rows[a]] < s.id[grain_rows[b]];
+      return in_global_order(s.sort_cell[a], s.id[grain_rows[a]], s.sort_cell[b], s.id[grain_rows[b]]);
     });
     if (s.list_position.size() == grain_rows.size() * Dim) reorder(s.list_position, Dim, lists);
-    if (keyed) reorder(s.sort_cell, 1, lists);
+    reorder(s.sort_cell, 1, lists);
     std::vector<std::size_t> order;
     for (std::size_t k : lists) order.push_back(grain_rows[k]);
     order.insert(order.end(), body_rows.begin(), body_rows.end());
@@ -234,6 +200,24 @@ class DecomposedEngine final : public Engine {
   void set_halo(GrainHaloBase*) override { throw std::logic_error("a decomposed engine is decomposed once"); }
 
  private:
+  // The mask of a rank's rows to gather: every rank's grains, the intruder (which every rank
+  // holds) from rank 0's rows only.
+  template <class IsGrain>
+  std::vector<std::uint8_t> without_intruder(std::size_t rows, const IsGrain& is_grain) const {
+    std::vector<std::uint8_t> keep(rows, 1);
+    if (rank_ != 0)
+      for (std::size_t k = 0; k < rows; ++k) keep[k] = is_grain(k);
+    return keep;
+  }
+  // Every rank's kept rows of v (keep_rows), concatenated in rank order, in v.
+  template <class T>
+  void gather(std::vector<T>& v, std::size_t stride, std::size_t rows, const std::vector<std::uint8_t>& keep) const {
+    keep_rows(v, stride, rows, keep);
+    std::vector<T> all;
+    gather_(v, all);
+    v.swap(all);
+  }
+
   // grains by id, then the intruder
   static std::vector<std::size_t> by_id(const std::vector<std::int64_t>& id, const std::vector<ParticleKind>& kind) {
     std::vector<std::size_t> order(id.size());
@@ -247,6 +231,7 @@ class DecomposedEngine final : public Engine {
 
   std::unique_ptr<Engine> inner_;
   MPI_Comm comm_;
+  mutable AllGather gather_;
   int rank_ = 0;
   double lo_ = 0, hi_ = 0, reach_ = 0;  // the slabs' box along x and the ghosts' reach (m)
   bool periodic_ = false;

@@ -32,6 +32,7 @@
 #include "sim/granular_contact.hpp"
 #include "sim/grain_state.hpp"
 #include "sim/interrupt.hpp"
+#include "sim/keep_rows.hpp"
 #include "sim/pair_history_table.hpp"
 #include "sim/sphere_integrator.hpp"
 
@@ -495,7 +496,7 @@ class EngineImpl final : public Engine {
     std::vector<std::uint32_t> order(n_);
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return g_.sort_cell[a] != g_.sort_cell[b] ? g_.sort_cell[a] < g_.sort_cell[b] : g_.id[a] < g_.id[b];
+      return in_global_order(g_.sort_cell[a], g_.id[a], g_.sort_cell[b], g_.id[b]);
     });
     g_.permute(order);
     integrator_.invalidate();
@@ -507,23 +508,14 @@ class EngineImpl final : public Engine {
   // the histories found by id pair as after a sort.
   void migrate(bool at_build_positions = false) {
     history_records_.clear();
-    if constexpr (Friction) {
-      auto put = [&](std::int64_t a, std::int64_t b, const double* sh) {
+    if constexpr (Friction)
+      visit_histories(true, [&](std::int64_t a, std::int64_t b, const double* sh) {
         HistoryRecord h;
         h.a = a;
         h.b = b;
         for (int d = 0; d < Dim; ++d) h.shear[d] = sh[d];
         history_records_.push_back(h);
-      };
-      if (lists_built())
-        for (std::size_t i = 0; i < n_; ++i)
-          for (std::size_t e : row_entries(i))
-            if (carries_shear(touching_, shear_, e)) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
-      for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
-        if (wall_contacts_.touching[e]) put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
-      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
-        if (body_contacts_.touching[e]) put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
-    }
+      });
     halo_->exchange(g_, history_records_);
     n_ = g_.size();
     integrator_.invalidate();
@@ -589,15 +581,24 @@ class EngineImpl final : public Engine {
     }
     if constexpr (Friction) {
       history_.clear_and_reserve((old_rows_ ? 0 : nbr_j_.size()) + wall_contacts_.grain.size() + body_contacts_.grain.size());
-      if (!old_rows_ && lists_built())
-        for (std::size_t i = 0; i < n_; ++i)
-          for (std::size_t e : row_entries(i))
-            if (carries_shear(touching_, shear_, e)) history_.put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
-      for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
-        if (wall_contacts_.touching[e]) history_.put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
-      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
-        if (body_contacts_.touching[e]) history_.put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
+      visit_histories(!old_rows_, [&](std::int64_t a, std::int64_t b, const double* sh) { history_.put(a, b, sh); });
     }
+  }
+
+  // Every shear history the state carries, as put(id, partner id, shear seen from the
+  // first): the grain pairs of the lists (with `pairs`; carries_shear, not the touching
+  // flags, which without the ledger only the last step of an advance() writes), the walls'
+  // (partner -2 - wall) and the intruder's. (The intruder's own against the wall apart.)
+  template <class Put>
+  void visit_histories(bool pairs, const Put& put) const {
+    if (pairs && lists_built())
+      for (std::size_t i = 0; i < n_; ++i)
+        for (std::size_t e : row_entries(i))
+          if (carries_shear(touching_, shear_, e)) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
+    for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
+      if (wall_contacts_.touching[e]) put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
+    for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
+      if (body_contacts_.touching[e]) put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
   }
 
   void rebuild() {
@@ -2286,20 +2287,13 @@ class EngineImpl final : public Engine {
       evaluate_contact<Dim, Law, Friction, false, Ledger>(law_, in, sh, dt, update, co);
       body_contacts_.sliding[e] = co.sliding;
       auto& o = body_contacts_.out[e];
+      for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; }
+      for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; }
       if (owned == nullptr) {
-        for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
-        for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; body_.t[d] -= body_.radius * co.tor[d]; }
-      } else {
-        for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; }
-        for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= in.radi * co.tor[d]; }
-        if (owned[i]) {
-          BodyShare sh;
-          sh.sort_cell = g_.sort_cell[i];
-          sh.id = g_.id[i];
-          for (int d = 0; d < Dim; ++d) sh.f[d] = co.f[d];
-          for (int d = 0; d < R; ++d) sh.tor[d] = co.tor[d];
-          body_shares_.push_back(sh);
-        }
+        for (int d = 0; d < Dim; ++d) { body_.f[d] -= co.f[d]; body_.fc[d] -= co.f[d]; }
+        for (int d = 0; d < R; ++d) body_.t[d] -= body_.radius * co.tor[d];
+      } else if (owned[i]) {
+        body_shares_.push_back(share_of(i, co));
       }
       const double frac = co.overlap / (2.0 * g_.radius[i]);
       if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, g_.id[i], body_.id);
@@ -2326,6 +2320,16 @@ class EngineImpl final : public Engine {
       if (body_.fc[V] > body_.peak_force) { body_.peak_force = body_.fc[V]; body_.peak_time = time_; }
       body_.lowest = std::min(body_.lowest, body_.x[V]);
     }
+  }
+
+  // grain i's contact result as its share of a sum over ranks, with its place in the global order
+  BodyShare share_of(std::size_t i, const ContactOutput<Dim>& co) const {
+    BodyShare sh;
+    sh.sort_cell = g_.sort_cell[i];
+    sh.id = g_.id[i];
+    for (int d = 0; d < Dim; ++d) sh.f[d] = co.f[d];
+    for (int d = 0; d < R; ++d) sh.tor[d] = co.tor[d];
+    return sh;
   }
 
   template <bool Ledger>
@@ -2375,6 +2379,10 @@ class EngineImpl final : public Engine {
   template <bool Ledger>
   void wall_forces(bool update) {
     for (int d = 0; d < Dim; ++d) wall_force_[d] = 0;
+    // over several ranks the wall's force is summed from every rank's shares only at the
+    // steps whose results are read (the last of an advance(), as the contacts' results):
+    // it is an output, and the gather is a call on every rank
+    const bool gather_wall = halo_ != nullptr && keep_contacts_;
     wall_shares_.clear();
     const double dt = cfg_.dt;
     for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e) {
@@ -2421,13 +2429,7 @@ class EngineImpl final : public Engine {
       wall_contacts_.sliding[e] = co.sliding;
       auto& o = wall_contacts_.out[e];
       for (int d = 0; d < Dim; ++d) { o.f[d] = co.f[d]; g_.f[d][i] += co.f[d]; if (w == 0 && halo_ == nullptr) wall_force_[d] -= co.f[d]; }
-      if (w == 0 && halo_ != nullptr && halo_->owned()[i]) {
-        BodyShare sh;
-        sh.sort_cell = g_.sort_cell[i];
-        sh.id = g_.id[i];
-        for (int d = 0; d < Dim; ++d) sh.f[d] = co.f[d];
-        wall_shares_.push_back(sh);
-      }
+      if (w == 0 && gather_wall && halo_->owned()[i]) wall_shares_.push_back(share_of(i, co));
       for (int d = 0; d < R; ++d) { o.tor[d] = co.tor[d]; g_.t[d][i] -= rad * co.tor[d]; }
       const double frac = co.overlap / (2.0 * rad);
       if (frac > worst_step_fraction_ || frac > worst_.fraction) note_overlap(frac, g_.id[i], -1);
@@ -2439,7 +2441,7 @@ class EngineImpl final : public Engine {
         store_dashpots(co, &wall_contacts_.fd[e * 3 * Dim]);
       }
     }
-    if (halo_ != nullptr) {  // the bottom wall's force, summed over the ranks in one rank's order
+    if (gather_wall) {  // the bottom wall's force, summed over the ranks in one rank's order
       halo_->gather_shares(wall_shares_);
       for (const BodyShare& sh : wall_shares_)
         for (int d = 0; d < Dim; ++d) wall_force_[d] -= sh.f[d];
@@ -2732,7 +2734,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   out.contact_i.clear(); out.contact_j.clear(); out.force_normal.clear(); out.force_tangential.clear();
   out.overlap.clear(); out.sliding.clear();
   if (!fields.contacts) {
-    if (halo_ != nullptr) keep_owned(out);
+    if (halo_ != nullptr) keep_owned(out);  // (frames with contacts over ranks: refused above)
     return;
   }
   auto push = [&](std::int32_t a, std::int32_t b, const double* del, const double* f, double overlap, bool slid) {
@@ -2781,7 +2783,6 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     if (ov <= 0) continue;
     push(static_cast<std::int32_t>(i), kWallIndex, del, wall_contacts_.out[e].f, ov, wall_contacts_.sliding[e]);
   }
-  if (halo_ != nullptr) keep_owned(out);  // (no contacts over ranks: refused above)
 }
 
 template <int Dim, class Law, bool Friction>
@@ -2827,15 +2828,8 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
       s.history_id_i.push_back(a); s.history_id_j.push_back(b);
       for (int d = 0; d < Dim; ++d) s.history_shear.push_back(sh[d]);
     };
-    // (carries_shear, not the touching flags: without the ledger those are written only at
-    // the last step of an advance(), and a stop by a signal checkpoints in the middle of one)
-    for (std::size_t i = 0; i < n_; ++i)
-      for (std::size_t e : row_entries(i))
-        if (carries_shear(touching_, shear_, e)) put(g_.id[i], g_.id[nbr_j_[e]], &shear_[e * H]);
-    for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e)
-      if (wall_contacts_.touching[e]) put(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H]);
-    for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
-      if (body_contacts_.touching[e]) put(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H]);
+    // (a stop by a signal checkpoints in the middle of an advance(): visit_histories)
+    visit_histories(true, put);
     if (body_wall_touching_) put(body_.id, -2, body_wall_shear_);
   }
   if (pair_damping_pending())
@@ -2869,45 +2863,27 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
 // Over several ranks: the rank's owned grains and the intruder of a snapshot.
 template <int Dim, class Law, bool Friction>
 void EngineImpl<Dim, Law, Friction>::keep_owned(Snapshot& out) const {
-  const std::vector<std::uint8_t>& owned = halo_->owned();
+  const std::vector<std::uint8_t>& owned = halo_->owned();  // (the intruder, after the grains, stays)
   const std::size_t rows = out.id.size();
-  const auto filter = [&](auto& v, std::size_t stride) {
-    if (v.size() != rows * stride) return;
-    std::size_t at = 0;
-    for (std::size_t k = 0; k < rows; ++k)
-      if (k >= n_ || owned[k])
-        for (std::size_t c = 0; c < stride; ++c) v[at++] = v[k * stride + c];
-    v.resize(at);
-  };
-  filter(out.kind, 1); filter(out.radius, 1); filter(out.mass, 1); filter(out.dissipated, 1);
-  filter(out.position, 3); filter(out.velocity, 3); filter(out.omega, 3); filter(out.displacement, 3);
-  filter(out.id, 1);
+  keep_rows(out.kind, 1, rows, owned); keep_rows(out.radius, 1, rows, owned); keep_rows(out.mass, 1, rows, owned);
+  keep_rows(out.dissipated, 1, rows, owned); keep_rows(out.position, 3, rows, owned); keep_rows(out.velocity, 3, rows, owned);
+  keep_rows(out.omega, 3, rows, owned); keep_rows(out.displacement, 3, rows, owned); keep_rows(out.id, 1, rows, owned);
 }
 
 // Over several ranks: only the rank's owned grains, and the histories of their contacts.
 template <int Dim, class Law, bool Friction>
 void EngineImpl<Dim, Law, Friction>::keep_owned(CheckpointState& s) const {
-  const std::vector<std::uint8_t>& owned = halo_->owned();
+  const std::vector<std::uint8_t>& keep = halo_->owned();  // (the intruder, after the grains, stays)
   const std::size_t np = s.id.size();
-  std::vector<std::uint8_t> keep(np, 1);
   std::vector<std::int64_t> owned_ids;
-  for (std::size_t i = 0; i < n_; ++i) {
-    if (owned[i]) owned_ids.push_back(g_.id[i]);
-    else keep[i] = 0;
-  }
+  for (std::size_t i = 0; i < n_; ++i)
+    if (keep[i]) owned_ids.push_back(g_.id[i]);
   std::sort(owned_ids.begin(), owned_ids.end());
   // the intruder's own (against the wall) go with every rank's
   const auto mine = [&](std::int64_t id) {
     return (body_.present && id == body_.id) || std::binary_search(owned_ids.begin(), owned_ids.end(), id);
   };
-  const auto filter = [&](auto& v, std::size_t stride, std::size_t rows) {
-    if (v.size() != rows * stride) return;
-    std::size_t out = 0;
-    for (std::size_t k = 0; k < rows; ++k)
-      if (k >= keep.size() || keep[k])
-        for (std::size_t c = 0; c < stride; ++c) v[out++] = v[k * stride + c];
-    v.resize(out);
-  };
+  const auto filter = [&](auto& v, std::size_t stride, std::size_t rows) { keep_rows(v, stride, rows, keep); };
   filter(s.id, 1, np); filter(s.kind, 1, np); filter(s.radius, 1, np); filter(s.mass, 1, np); filter(s.dissipated, 1, np);
   filter(s.position, Dim, np); filter(s.velocity, Dim, np); filter(s.force, Dim, np); filter(s.reference_position, Dim, np);
   filter(s.image, Dim, np); filter(s.omega, R, np); filter(s.torque, R, np);

@@ -17,6 +17,11 @@
 
 namespace crater {
 
+// The global order: by sort cell, then by id.
+inline bool in_global_order(std::uint64_t cell_a, std::int64_t id_a, std::uint64_t cell_b, std::int64_t id_b) {
+  return cell_a != cell_b ? cell_a < cell_b : id_a < id_b;
+}
+
 // A contact's shear history (m, seen from grain a) as it travels with its grains; b is the
 // partner grain's id, -2 - wall for a wall, or the intruder's id.
 struct HistoryRecord {

@@ -12,7 +12,7 @@ namespace crater {
 
 template <int Dim>
 SlabDecomposition<Dim>::SlabDecomposition(MPI_Comm comm, double lo, double hi, bool periodic, double reach)
-    : comm_(comm), lo_(lo), hi_(hi), len_(hi - lo), periodic_(periodic), reach_(reach) {
+    : comm_(comm), lo_(lo), hi_(hi), len_(hi - lo), periodic_(periodic), reach_(reach), gather_(comm) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
   if (!(len_ > 0) || !(reach_ > 0)) throw std::invalid_argument("slab decomposition: the box and the reach must be positive");
@@ -149,9 +149,7 @@ void SlabDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRec
   const double* rec = in_grains_.data();
   const auto cell = [&](std::uint32_t k) { return static_cast<std::uint64_t>(rec[k * kRecord + 2]); };
   const auto id = [&](std::uint32_t k) { return static_cast<std::int64_t>(rec[k * kRecord + 1]); };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return cell(a) != cell(b) ? cell(a) < cell(b) : id(a) < id(b);
-  });
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return in_global_order(cell(a), id(a), cell(b), id(b)); });
   g.resize(m);
   owned_.assign(m, 0);
   for (std::size_t k = 0; k < m; ++k) {
@@ -243,32 +241,10 @@ double SlabDecomposition<Dim>::refresh(GrainState<Dim>& g) {
 
 template <int Dim>
 void SlabDecomposition<Dim>::gather_shares(std::vector<BodyShare>& shares) {
-  constexpr std::size_t kShare = 2 + Dim + R;
-  body_out_.clear();
-  for (const BodyShare& s : shares) {
-    body_out_.push_back(static_cast<double>(s.sort_cell));
-    body_out_.push_back(static_cast<double>(s.id));
-    for (int d = 0; d < Dim; ++d) body_out_.push_back(s.f[d]);
-    for (int d = 0; d < R; ++d) body_out_.push_back(s.tor[d]);
-  }
-  const std::size_t p = static_cast<std::size_t>(ranks_);
-  std::vector<int> count(p), at(p + 1, 0);
-  const int mine = static_cast<int>(body_out_.size());
-  MPI_Allgather(&mine, 1, MPI_INT, count.data(), 1, MPI_INT, comm_);
-  for (std::size_t r = 0; r < p; ++r) at[r + 1] = at[r] + count[r];
-  body_in_.resize(static_cast<std::size_t>(at[p]));
-  MPI_Allgatherv(body_out_.data(), mine, MPI_DOUBLE, body_in_.data(), count.data(), at.data(), MPI_DOUBLE, comm_);
-  shares.resize(body_in_.size() / kShare);
-  for (std::size_t k = 0; k < shares.size(); ++k) {
-    const double* q = body_in_.data() + k * kShare;
-    shares[k].sort_cell = static_cast<std::uint64_t>(q[0]);
-    shares[k].id = static_cast<std::int64_t>(q[1]);
-    for (int d = 0; d < Dim; ++d) shares[k].f[d] = q[2 + d];
-    for (int d = 0; d < R; ++d) shares[k].tor[d] = q[2 + Dim + d];
-  }
-  std::sort(shares.begin(), shares.end(), [](const BodyShare& a, const BodyShare& b) {
-    return a.sort_cell != b.sort_cell ? a.sort_cell < b.sort_cell : a.id < b.id;
-  });
+  gather_(shares, all_shares_);
+  shares.swap(all_shares_);
+  std::sort(shares.begin(), shares.end(),
+            [](const BodyShare& a, const BodyShare& b) { return in_global_order(a.sort_cell, a.id, b.sort_cell, b.id); });
 }
 
 template <int Dim>

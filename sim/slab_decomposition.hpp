@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "sim/grain_halo.hpp"
+#include "sim/mpi_all_gather.hpp"
 
 namespace crater {
 
@@ -71,7 +72,9 @@ class SlabDecomposition final : public GrainHalo<Dim> {
   std::vector<std::vector<double>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
   std::vector<std::vector<double>> out_grains_, out_histories_;
-  std::vector<double> in_grains_, in_histories_, body_in_, body_out_;
+  std::vector<double> in_grains_, in_histories_;
+  AllGather gather_;                     // gather_shares()
+  std::vector<BodyShare> all_shares_;
 };
 
 }  // namespace crater

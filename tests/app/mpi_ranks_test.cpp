@@ -45,6 +45,17 @@ std::string without_column(const std::string& csv, const std::string& column) {
   return out;
 }
 
+// tests/data/sweep_small_2d.toml with `output` added to its [output] section and `tail` at
+// its end, as DIR/scene.toml.
+fs::path small_scene(const fs::path& dir, const std::string& output, const std::string& tail = "") {
+  std::string text = read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
+  text.replace(text.find("interval = 20"), 13, "interval = 20\n" + output);
+  text += tail;
+  const fs::path scene = dir / "scene.toml";
+  std::ofstream(scene) << text;
+  return scene;
+}
+
 const char* kSpeeds[] = {"v0va_0.0080", "v0va_0.0300", "v0va_0.0600"};
 }  // namespace
 
@@ -136,14 +147,10 @@ TEST(MpiRanks, ARunStoppedOnSomeRanksResumesOnOthersAsNeverStopped) {
   const fs::path dir = fs::temp_directory_path() / "crater_mpi_resume_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::string text = read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
   // (without energy.csv, which a run over ranks does not write: a run begun on one rank with
-  // it resumes on one rank only)
-  text.replace(text.find("interval = 20"), 13, "interval = 20\ncheckpoint_interval = 2000\nenergy_csv = false");
-  // (mpirun passes SIGTERM on to its ranks a second or so late: the run must last longer)
-  text += "\n[time]\nsteps = 200000\n";
-  const fs::path scene = dir / "scene.toml";
-  { std::ofstream(scene) << text; }
+  // it resumes on one rank only; mpirun passes SIGTERM on to its ranks a second or so late:
+  // the run must last longer)
+  const fs::path scene = small_scene(dir, "checkpoint_interval = 2000\nenergy_csv = false", "\n[time]\nsteps = 200000\n");
   const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
   ASSERT_EQ(run("OMP_NUM_THREADS=1 " + cache + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / "whole").string() +
                 "' -q > '" + (dir / "whole.txt").string() + "' 2>&1"),
@@ -182,10 +189,7 @@ TEST(MpiRanks, OutputsNotBuiltOverRanksAreRefusedByTheirKey) {
   const fs::path dir = fs::temp_directory_path() / "crater_mpi_run_refused_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  std::string text = read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/sweep_small_2d.toml");
-  text.replace(text.find("interval = 20"), 13, "interval = 20\nvtu_interval = 100");
-  const fs::path scene = dir / "scene.toml";
-  { std::ofstream(scene) << text; }
+  const fs::path scene = small_scene(dir, "vtu_interval = 100");
   const std::string cmd = mpirun(2) + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / "run").string() + "' > '" +
                           (dir / "out.txt").string() + "' 2>&1";
   EXPECT_EQ(run(cmd), 2);
