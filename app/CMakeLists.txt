@@ -11,6 +11,7 @@ add_executable(crater
   cmd_sweep.cpp
   cmd_analyze.cpp
   run_sinks.cpp
+  frame_peers.cpp
   binary_identity.cpp
   run_resume.cpp
   mpi_ranks.cpp

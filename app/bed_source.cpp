@@ -17,12 +17,13 @@ std::string bed_cache_dir() {
   return "/tmp/crater-beds";
 }
 
-std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log) {
+std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log, bool ledger) {
+  ledger = ledger && scene_needs_ledger(s);
   const std::string hash = bed_hash(s, p);
   if (s.bed.source == BedSource::lammps_data) {
     const LammpsBed bed = bed_from_lammps_data(s, p);
     for (const std::string& note : bed.notes) log.line(note);
-    auto e = make_scene_engine(s, p, bed.grains);
+    auto e = make_scene_engine(s, p, bed.grains, ledger);
     e->setup();
     return e;
   }
@@ -41,11 +42,11 @@ std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, R
       std::filesystem::create_directories(bed_cache_dir());
       write_checkpoint(path, st);
       log.printf("bed: cached as %s", path.c_str());
-      return e;
+      return ledger == scene_needs_ledger(s) ? std::move(e) : restored_scene_engine(s, p, st, ledger);
     }
   }
   CheckpointState st = read_checkpoint(path, hash);
-  auto e = restored_scene_engine(s, p, st, scene_needs_ledger(s));
+  auto e = restored_scene_engine(s, p, st, ledger);
   log.printf("bed: %s (checkpoint, hash %s, %zu particles)", path.c_str(), hash.c_str(), st.id.size());
   return e;
 }

@@ -13,7 +13,9 @@
 namespace crater {
 
 std::string bed_cache_dir();
-// Returns an engine holding the bed, ready to advance (forces computed).
-std::unique_ptr<Engine> obtain_bed(const Scene& scene, const DerivedParameters& p, RunLog& log);
+// Returns an engine holding the bed, ready to advance (forces computed), keeping the energy
+// ledger if the scene's outputs need it (scene_needs_ledger) and `ledger` allows it (a run
+// over several MPI ranks keeps none).
+std::unique_ptr<Engine> obtain_bed(const Scene& scene, const DerivedParameters& p, RunLog& log, bool ledger = true);
 
 }  // namespace crater

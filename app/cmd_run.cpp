@@ -14,6 +14,7 @@
 #include "app/run_directory.hpp"
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
+#include "app/frame_peers.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/decomposed_engine.hpp"
@@ -105,7 +106,8 @@ int resume_run(const RunArgs& a) {
   const DerivedParameters p = derive_parameters(scene);
   if (a.threads > 0) omp_set_num_threads(a.threads);
   std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
-  auto engine = restored_scene_engine(scene, p, checkpoint, scene_needs_ledger(scene));
+  // (a run begun over several ranks goes on without the ledger)
+  auto engine = restored_scene_engine(scene, p, checkpoint, scene_needs_ledger(scene) && checkpoint.run.ledger_kept);
   std::error_code ec;
   std::filesystem::remove(dir + "/FAILED", ec);  // running again
   RunLog log(dir + "/log.txt", a.quiet, true);
@@ -117,26 +119,6 @@ int resume_run(const RunArgs& a) {
     return kExitRunFailed;
   }
   return kExitOk;
-}
-
-// What a run over several MPI ranks cannot write, refused by its key; energy.csv, on by
-// default, is dropped (the log says so). Returns whether it was asked for.
-bool refuse_outputs_not_built_over_ranks(Scene& scene) {
-  const auto refuse = [&](const char* section, const char* key, const std::string& what) {
-    throw InputError(scene.where(section, key) + ": " + what + " is not built for a run over several MPI ranks; remove it or run on one rank");
-  };
-  if (scene.output.hdf5_interval > 0) refuse("output", "hdf5_interval", "run.h5");
-  if (scene.output.vtu_interval > 0) refuse("output", "vtu_interval", "vtu/");
-  if (!scene.videos.empty()) refuse("video", "view", "an in-situ video");
-  const bool energy = scene.output.energy_csv;
-  if (energy) {
-    // the energy ledger is not built over ranks: the run is one without energy.csv, and its
-    // scene.toml and checkpoints say so, so that it resumes so on any number of ranks
-    scene.output.energy_csv = false;
-    scene.source_text = scene_text_with_key(scene.source_text, "output", "energy_csv", "false", {"energy_csv"},
-                                            "crater: energy.csv is not built for a run over several MPI ranks");
-  }
-  return energy;
 }
 
 // crater run under mpirun: one run shared among the ranks (sim/decomposed_engine.hpp). Every
@@ -153,11 +135,15 @@ int decomposed_run(const RunArgs& a) {
   CheckpointState& checkpoint = r.checkpoint;
   const DerivedParameters p = derive_parameters(scene);
   refuse_endless_run(scene, p);
-  const bool energy = refuse_outputs_not_built_over_ranks(scene);
-  if (resuming && energy)
-    throw InputError(dir + ": the run writes energy.csv ([output] energy_csv), which a run over several MPI ranks does not; "
-                     "resume it on one rank");
+  if (resuming && checkpoint.run.ledger_kept && scene_needs_ledger(scene))
+    throw InputError(dir + ": the run keeps the energy ledger (energy.csv, the frames' dissipated energy), which a run over "
+                     "several MPI ranks does not; resume it on one rank");
+  const bool energy = fit_outputs_to_ranks(scene);
   if (a.threads > 0) omp_set_num_threads(a.threads);
+  // run.h5, vtu/ and videos written by rank 0 from the frames gathered at the same steps on
+  // every rank (built and checked on every rank, so a bad option stops them all alike)
+  std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
+  if (!root) sinks = frame_peers(sinks);
   if (root && !resuming) {
     const std::size_t cleared = prepare_run_directory(dir);
     write_text_file(dir + "/scene.toml", resolved_scene_text(scene));
@@ -174,6 +160,8 @@ int decomposed_run(const RunArgs& a) {
   log.printf("ranks            %d MPI ranks x %d threads: slabs of %.6g m along x (docs/parallel.md)", ranks::size(),
              omp_get_max_threads(), (scene.box.width) / ranks::size());
   if (energy) log.line("energy.csv       not written: the energy ledger is not built for a run over several MPI ranks");
+  if (scene.output.hdf5_interval > 0 || scene.output.vtu_interval > 0)
+    log.line("frames           without the dissipated energy: the energy ledger is not built for a run over several MPI ranks");
   std::unique_ptr<Engine> engine;
   if (resuming) {
     engine = decompose(restored_scene_engine(scene, p, checkpoint, false), engine_config(scene, p), MPI_COMM_WORLD);
@@ -182,7 +170,7 @@ int decomposed_run(const RunArgs& a) {
     int status = kExitOk;
     if (root) {
       try {
-        obtain_bed(scene, p, log);
+        obtain_bed(scene, p, log, false);
       } catch (const RunError& e) {
         record_stop(log, dir, "run", e.what());
         std::fprintf(stderr, "crater run: %s\n", e.what());
@@ -192,11 +180,12 @@ int decomposed_run(const RunArgs& a) {
     status = ranks::broadcast(status);
     if (status != kExitOk) return status;
     RunLog quiet(std::string(), true);
-    engine = decompose(obtain_bed(scene, p, quiet), engine_config(scene, p), MPI_COMM_WORLD);
+    engine = decompose(obtain_bed(scene, p, quiet, false), engine_config(scene, p), MPI_COMM_WORLD);
   }
   try {
-    run_impact(scene, p, *engine, root ? dir : std::string(), {}, log, resuming ? &checkpoint.run : nullptr);
-  } catch (const RunError& e) {
+    run_impact(scene, p, *engine, root ? dir : std::string(), std::move(sinks), log, resuming ? &checkpoint.run : nullptr,
+               ranks::size());
+  } catch (const std::exception& e) {  // (a guard's RunError, or an output failing on rank 0)
     // a guard on one rank: its message, its stop in the run directory, every rank stopped
     if (!root) write_text_file(dir + "/FAILED", std::string(e.what()) + " (rank " + std::to_string(ranks::rank()) + ")\n");
     std::fprintf(stderr, "crater run: %s%s\n", e.what(), root ? "" : (" (rank " + std::to_string(ranks::rank()) + ")").c_str());

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "app/binary_identity.hpp"
-#include "app/mpi_ranks.hpp"
+#include "app/command.hpp"
 #include "app/run_directory.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "sim/run_setup.hpp"
@@ -19,9 +19,30 @@ void log_overlap(RunLog& log, const Engine& e) {
 }
 }  // namespace
 
+// What a run over several MPI ranks cannot write, refused by its key: the energy ledger is
+// not built there, so a video of the dissipated energy is refused, frames (run.h5, vtu/) carry
+// no dissipated energy, and energy.csv, on by default, is dropped (the log says so). Returns
+// whether energy.csv was asked for.
+bool fit_outputs_to_ranks(Scene& scene) {
+  for (const VideoSpec& v : scene.videos)
+    if (v.view == "quantity" && v.quantity == "dissipated")
+      throw InputError(scene.where("video", "quantity") +
+                       ": a video of the dissipated energy needs the energy ledger, which is not built for a run over several MPI "
+                       "ranks; choose another quantity or run on one rank");
+  const bool energy = scene.output.energy_csv;
+  if (energy) {
+    // the run is one without energy.csv, and its scene.toml and checkpoints say so, so that
+    // it resumes so on any number of ranks
+    scene.output.energy_csv = false;
+    scene.source_text = scene_text_with_key(scene.source_text, "output", "energy_csv", "false", {"energy_csv"},
+                                            "crater: energy.csv is not built for a run over several MPI ranks");
+  }
+  return energy;
+}
+
 RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& engine, const std::string& dir,
                       std::vector<std::unique_ptr<SnapshotSink>> sinks, RunLog& log,
-                      const CheckpointState::RunProgress* resume) {
+                      const CheckpointState::RunProgress* resume, int ranks) {
   RunPlan plan;
   plan.dir = dir;
   plan.sinks = std::move(sinks);
@@ -30,14 +51,17 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   // over several ranks every rank runs this with the engine's collective calls (the
   // checkpoint gathers the run), and rank 0 alone writes (dir empty elsewhere)
   const bool writes = !dir.empty();
-  const bool shared = ranks::size() > 1;
+  const bool shared = ranks > 1;
   plan.checkpoint_at_stop = !shared;
+  // a run begun over several ranks keeps no energy ledger, wherever it is resumed
+  const bool ledger_kept = !shared && (resume == nullptr || resume->ledger_kept);
   const std::string checkpoint_path = dir + "/checkpoint.h5";
   plan.save_checkpoint = [&](const CheckpointState::RunProgress& progress) {
     CheckpointState state = scene_checkpoint(engine, scene, p);
     state.run = progress;
     state.run.crater_version = crater_binary_identity();
     state.run.scene_path = scene.path;
+    state.run.ledger_kept = ledger_kept;
     if (writes) write_checkpoint(checkpoint_path, state);
   };
   if (p.has_intruder && !resume) {
@@ -77,8 +101,8 @@ RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& en
   if (p.has_intruder && writes) write_text_file(dir + "/summary.csv", summary_csv_header() + "\n" + summary_csv_row(p, sum) + "\n");
   log.line(summary_line(sum));  // marks the run finished (run_finished)
   log_overlap(log, engine);
-  if (shared)
-    log.line("energy ledger: not kept (not built for a run over several MPI ranks)");
+  if (!ledger_kept)
+    log.line("energy ledger: not kept (not built for a run over several MPI ranks; frames carry no dissipated energy)");
   else if (scene_needs_ledger(scene))
     log.printf("energy ledger: total %.10g J at start, %.10g J at end (relative change %.3g)", sum.energy_initial,
                sum.energy_final, (sum.energy_final - sum.energy_initial) / sum.energy_initial);

@@ -8,6 +8,10 @@
 // Ctrl-C or SIGTERM), with the run's progress and this binary's identity; a finished run
 // removes it. With `resume` (the progress of that checkpoint, the engine restored from
 // it), the run goes on from there: nothing is placed, the outputs continue (run_to_end).
+//
+// `ranks` > 1: one run shared among that many MPI ranks (sim/decomposed_engine.hpp): every
+// rank calls this with the same arguments but `dir` and `sinks`, which only the rank
+// writing the run has (dir empty, sinks that write nothing, elsewhere); no energy ledger.
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,8 +21,14 @@
 
 namespace crater {
 
+// For a run over several MPI ranks: refuses what it cannot write (a video of the dissipated
+// energy, by its key: the energy ledger is not built over ranks) and drops energy.csv from
+// the scene and its text (so that its scene.toml and checkpoints say so). Returns whether
+// energy.csv was asked for.
+bool fit_outputs_to_ranks(Scene& scene);
+
 RunSummary run_impact(const Scene& scene, const DerivedParameters& p, Engine& engine, const std::string& dir,
                       std::vector<std::unique_ptr<SnapshotSink>> sinks, RunLog& log,
-                      const CheckpointState::RunProgress* resume = nullptr);
+                      const CheckpointState::RunProgress* resume = nullptr, int ranks = 1);
 
 }  // namespace crater

@@ -70,13 +70,15 @@ const std::vector<Command>& commands() {
        "one slab of the box along x (docs/parallel.md), and intruder.csv, wall.csv and\n"
        "summary.csv are those of the run on one rank to the byte; checkpoints are taken every\n"
        "[output] checkpoint_interval steps (not at a signal, which stops every rank) and --resume\n"
-       "goes on from one on any number of ranks. Not built over several ranks: energy.csv (not\n"
-       "written), run.h5, vtu/ and videos (refused).\n",
+       "goes on from one on any number of ranks. run.h5, vtu/ and videos are written once, by\n"
+       "rank 0; the energy ledger is not built over ranks: no energy.csv, no dissipated energy\n"
+       "in the frames, a video of it refused.\n",
        cmd_run, UnderRanks::decomposed},
       {"sweep", "impacts at several speeds from one bed, with sweep.csv",
        "usage: crater sweep SCENE.toml --v0-over-va 0.008,0.015,0.03 -o DIR [--jobs N]\n"
        "       crater sweep SCENE.toml --v0 5,10,20 -o DIR\n"
-       "       crater sweep --resume DIR [--jobs N]\n\n"
+       "       crater sweep --resume DIR [--jobs N]\n"
+       "       mpirun -np K crater sweep ... --ranks-per-impact R\n\n"
        "Prepares (or loads) the scene's bed once, then runs one impact per speed, each in\n"
        "DIR/v0va_X (or DIR/v0_X) with the files of `crater run`, and writes DIR/sweep.csv\n"
        "(v0_over_va, v0 (m/s), b_study, b_measured, f_max (N), f_max_over_knd, time_to_peak (s),\n"
@@ -93,7 +95,11 @@ const std::vector<Command>& commands() {
        "finished is refused.\n\n"
        "Under mpirun or srun the runs go over the MPI ranks, each run to the first worker free on\n"
        "any rank (mpirun -np 4 crater sweep ...: four at a time, one thread each where the cores\n"
-       "are bound one per rank); rank 0 writes the sweep's log and sweep.csv (docs/parallel.md).\n",
+       "are bound one per rank); rank 0 writes the sweep's log and sweep.csv (docs/parallel.md).\n"
+       "--ranks-per-impact R (1 to K, K a multiple of R; default 1): the ranks form K/R groups\n"
+       "of R, each impact shared among the ranks of one group as `mpirun -np R crater run` shares\n"
+       "it (no energy.csv), the speeds dealt to the groups in turn; a guard stopping one impact\n"
+       "stops every rank. A sweep begun with R > 1 resumes with R > 1, one begun without, without.\n",
        cmd_sweep, UnderRanks::spread},
       {"keys", "list every scene key with its units, default and allowed range",
        "usage: crater keys [--markdown]\n\nPrints the table of scene keys (docs/scenes.md is this table with prose).\n",

@@ -193,6 +193,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
       hdf5::write_attribute(f, "run_slow_since", s.run.slow_since);
       hdf5::write_attribute(f, "run_energy_initial", s.run.energy_initial);
       hdf5::write_attribute(f, "run_surface_height", s.run.surface_height);
+      hdf5::write_attribute(f, "run_ledger_kept", std::int64_t{s.run.ledger_kept ? 1 : 0});
       write_rows(f, "run_sink_marks", s.run.sink_marks, s.run.sink_marks.size(), 1);
     }
     hdf5::write_attribute(f, "complete", std::int64_t{1});
@@ -295,6 +296,8 @@ CheckpointState read_sealed_or_not(const std::string& path, const std::string& e
     s.run.slow_since = hdf5::read_double_attribute(f, "run_slow_since", path);
     s.run.energy_initial = hdf5::read_double_attribute(f, "run_energy_initial", path);
     s.run.surface_height = hdf5::read_double_attribute(f, "run_surface_height", path);
+    // (absent in the checkpoints of runs before it was recorded: they ran on one rank)
+    s.run.ledger_kept = !hdf5::has_attribute(f, "run_ledger_kept") || hdf5::read_int_attribute(f, "run_ledger_kept", path) != 0;
     hdf5::read_dataset(f, "run_sink_marks", s.run.sink_marks, path);
   }
   return s;

@@ -104,6 +104,17 @@ Snapshot Hdf5ArchiveSource::read(std::size_t frame) const {
   return s;
 }
 
+std::string Hdf5ArchiveSource::missing(const SnapshotFields& needed) const {
+  if (!needed.dissipation || frame_names_.empty()) return {};
+  const hdf5::ConcurrentUse use;
+  hdf5::QuietErrors quiet;
+  const std::string group_path = std::string("/") + run_archive::kFramesGroup + "/" + frame_names_.front();
+  hdf5::Handle g(H5Gopen2(file_.get(), group_path.c_str(), H5P_DEFAULT));
+  if (g.valid() && hdf5::has_link(g.get(), "dissipated")) return {};
+  return "each grain's dissipated energy, which a run over several MPI ranks does not keep (no energy ledger): run it on one "
+         "rank for this view";
+}
+
 std::string Hdf5ArchiveSource::scene_text() const {
   const hdf5::ConcurrentUse use;
   hdf5::QuietErrors quiet;

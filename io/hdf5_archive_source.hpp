@@ -24,6 +24,8 @@ class Hdf5ArchiveSource : public SnapshotSource {
   // archive written without them (RunInfo::derived was null), and derived() then throws.
   bool has_derived() const override;
   DerivedParameters derived() const override;
+  // A run over several MPI ranks keeps no energy ledger: its frames have no 'dissipated'.
+  std::string missing(const SnapshotFields& needed) const override;
 
  private:
   std::string path_;

@@ -71,6 +71,7 @@ struct CheckpointState {
     double slow_since = -1;           // s after launch the intruder has been slow since (-1: not slow)
     double energy_initial = 0;        // J, the ledger's total at the launch
     double surface_height = 0;        // m, the intruder's bottom at first touch (the penetration depth's zero)
+    bool ledger_kept = true;          // false: a run begun over several MPI ranks, which keeps no energy ledger wherever it goes on
     std::vector<std::int64_t> sink_marks;  // per sink of the scene (scene_sinks order): SnapshotSink::checkpoint()
   } run;
 

@@ -1,6 +1,7 @@
 #include "sim/decomposed_engine.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -56,28 +57,58 @@ class DecomposedEngine final : public Engine {
   }
 
   void snapshot(const SnapshotFields& fields, Snapshot& out) const override {
-    inner_->snapshot(fields, out);  // this rank's owned grains, then the intruder
+    inner_->snapshot(fields, out);  // this rank's grains, owned and ghosts, then the intruder
     const std::size_t rows = out.id.size();
-    const std::vector<std::uint8_t> keep = without_intruder(rows, [&](std::size_t k) { return out.kind[k] == ParticleKind::grain; });
-    gather(out.id, 1, rows, keep);
-    gather(out.kind, 1, rows, keep);
-    gather(out.radius, 1, rows, keep);
-    gather(out.mass, 1, rows, keep);
-    gather(out.position, 3, rows, keep);
-    if (fields.velocities) gather(out.velocity, 3, rows, keep);
-    if (fields.spins) gather(out.omega, 3, rows, keep);
-    if (fields.displacements) gather(out.displacement, 3, rows, keep);
-    if (fields.dissipation) gather(out.dissipated, 1, rows, keep);
+    // the contacts by their particles' ids (the wall as kWallId), before the rows go
+    const std::size_t contacts = out.contact_i.size();
+    std::vector<std::int64_t> ci(contacts), cj(contacts);
+    for (std::size_t c = 0; c < contacts; ++c) {
+      ci[c] = out.id[static_cast<std::size_t>(out.contact_i[c])];
+      cj[c] = out.contact_j[c] == kWallIndex ? kWallId : out.id[static_cast<std::size_t>(out.contact_j[c])];
+    }
+    // the owned grains of every rank, the intruder (which every rank holds) from rank 0's
+    const std::vector<std::uint8_t>& owned = halo_->owned();
+    std::vector<std::uint8_t> keep(rows);
+    for (std::size_t k = 0; k < rows; ++k) keep[k] = k < owned.size() ? owned[k] : rank_ == 0;
+    // (a field not asked for is empty on every rank, and stays so)
+    particle_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, rows, keep); });
     const std::vector<std::size_t> order = by_id(out.id, out.kind);
-    reorder(out.id, 1, order);
-    reorder(out.kind, 1, order);
-    reorder(out.radius, 1, order);
-    reorder(out.mass, 1, order);
-    reorder(out.position, 3, order);
-    reorder(out.velocity, 3, order);
-    reorder(out.omega, 3, order);
-    reorder(out.displacement, 3, order);
-    reorder(out.dissipated, 1, order);
+    particle_fields(out, [&](auto& v, std::size_t stride) { reorder(v, stride, order); });
+    if (!fields.contacts) return;
+    // each contact comes from one rank (the one owning the grain it acts on)
+    const std::vector<std::uint8_t> all;
+    gather(ci, 1, contacts, all);
+    gather(cj, 1, contacts, all);
+    contact_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, contacts, all); });
+    // ids to the gathered rows (the grains sorted by id, the intruder after them)
+    const std::size_t grains = static_cast<std::size_t>(
+        std::partition_point(out.kind.begin(), out.kind.end(), [](ParticleKind k) { return k == ParticleKind::grain; }) -
+        out.kind.begin());
+    const auto row_of = [&](std::int64_t id) -> std::int32_t {
+      if (id == kWallId) return kWallIndex;
+      const auto it = std::lower_bound(out.id.begin(), out.id.begin() + static_cast<std::ptrdiff_t>(grains), id);
+      if (it != out.id.begin() + static_cast<std::ptrdiff_t>(grains) && *it == id) return static_cast<std::int32_t>(it - out.id.begin());
+      for (std::size_t k = grains; k < out.id.size(); ++k)
+        if (out.id[k] == id) return static_cast<std::int32_t>(k);
+      throw std::logic_error("a gathered contact names a particle no rank owns");
+    };
+    out.contact_i.resize(ci.size());
+    out.contact_j.resize(ci.size());
+    for (std::size_t c = 0; c < ci.size(); ++c) {
+      out.contact_i[c] = row_of(ci[c]);
+      out.contact_j[c] = row_of(cj[c]);
+    }
+    // in an order of their particles, whatever the number of ranks (the wall last)
+    const auto key = [&](std::size_t c) {
+      const auto j = out.contact_j[c];
+      return std::make_pair(out.contact_i[c], j == kWallIndex ? std::numeric_limits<std::int32_t>::max() : j);
+    };
+    std::vector<std::size_t> by_pair(ci.size());
+    std::iota(by_pair.begin(), by_pair.end(), 0);
+    std::sort(by_pair.begin(), by_pair.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    reorder(out.contact_i, 1, by_pair);
+    reorder(out.contact_j, 1, by_pair);
+    contact_fields(out, [&](auto& v, std::size_t stride) { reorder(v, stride, by_pair); });
   }
 
   EnergyLedger energy() const override {
@@ -200,6 +231,18 @@ class DecomposedEngine final : public Engine {
   void set_halo(GrainHaloBase*) override { throw std::logic_error("a decomposed engine is decomposed once"); }
 
  private:
+  // A snapshot's per-particle and per-contact arrays (but the contacts' particles), with
+  // their values per row.
+  template <class F>
+  static void particle_fields(Snapshot& s, F&& f) {
+    f(s.id, 1); f(s.kind, 1); f(s.radius, 1); f(s.mass, 1); f(s.position, 3);
+    f(s.velocity, 3); f(s.omega, 3); f(s.displacement, 3); f(s.dissipated, 1);
+  }
+  template <class F>
+  static void contact_fields(Snapshot& s, F&& f) {
+    f(s.force_normal, 3); f(s.force_tangential, 3); f(s.overlap, 1); f(s.sliding, 1);
+  }
+  static constexpr std::int64_t kWallId = std::numeric_limits<std::int64_t>::min();  // a contact's partner: the wall
   // The mask of a rank's rows to gather: every rank's grains, the intruder (which every rank
   // holds) from rank 0's rows only.
   template <class IsGrain>

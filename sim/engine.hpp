@@ -48,6 +48,9 @@ class Engine {
   virtual int dimension() const = 0;
   virtual std::size_t particle_count() const = 0;  // grains + intruder
 
+  // The particles and the fields asked for (dissipated only while the energy ledger is
+  // kept). Under a halo (set_halo): every grain the rank holds, owned and ghosts
+  // (GrainHalo::owned() tells which), then the intruder, and the contacts of its owned grains.
   virtual void snapshot(const SnapshotFields& fields, Snapshot& out) const = 0;
   virtual EnergyLedger energy() const = 0;
   virtual BodyState intruder() const = 0;
@@ -95,8 +98,9 @@ class Engine {
   // engine keeps the grains the halo gives it, integrates them all but reads the ghosts'
   // state from their owners every step, and sums the intruder's and the wall's forces over
   // the owned grains of every rank. Call before setup(), with the same particles on every
-  // rank; checkpoint() then holds this rank's owned grains. Not with the energy ledger,
-  // FIRE or held grains (their sums over all grains are not distributed).
+  // rank; checkpoint() then holds this rank's owned grains, snapshot() its owned grains and
+  // ghosts. Not with the energy ledger, FIRE or held grains (their sums over all grains are
+  // not distributed).
   virtual void set_halo(GrainHaloBase* halo) = 0;
 };
 

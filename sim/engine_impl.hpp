@@ -260,7 +260,6 @@ class EngineImpl final : public Engine {
   CheckpointState checkpoint() const override;
   void restore(const CheckpointState& s) override;
   void keep_owned(CheckpointState& s) const;
-  void keep_owned(Snapshot& out) const;
 
  private:
   struct Body {
@@ -2671,8 +2670,6 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
 
 template <int Dim, class Law, bool Friction>
 void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snapshot& out) const {
-  if (halo_ != nullptr && fields.contacts)
-    throw InputError("frames with contacts (force chains) are not built for a run over several MPI ranks; run on one rank");
   const std::size_t np = n_ + (body_.present ? 1 : 0);
   out.dimension = Dim;
   out.step = step_;
@@ -2724,7 +2721,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     fill3(out.displacement, [&](int d, std::size_t i) { return unwrapped(d, i) - g_.xref[d][i]; },
           [&](int d) { return body_.x[d] - body_.xref[d]; }, Dim);
   else out.displacement.clear();
-  if (fields.dissipation) {
+  if (fields.dissipation && ledger_on()) {  // (without the ledger nothing counts it: no field)
     out.dissipated.assign(np, 0.0);
     const bool pending = pair_damping_pending();
     for (std::size_t i = 0; i < n_; ++i) out.dissipated[i] = g_.dissipated[i] + (pending ? pending_pair_damping(i) : 0.0);
@@ -2733,10 +2730,10 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
 
   out.contact_i.clear(); out.contact_j.clear(); out.force_normal.clear(); out.force_tangential.clear();
   out.overlap.clear(); out.sliding.clear();
-  if (!fields.contacts) {
-    if (halo_ != nullptr) keep_owned(out);  // (frames with contacts over ranks: refused above)
-    return;
-  }
+  if (!fields.contacts) return;
+  // over several ranks each contact once, from the rank owning the grain it acts on (the
+  // earlier of a pair in the global order, whose row lists it on every rank holding both)
+  const std::uint8_t* owned = halo_ != nullptr ? halo_->owned().data() : nullptr;
   auto push = [&](std::int32_t a, std::int32_t b, const double* del, const double* f, double overlap, bool slid) {
     double rsq = rsq_of(del);
     double fdot = 0;
@@ -2752,6 +2749,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     out.sliding.push_back(slid ? 1 : 0);
   };
   for (std::size_t i = 0; i < n_; ++i) {
+    if (owned != nullptr && !owned[i]) continue;
     for (std::size_t e : row_entries(i)) {
       if (!touching_[e]) continue;
       const Index j = nbr_j_[e];
@@ -2767,6 +2765,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e) {
     if (!body_contacts_.touching[e]) continue;
     const std::uint32_t i = body_contacts_.grain[e];
+    if (owned != nullptr && !owned[i]) continue;
     double del[Dim];
     for (int d = 0; d < Dim; ++d)
       del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
@@ -2777,6 +2776,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   for (std::size_t e = 0; e < wall_contacts_.grain.size(); ++e) {
     if (!wall_contacts_.touching[e] || wall_contacts_.wall[e] != 0) continue;
     const std::uint32_t i = wall_contacts_.grain[e];
+    if (owned != nullptr && !owned[i]) continue;
     double del[Dim] = {};
     del[V] = g_.x[V][i] - lo_[V];
     double ov = g_.radius[i] - del[V];
@@ -2858,16 +2858,6 @@ CheckpointState EngineImpl<Dim, Law, Friction>::checkpoint() const {
   if constexpr (Friction)
     if (ledger_on()) s.ledger.insert(s.ledger.end(), {l.dissipated_sliding, spring_absorbed_, sliding_offset_});
   return s;
-}
-
-// Over several ranks: the rank's owned grains and the intruder of a snapshot.
-template <int Dim, class Law, bool Friction>
-void EngineImpl<Dim, Law, Friction>::keep_owned(Snapshot& out) const {
-  const std::vector<std::uint8_t>& owned = halo_->owned();  // (the intruder, after the grains, stays)
-  const std::size_t rows = out.id.size();
-  keep_rows(out.kind, 1, rows, owned); keep_rows(out.radius, 1, rows, owned); keep_rows(out.mass, 1, rows, owned);
-  keep_rows(out.dissipated, 1, rows, owned); keep_rows(out.position, 3, rows, owned); keep_rows(out.velocity, 3, rows, owned);
-  keep_rows(out.omega, 3, rows, owned); keep_rows(out.displacement, 3, rows, owned); keep_rows(out.id, 1, rows, owned);
 }
 
 // Over several ranks: only the rank's owned grains, and the histories of their contacts.

@@ -26,7 +26,7 @@ add_subdirectory(io)
 
 add_executable(test_app app/sweep_test.cpp app/run_guard_test.cpp app/prepare_test.cpp app/interrupt_test.cpp app/rerun_test.cpp app/resume_test.cpp
   app/mpi_ranks_test.cpp)
-target_link_libraries(test_app PRIVATE GTest::gtest_main)
+target_link_libraries(test_app PRIVATE crater_io GTest::gtest_main)
 target_compile_definitions(test_app PRIVATE CRATER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRATER_BINARY="$<TARGET_FILE:crater>"
   CRATER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_app crater)

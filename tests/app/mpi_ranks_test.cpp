@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +14,14 @@
 #include <string>
 #include <vector>
 
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include "io/hdf5_archive_source.hpp"
 #include "tests/read_text.hpp"
+#include "tests/render/ffprobe.hpp"
 
 namespace fs = std::filesystem;
 using crater::test::read_text;
@@ -90,6 +99,47 @@ TEST(MpiRanks, SweepOverTwoAndThreeRanksGivesTheOneProcessFiles) {
     EXPECT_NE(log.find("(rank " + std::to_string(ranks - 1) + ")"), std::string::npos) << log;
     EXPECT_FALSE(fs::exists(out / "bed_for_ranks.h5")) << "the bed handed to the ranks is removed once read";
   }
+}
+
+TEST(MpiRanks, SweepWithTwoRanksPerImpactGivesTheOneProcessFiles) {
+  // four ranks in two groups of two, each impact shared among the ranks of its group
+  // (bitwise one rank's run, without energy.csv)
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_sweep_groups_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scene = std::string(CRATER_SOURCE_DIR) + "/tests/data/sweep_small_2d.toml";
+  auto sweep = [&](const std::string& launcher, const std::string& name, const std::string& options) {
+    return run(launcher + "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' " + CRATER_BINARY + " sweep " + scene +
+               " --v0-over-va 0.008,0.03,0.06 -o '" + (dir / name).string() + "' " + options + " > '" + (dir / (name + ".txt")).string() +
+               "' 2>&1");
+  };
+  ASSERT_EQ(sweep("OMP_NUM_THREADS=1 ", "one", ""), 0) << read_text(dir / "one.txt");
+  ASSERT_EQ(sweep(mpirun(4), "groups", "--ranks-per-impact 2"), 0) << read_text(dir / "groups.txt");
+  EXPECT_EQ(without_column(read_text(dir / "groups/sweep.csv"), "run_time"), without_column(read_text(dir / "one/sweep.csv"), "run_time"));
+  for (const char* sub : kSpeeds) {
+    for (const char* file : {"intruder.csv", "wall.csv"}) {
+      const std::string mine = read_text(dir / "groups" / sub / file);
+      EXPECT_FALSE(mine.empty()) << sub << "/" << file;
+      EXPECT_TRUE(mine == read_text(dir / "one" / sub / file)) << sub << "/" << file << " differs from one process's";
+    }
+    EXPECT_FALSE(fs::exists(dir / "groups" / sub / "energy.csv"));
+    EXPECT_NE(read_text(dir / "groups" / sub / "scene.toml").find("energy_csv = false"), std::string::npos);
+  }
+  const std::string log = read_text(dir / "groups/log.txt");
+  EXPECT_NE(log.find("over 2 groups of 2 MPI ranks"), std::string::npos) << log;
+  EXPECT_NE(log.find("(ranks 2-3)"), std::string::npos) << "the second group ran one:\n" << log;
+  EXPECT_NE(read_text(dir / "groups" / kSpeeds[1] / "log.txt").find("ranks            2 MPI ranks (ranks 2-3 of the sweep)"),
+            std::string::npos);
+  // a rank count the groups do not divide, and a resume in the other mode, are refused
+  EXPECT_EQ(sweep(mpirun(3), "three", "--ranks-per-impact 2"), 2);
+  EXPECT_NE(read_text(dir / "three.txt").find("mpirun started 3 ranks, which 2 does not divide"), std::string::npos)
+      << read_text(dir / "three.txt");
+  EXPECT_FALSE(fs::exists(dir / "three"));
+  fs::remove(dir / "one" / kSpeeds[2] / "summary.csv");  // (a run left to resume)
+  EXPECT_EQ(run(mpirun(2) + CRATER_BINARY + " sweep --resume '" + (dir / "one").string() + "' --ranks-per-impact 2 > '" +
+                (dir / "resume.txt").string() + "' 2>&1"),
+            2);
+  EXPECT_NE(read_text(dir / "resume.txt").find("resume it without --ranks-per-impact"), std::string::npos) << read_text(dir / "resume.txt");
 }
 
 TEST(MpiRanks, PrepareSeedsOverTwoRanksGivesTheOneProcessBeds) {
@@ -185,16 +235,103 @@ TEST(MpiRanks, ARunStoppedOnSomeRanksResumesOnOthersAsNeverStopped) {
   }
 }
 
-TEST(MpiRanks, OutputsNotBuiltOverRanksAreRefusedByTheirKey) {
+TEST(MpiRanks, OneRunOverTwoRanksWritesItsFramesAndVideosOnce) {
+  // run.h5, vtu/ and an in-situ video written by rank 0 from the frames gathered from every
+  // rank: the frames are one rank's (by id, and the contacts as a set), without the
+  // dissipated energy (no energy ledger over ranks)
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_frames_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scene = small_scene(dir, "hdf5_interval = 400\nvtu_interval = 1200\nenergy_csv = false",
+                                     "\n[[video]]\nview = \"force-chains\"\ninterval = 1200\nwidth = 160\nheight = 96\n");
+  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
+  auto crater_run = [&](const std::string& launcher, const std::string& name) {
+    return run(launcher + cache + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / name).string() + "' -q > '" +
+               (dir / (name + ".txt")).string() + "' 2>&1");
+  };
+  ASSERT_EQ(crater_run("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
+  ASSERT_EQ(crater_run(mpirun(2), "two"), 0) << read_text(dir / "two.txt");
+  EXPECT_EQ(read_text(dir / "two" / "intruder.csv"), read_text(dir / "one" / "intruder.csv"));
+  const crater::Hdf5ArchiveSource one((dir / "one" / "run.h5").string()), two((dir / "two" / "run.h5").string());
+  ASSERT_EQ(two.frame_count(), one.frame_count());
+  ASSERT_GT(one.frame_count(), 3u);
+  crater::SnapshotFields dissipation;
+  dissipation.dissipation = true;
+  EXPECT_TRUE(one.missing(dissipation).empty());
+  EXPECT_NE(two.missing(dissipation).find("several MPI ranks"), std::string::npos) << two.missing(dissipation);
+  std::size_t intruder_contacts = 0;
+  for (std::size_t f = 0; f < one.frame_count(); ++f) {
+    const crater::Snapshot a = one.read(f), b = two.read(f);
+    ASSERT_EQ(b.step, a.step);
+    ASSERT_EQ(b.particle_count(), a.particle_count());
+    EXPECT_FALSE(a.dissipated.empty());
+    EXPECT_TRUE(b.dissipated.empty()) << "no ledger over ranks: no dissipated energy";
+    // particles by id: the same bits
+    std::map<std::int64_t, std::size_t> at;
+    for (std::size_t k = 0; k < a.particle_count(); ++k) at[a.id[k]] = k;
+    int differ = 0;
+    for (std::size_t k = 0; k < b.particle_count(); ++k)
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t j = at.at(b.id[k]);
+        differ += a.position[3 * j + d] != b.position[3 * k + d] || a.velocity[3 * j + d] != b.velocity[3 * k + d] ||
+                  a.displacement[3 * j + d] != b.displacement[3 * k + d];
+      }
+    EXPECT_EQ(differ, 0) << "frame " << f;
+    // contacts by the ids of their particles (the wall as -1): the same set, the same forces
+    const auto contacts = [](const crater::Snapshot& s) {
+      std::map<std::pair<std::int64_t, std::int64_t>, std::array<double, 4>> out;
+      for (std::size_t c = 0; c < s.contact_count(); ++c) {
+        const std::int64_t j = s.contact_j[c] < 0 ? -1 : s.id[static_cast<std::size_t>(s.contact_j[c])];
+        out[{s.id[static_cast<std::size_t>(s.contact_i[c])], j}] = {s.force_normal[3 * c], s.force_normal[3 * c + 1],
+                                                                    s.force_tangential[3 * c], s.overlap[c]};
+      }
+      return out;
+    };
+    const auto ca = contacts(a), cb = contacts(b);
+    EXPECT_EQ(cb.size(), b.contact_count()) << "each contact once";
+    EXPECT_TRUE(ca == cb) << "frame " << f << ": " << ca.size() << " and " << cb.size() << " contacts";
+    for (std::size_t c = 0; c < a.contact_count(); ++c) intruder_contacts += a.kind[static_cast<std::size_t>(std::max(0, a.contact_j[c]))] != crater::ParticleKind::grain;
+  }
+  EXPECT_GT(intruder_contacts, 0u) << "frames with the intruder's contacts";
+  // vtu/: the same frames; the video: its frames
+  std::map<std::string, std::vector<fs::path>> vtu;
+  for (const char* name : {"one", "two"}) {
+    for (const auto& entry : fs::directory_iterator(dir / name / "vtu"))
+      if (entry.path().extension() == ".vtu") vtu[name].push_back(entry.path());
+    std::sort(vtu[name].begin(), vtu[name].end());
+  }
+  ASSERT_EQ(vtu["two"].size(), vtu["one"].size());
+  ASSERT_GT(vtu["one"].size(), 2u);
+  const auto grid = [](const fs::path& path) {  // read back by VTK's own reader
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    return vtkSmartPointer<vtkUnstructuredGrid>(reader->GetOutput());
+  };
+  for (std::size_t f = 0; f < vtu["one"].size(); ++f) {
+    const auto a = grid(vtu["one"][f]), b = grid(vtu["two"][f]);
+    EXPECT_GT(a->GetNumberOfPoints(), 0);
+    EXPECT_EQ(b->GetNumberOfPoints(), a->GetNumberOfPoints()) << vtu["two"][f];
+    EXPECT_EQ(b->GetNumberOfCells(), a->GetNumberOfCells()) << vtu["two"][f];
+  }
+  const auto video_one = crater::test::ffprobe((dir / "one" / "videos" / "force-chains.mp4").string());
+  const auto video_two = crater::test::ffprobe((dir / "two" / "videos" / "force-chains.mp4").string());
+  ASSERT_TRUE(video_one.count("nb_read_frames")) << "ffprobe of the one-rank video";
+  EXPECT_EQ(video_two.count("nb_read_frames") ? video_two.at("nb_read_frames") : "none", video_one.at("nb_read_frames"));
+  const std::string log = read_text(dir / "two" / "log.txt");
+  EXPECT_NE(log.find("frames           without the dissipated energy"), std::string::npos) << log;
+}
+
+TEST(MpiRanks, AVideoOfTheDissipatedEnergyOverRanksIsRefusedByItsKey) {
   const fs::path dir = fs::temp_directory_path() / "crater_mpi_run_refused_test";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path scene = small_scene(dir, "vtu_interval = 100");
+  const fs::path scene = small_scene(dir, "", "\n[[video]]\nview = \"quantity\"\nquantity = \"dissipated\"\n");
   const std::string cmd = mpirun(2) + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / "run").string() + "' > '" +
                           (dir / "out.txt").string() + "' 2>&1";
   EXPECT_EQ(run(cmd), 2);
   const std::string out = read_text(dir / "out.txt");
-  EXPECT_NE(out.find("[output] vtu_interval"), std::string::npos) << out;
+  EXPECT_NE(out.find("[video] quantity"), std::string::npos) << out;
   EXPECT_NE(out.find("not built for a run over several MPI ranks"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(dir / "run")) << "nothing written";
 }

@@ -185,8 +185,18 @@ TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
   auto inner = make_engine(2, ContactLaw::hooke, true, cfg, p);
   inner->setup();
   auto many = decompose(std::move(inner), cfg, MPI_COMM_WORLD);  // after set-up, as crater run does
-  one->advance(1200);
-  many->advance(1200);
+  one->advance(2700);
+  many->advance(2700);
+  // and an intruder pressed into the bed: its contacts are every rank's
+  Snapshot before;
+  one->snapshot(SnapshotFields{}, before);
+  double top = 0;
+  for (std::size_t k = 0; k < before.particle_count(); ++k) top = std::max(top, before.position[3 * k + 1] + before.radius[k]);
+  const std::array<double, 3> x{cols * 0.15, top + 0.55, 0.0}, v{0.0, -5.0, 0.0};
+  for (Engine* e : {one.get(), many.get()}) e->add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
+  for (int chunk = 0; chunk < 60 && one->intruder().force[1] == 0.0; ++chunk)  // (the same steps on every rank)
+    for (Engine* e : {one.get(), many.get()}) e->advance(50);
+  ASSERT_GT(one->intruder().force[1], 0.0) << "the intruder in the bed";
   EXPECT_EQ(many->particle_count(), one->particle_count());
   SnapshotFields all;
   all.velocities = all.spins = true;
@@ -205,6 +215,37 @@ TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
   }
   EXPECT_EQ(differ, 0);
   EXPECT_TRUE(std::is_sorted(b.id.begin(), b.id.end()));
+  // the contacts (force chains): each once, with one rank's forces to the bit
+  SnapshotFields chains;
+  chains.contacts = true;
+  Snapshot ca_frame, cb_frame;
+  one->snapshot(chains, ca_frame);
+  many->snapshot(chains, cb_frame);
+  const auto contacts_by_ids = [](const Snapshot& s) {
+    std::map<std::pair<std::int64_t, std::int64_t>, std::vector<double>> out;
+    for (std::size_t c = 0; c < s.contact_count(); ++c) {
+      const std::int64_t j = s.contact_j[c] == kWallIndex ? -1 : s.id[static_cast<std::size_t>(s.contact_j[c])];
+      std::vector<double> v(s.force_normal.begin() + 3 * c, s.force_normal.begin() + 3 * c + 3);
+      v.insert(v.end(), s.force_tangential.begin() + 3 * c, s.force_tangential.begin() + 3 * c + 3);
+      v.push_back(s.overlap[c]);
+      v.push_back(s.sliding[c]);
+      EXPECT_TRUE(out.emplace(std::make_pair(s.id[static_cast<std::size_t>(s.contact_i[c])], j), v).second) << "a contact twice";
+    }
+    return out;
+  };
+  const auto one_contacts = contacts_by_ids(ca_frame), many_contacts = contacts_by_ids(cb_frame);
+  EXPECT_GT(one_contacts.size(), 100u);
+  const std::int64_t body = ca_frame.id.back(), wall = -1;
+  EXPECT_GT(std::count_if(one_contacts.begin(), one_contacts.end(), [&](const auto& c) { return c.first.second == body; }), 0);
+  EXPECT_GT(std::count_if(one_contacts.begin(), one_contacts.end(), [&](const auto& c) { return c.first.second == wall; }), 0);
+  EXPECT_EQ(many_contacts.size(), one_contacts.size());
+  int contacts_differ = 0;
+  for (const auto& [pair, v] : one_contacts) {
+    const auto it = many_contacts.find(pair);
+    if (it == many_contacts.end()) { ++contacts_differ; continue; }
+    for (std::size_t k = 0; k < v.size(); ++k) contacts_differ += !same_bits(v[k], it->second[k]);
+  }
+  EXPECT_EQ(contacts_differ, 0);
   const CheckpointState ca = one->checkpoint(), cb = many->checkpoint();
   EXPECT_EQ(cb.id.size(), ca.id.size());
   EXPECT_EQ(cb.list_position.size(), ca.list_position.size());
