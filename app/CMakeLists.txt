@@ -12,6 +12,8 @@ add_executable(crater
   cmd_analyze.cpp
   run_sinks.cpp
   frame_peers.cpp
+  decomposed_start.cpp
+  memory_log.cpp
   binary_identity.cpp
   run_resume.cpp
   mpi_ranks.cpp

@@ -17,6 +17,11 @@ std::string bed_cache_dir() {
   return "/tmp/crater-beds";
 }
 
+std::string bed_checkpoint_path(const Scene& s, const DerivedParameters& p) {
+  if (s.bed.source == BedSource::pour || s.bed.source == BedSource::pack) return bed_cache_dir() + "/" + bed_hash(s, p) + ".h5";
+  return s.bed.file;
+}
+
 std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log, bool ledger) {
   ledger = ledger && scene_needs_ledger(s);
   const std::string hash = bed_hash(s, p);
@@ -27,9 +32,8 @@ std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, R
     e->setup();
     return e;
   }
-  std::string path = s.bed.file;
+  const std::string path = bed_checkpoint_path(s, p);
   if (s.bed.source == BedSource::pour || s.bed.source == BedSource::pack) {
-    path = bed_cache_dir() + "/" + hash + ".h5";
     if (!std::filesystem::exists(path)) {
       log.printf("bed: not in the cache (%s); preparing it", path.c_str());
       BedReport rep;

@@ -13,6 +13,8 @@
 namespace crater {
 
 std::string bed_cache_dir();
+// The checkpoint a scene's bed is read from: its file, or its place in the bed cache (pour, pack).
+std::string bed_checkpoint_path(const Scene& scene, const DerivedParameters& p);
 // Returns an engine holding the bed, ready to advance (forces computed), keeping the energy
 // ledger if the scene's outputs need it (scene_needs_ledger) and `ledger` allows it (a run
 // over several MPI ranks keeps none).

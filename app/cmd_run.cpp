@@ -15,9 +15,10 @@
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "app/frame_peers.hpp"
+#include "app/memory_log.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
-#include "sim/decomposed_engine.hpp"
+#include "app/decomposed_start.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/impact_run.hpp"
 #include "sim/run_setup.hpp"
@@ -114,6 +115,7 @@ int resume_run(const RunArgs& a) {
   log_resumed(log, dir, checkpoint);
   try {
     run_impact(scene, p, *engine, dir, std::move(sinks), log, &checkpoint.run);
+    log_memory(log, engine->particle_count(), MPI_COMM_NULL);
   } catch (const RunError& e) {
     std::fprintf(stderr, "crater run: %s\n", e.what());
     return kExitRunFailed;
@@ -164,9 +166,9 @@ int decomposed_run(const RunArgs& a) {
     log.line("frames           without the dissipated energy: the energy ledger is not built for a run over several MPI ranks");
   std::unique_ptr<Engine> engine;
   if (resuming) {
-    engine = decompose(restored_scene_engine(scene, p, checkpoint, false), engine_config(scene, p), MPI_COMM_WORLD);
+    engine = decomposed_restore(scene, p, checkpoint, MPI_COMM_WORLD);
   } else {
-    // the bed: rank 0 prepares it if it is not cached, then every rank reads it
+    // the bed: rank 0 prepares it if it is not cached, then every rank reads it and keeps its share
     int status = kExitOk;
     if (root) {
       try {
@@ -180,11 +182,12 @@ int decomposed_run(const RunArgs& a) {
     status = ranks::broadcast(status);
     if (status != kExitOk) return status;
     RunLog quiet(std::string(), true);
-    engine = decompose(obtain_bed(scene, p, quiet, false), engine_config(scene, p), MPI_COMM_WORLD);
+    engine = decomposed_bed(scene, p, quiet, MPI_COMM_WORLD);
   }
   try {
     run_impact(scene, p, *engine, root ? dir : std::string(), std::move(sinks), log, resuming ? &checkpoint.run : nullptr,
                ranks::size());
+    log_memory(log, engine->particle_count(), MPI_COMM_WORLD);
   } catch (const std::exception& e) {  // (a guard's RunError, or an output failing on rank 0)
     // a guard on one rank: its message, its stop in the run directory, every rank stopped
     if (!root) write_text_file(dir + "/FAILED", std::string(e.what()) + " (rank " + std::to_string(ranks::rank()) + ")\n");
@@ -224,6 +227,7 @@ int cmd_run(const std::vector<std::string>& args) {
   }
   try {
     run_impact(scene, p, *engine, a.dir, std::move(sinks), log);
+    log_memory(log, engine->particle_count(), MPI_COMM_NULL);
   } catch (const RunError& e) {
     std::fprintf(stderr, "crater run: %s\n", e.what());
     return kExitRunFailed;

@@ -24,7 +24,7 @@
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "app/frame_peers.hpp"
-#include "sim/decomposed_engine.hpp"
+#include "app/decomposed_start.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/run_setup.hpp"
 #include "sim/impact_run.hpp"
@@ -153,6 +153,7 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
   };
   // this group's outcomes ("k\n" outcome '\x1e' each) for rank 0, which logs its own group's as they end
   std::string mine;
+  CheckpointState bed_share = w.bed;  // (the same share of it for each run of the group)
   for (std::size_t k = static_cast<std::size_t>(group); k < w.speeds.size(); k += static_cast<std::size_t>(groups)) {
     if (w.state[k].finished()) continue;
     const std::string name = sweep_run_name(w.speeds[k], w.ratio), sub = w.dir + "/" + name;
@@ -185,7 +186,7 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
                        ranks_of(group).c_str(), omp_get_max_threads(), scene.box.width / w.per);
         std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
         if (!leader) sinks = frame_peers(sinks);
-        auto e = decompose(restored_scene_engine(scene, p, checkpoint ? *checkpoint : w.bed, false), engine_config(scene, p), comm);
+        auto e = decomposed_restore(scene, p, checkpoint ? *w.state[k].checkpoint : bed_share, comm);
         result = run_impact(scene, p, *e, leader ? sub : std::string(), std::move(sinks), run_log,
                             checkpoint ? &checkpoint->run : nullptr, w.per);
         w.state[k].checkpoint.reset();

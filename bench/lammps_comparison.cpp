@@ -161,9 +161,14 @@ int main(int argc, char** argv) {
       std::vector<double> secs;
       for (int rep = 0; rep < repeats; ++rep) {
         omp_set_num_threads(decomposed);
-        auto e = make_scene_engine(scene, p, start_read, false);
+        // each rank's share of the start, set up once decomposed, as crater run starts
+        ParticleInit mine = start_read;
+        double rmax = 0;
+        for (std::size_t k = 0; k < mine.size(); ++k)
+          if (mine.kind[k] == ParticleKind::grain) rmax = std::max(rmax, mine.radius[k]);
+        share_of_rank(cfg, rmax, MPI_COMM_WORLD).keep(mine);
+        auto e = decompose(make_scene_engine(scene, cfg, mine), cfg, MPI_COMM_WORLD);
         e->setup();
-        e = decompose(std::move(e), cfg, MPI_COMM_WORLD);
         MPI_Barrier(MPI_COMM_WORLD);
         auto t0 = std::chrono::steady_clock::now();
         e->advance(steps);

@@ -18,6 +18,7 @@ add_library(crater_sim
   interrupt.cpp
   fork_guard.cpp
   csv_series.cpp
+  slab_share.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
 

@@ -80,6 +80,27 @@ struct CheckpointState {
   std::string derived_text;        // the derived parameters as printed
 };
 
+// Calls f(array, values per row) for each of s's arrays with a row per particle (grains,
+// then the intruder), per grain (list_position, sort_cell: for_each_grain_array) and per
+// contact history (for_each_history_array), so that a filter or a reordering of the rows
+// misses none.
+template <class F>
+void for_each_particle_array(CheckpointState& s, F&& f) {
+  const std::size_t dim = static_cast<std::size_t>(s.dimension), spin = s.dimension == 2 ? 1 : 3;
+  f(s.id, 1); f(s.kind, 1); f(s.radius, 1); f(s.mass, 1); f(s.dissipated, 1);
+  f(s.position, dim); f(s.velocity, dim); f(s.force, dim); f(s.reference_position, dim); f(s.image, dim);
+  f(s.omega, spin); f(s.torque, spin);
+}
+template <class F>
+void for_each_grain_array(CheckpointState& s, F&& f) {
+  f(s.list_position, static_cast<std::size_t>(s.dimension));
+  f(s.sort_cell, 1);
+}
+template <class F>
+void for_each_history_array(CheckpointState& s, F&& f) {
+  f(s.history_id_i, 1); f(s.history_id_j, 1); f(s.history_shear, static_cast<std::size_t>(s.dimension));
+}
+
 // Throws InputError naming the file and what is wrong (truncated, not a checkpoint,
 // wrong hash when expected_hash is not empty).
 void write_checkpoint(const std::string& path, const CheckpointState& state);

@@ -34,9 +34,10 @@ class DecomposedEngine final : public Engine {
     MPI_Comm_rank(comm_, &rank_);
     Snapshot all;
     inner_->snapshot(SnapshotFields{}, all);
-    double rmax = 0;
+    double mine = 0, rmax = 0;  // (of every rank's grains: each may hold only its share)
     for (std::size_t k = 0; k < all.particle_count(); ++k)
-      if (all.kind[k] == ParticleKind::grain) rmax = std::max(rmax, all.radius[k]);
+      if (all.kind[k] == ParticleKind::grain) mine = std::max(mine, all.radius[k]);
+    MPI_Allreduce(&mine, &rmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
     lo_ = c.box_lo[0];
     hi_ = c.box_hi[0];
     periodic_ = c.periodic[0];
@@ -168,33 +169,17 @@ class DecomposedEngine final : public Engine {
     // the grains' rows (list positions and keys) and the histories from every rank, whole
     const std::vector<std::uint8_t> all;
     const std::size_t grains = s.sort_cell.size();
-    gather(s.list_position, Dim, grains, all);
-    gather(s.sort_cell, 1, grains, all);
-    gather(s.id, 1, np, keep);
-    gather(s.kind, 1, np, keep);
-    gather(s.radius, 1, np, keep);
-    gather(s.mass, 1, np, keep);
-    gather(s.position, Dim, np, keep);
-    gather(s.velocity, Dim, np, keep);
-    gather(s.force, Dim, np, keep);
-    gather(s.omega, R, np, keep);
-    gather(s.torque, R, np, keep);
-    gather(s.reference_position, Dim, np, keep);
-    gather(s.image, Dim, np, keep);
-    gather(s.dissipated, 1, np, keep);
+    for_each_grain_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, grains, all); });
+    for_each_particle_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, np, keep); });
     // histories: a pair across two ranks comes from both (the same bits), once kept
     const std::size_t histories = s.history_id_i.size();
-    gather(s.history_id_i, 1, histories, all);
-    gather(s.history_id_j, 1, histories, all);
-    gather(s.history_shear, Dim, histories, all);
+    for_each_history_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, histories, all); });
     std::vector<std::size_t> h(s.history_id_i.size());
     std::iota(h.begin(), h.end(), 0);
     const auto pair = [&](std::size_t k) { return std::make_pair(s.history_id_i[k], s.history_id_j[k]); };
     std::stable_sort(h.begin(), h.end(), [&](std::size_t a, std::size_t b) { return pair(a) < pair(b); });
     h.erase(std::unique(h.begin(), h.end(), [&](std::size_t a, std::size_t b) { return pair(a) == pair(b); }), h.end());
-    reorder(s.history_id_i, 1, h);
-    reorder(s.history_id_j, 1, h);
-    reorder(s.history_shear, Dim, h);
+    for_each_history_array(s, [&](auto& v, std::size_t stride) { reorder(v, stride, h); });
     // the grains in one rank's order, (sort cell, id), so that a restart from this state on
     // any number of ranks continues bitwise; the list positions and keys go with them (they
     // are the grains' rows, in order); the intruder last
@@ -205,15 +190,13 @@ class DecomposedEngine final : public Engine {
     std::sort(lists.begin(), lists.end(), [&](std::size_t a, std::size_t b) {
       return in_global_order(s.sort_cell[a], s.id[grain_rows[a]], s.sort_cell[b], s.id[grain_rows[b]]);
     });
-    if (s.list_position.size() == grain_rows.size() * Dim) reorder(s.list_position, Dim, lists);
-    reorder(s.sort_cell, 1, lists);
+    for_each_grain_array(s, [&](auto& v, std::size_t stride) {
+      if (v.size() == grain_rows.size() * stride) reorder(v, stride, lists);
+    });
     std::vector<std::size_t> order;
     for (std::size_t k : lists) order.push_back(grain_rows[k]);
     order.insert(order.end(), body_rows.begin(), body_rows.end());
-    reorder(s.id, 1, order); reorder(s.kind, 1, order); reorder(s.radius, 1, order); reorder(s.mass, 1, order);
-    reorder(s.position, Dim, order); reorder(s.velocity, Dim, order); reorder(s.force, Dim, order);
-    reorder(s.omega, R, order); reorder(s.torque, R, order); reorder(s.reference_position, Dim, order);
-    reorder(s.image, Dim, order); reorder(s.dissipated, 1, order);
+    for_each_particle_array(s, [&](auto& v, std::size_t stride) { reorder(v, stride, order); });
     // the damping records belong to the ledger, which is not kept here
     s.damping_id_i.clear(); s.damping_id_j.clear(); s.damping_pending.clear();
     const OverlapRecord ov = largest_overlap();
@@ -282,6 +265,15 @@ class DecomposedEngine final : public Engine {
 };
 
 }  // namespace
+
+SlabShare share_of_rank(const EngineConfig& c, double max_grain_radius, MPI_Comm comm) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &ranks);
+  double rmax = 0;  // (a rank may hold a share already: its largest grain need not be the run's)
+  MPI_Allreduce(&max_grain_radius, &rmax, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return SlabShare(SlabGeometry{c.box_lo[0], c.box_hi[0], c.periodic[0], ranks}, rank, 2.0 * rmax + c.skin);
+}
 
 std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm) {
   if (engine->dimension() == 2) return std::make_unique<DecomposedEngine<2>>(std::move(engine), config, comm);

@@ -15,11 +15,17 @@
 #include <memory>
 
 #include "sim/engine.hpp"
+#include "sim/slab_share.hpp"
 
 namespace crater {
 
-// `engine`: every grain of the run, set up or restored, the same on every rank; `config`
-// the one it was made with (box, skin).
+// `engine`: every grain of the run, the same on every rank, set up or restored; or this
+// rank's share of them (share_of_rank, sim/slab_share.hpp), restored, or set up after
+// decompose() (its forces need the ghosts); `config` the one it was made with (box, skin).
 std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm);
+
+// This rank's share of a run's grains: those within the decomposition's reach (2 r_max +
+// skin, m) of its slab, r_max the largest of every rank's `max_grain_radius` (collective).
+SlabShare share_of_rank(const EngineConfig& config, double max_grain_radius, MPI_Comm comm);
 
 }  // namespace crater

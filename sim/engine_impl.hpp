@@ -2873,12 +2873,8 @@ void EngineImpl<Dim, Law, Friction>::keep_owned(CheckpointState& s) const {
   const auto mine = [&](std::int64_t id) {
     return (body_.present && id == body_.id) || std::binary_search(owned_ids.begin(), owned_ids.end(), id);
   };
-  const auto filter = [&](auto& v, std::size_t stride, std::size_t rows) { keep_rows(v, stride, rows, keep); };
-  filter(s.id, 1, np); filter(s.kind, 1, np); filter(s.radius, 1, np); filter(s.mass, 1, np); filter(s.dissipated, 1, np);
-  filter(s.position, Dim, np); filter(s.velocity, Dim, np); filter(s.force, Dim, np); filter(s.reference_position, Dim, np);
-  filter(s.image, Dim, np); filter(s.omega, R, np); filter(s.torque, R, np);
-  filter(s.list_position, Dim, n_);
-  filter(s.sort_cell, 1, n_);
+  for_each_particle_array(s, [&](auto& v, std::size_t stride) { keep_rows(v, stride, np, keep); });
+  for_each_grain_array(s, [&](auto& v, std::size_t stride) { keep_rows(v, stride, n_, keep); });
   std::size_t out = 0;
   for (std::size_t k = 0; k < s.history_id_i.size(); ++k) {
     const std::int64_t a = s.history_id_i[k], b = s.history_id_j[k];
@@ -2932,9 +2928,11 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   }
   max_radius_ = 0;
   for (double r : g_.radius) max_radius_ = std::max(max_radius_, r);
-  // until the next sort the order is the saved one: as keys, their places in it (the same
-  // on every rank restoring this state, grain_halo.hpp)
-  for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = i;
+  // until the next sort the order is the saved one: as keys, the state's own (a share of a
+  // run's grains, sim/slab_share.hpp), or their places in it (the same on every rank
+  // restoring this state, grain_halo.hpp)
+  const bool keyed = s.sort_cell.size() == n_;
+  for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = keyed ? s.sort_cell[i] : i;
   step_ = s.step;
   time_ = s.time;
   clock_origin_ = s.step - std::llround(s.time / cfg_.dt);

@@ -19,6 +19,7 @@
 
 #include "sim/grain_halo.hpp"
 #include "sim/mpi_all_gather.hpp"
+#include "sim/slab_geometry.hpp"
 
 namespace crater {
 
@@ -38,8 +39,8 @@ class SlabDecomposition final : public GrainHalo<Dim> {
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
   // The rank owning a grain at x (m), and the distance (m) from x to rank r's slab.
-  int owner_of(double x) const;
-  double distance_to_slab(double x, int r) const;
+  int owner_of(double x) const { return slabs_.owner_of(x); }
+  double distance_to_slab(double x, int r) const { return slabs_.distance_to_slab(x, r); }
   std::size_t ghost_count() const;
   // grains that came to this rank from another one's ownership, over all exchanges
   std::int64_t arrivals() const { return arrivals_; }
@@ -52,16 +53,15 @@ class SlabDecomposition final : public GrainHalo<Dim> {
   static constexpr std::size_t kHistory = 2 + Dim;
   static constexpr std::size_t kGhost = 2 * Dim + R;  // refresh(): x, v, spin
 
-  double wrapped(double x) const;
-  void pack(std::vector<double>& out, const GrainState<Dim>& g, std::size_t i, bool owned) const;
-  // MPI_Alltoallv of one double buffer per rank; returns the received ones, concatenated,
-  // with each source's offset in `from`
-  void all_to_all(const std::vector<std::vector<double>>& out, std::vector<double>& in, std::vector<int>& from);
+  // grain i's record at out (kRecord values)
+  void pack(double* out, const GrainState<Dim>& g, std::size_t i, bool owned) const;
+  // MPI_Alltoallv of `out`, count[r] values for rank r in rank order; returns the received
+  // values, concatenated, with each source's offset in `from`
+  void all_to_all(const std::vector<double>& out, const std::vector<int>& count, std::vector<double>& in, std::vector<int>& from);
 
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
-  double lo_, hi_, len_;
-  bool periodic_;
+  SlabGeometry slabs_;
   double reach_;
   std::vector<std::uint8_t> owned_;
   std::int64_t arrivals_ = 0;
@@ -71,7 +71,8 @@ class SlabDecomposition final : public GrainHalo<Dim> {
   std::vector<std::vector<std::uint32_t>> send_plan_, recv_plan_;
   std::vector<std::vector<double>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
-  std::vector<std::vector<double>> out_grains_, out_histories_;
+  std::vector<double> out_grains_, out_history_flat_;  // exchange(): what travels, in rank order
+  std::vector<std::vector<double>> out_histories_;
   std::vector<double> in_grains_, in_histories_;
   AllGather gather_;                     // gather_shares()
   std::vector<BodyShare> all_shares_;

@@ -103,6 +103,26 @@ Outcome run(ContactLaw law, bool distributed, int steps_before, int steps_after)
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// The values of positions, velocities and spins of the engine's frame that are not the
+// reference frame's to the bit, particle by particle (matched by id).
+int bits_differing(const Engine& e, const Snapshot& reference) {
+  SnapshotFields all;
+  all.velocities = all.spins = true;
+  Snapshot s;
+  e.snapshot(all, s);
+  EXPECT_EQ(s.particle_count(), reference.particle_count());
+  std::map<std::int64_t, std::size_t> at;
+  for (std::size_t k = 0; k < reference.particle_count(); ++k) at[reference.id[k]] = k;
+  int differ = 0;
+  for (std::size_t k = 0; k < s.particle_count(); ++k) {
+    const std::size_t j = at.at(s.id[k]);
+    for (int d = 0; d < 3; ++d)
+      differ += !same_bits(s.position[3 * k + d], reference.position[3 * j + d]) ||
+                !same_bits(s.velocity[3 * k + d], reference.velocity[3 * j + d]) || !same_bits(s.omega[3 * k + d], reference.omega[3 * j + d]);
+  }
+  return differ;
+}
+
 template <int Dim>
 void expect_same_as_one_rank(ContactLaw law) {
   int ranks = 1, rank = 0;
@@ -291,21 +311,9 @@ TEST(SlabDecomposition, CheckpointRestartsOnAnyRankCount) {
   SnapshotFields all;
   all.velocities = all.spins = true;
   one->snapshot(all, reference);
-  std::map<std::int64_t, std::size_t> at;
-  for (std::size_t k = 0; k < reference.particle_count(); ++k) at[reference.id[k]] = k;
   const auto differing = [&](Engine& e) {
     e.advance(1200);
-    Snapshot s;
-    e.snapshot(all, s);
-    EXPECT_EQ(s.particle_count(), reference.particle_count());
-    int differ = 0;
-    for (std::size_t k = 0; k < s.particle_count(); ++k) {
-      const std::size_t j = at.at(s.id[k]);
-      for (int d = 0; d < 3; ++d)
-        differ += !same_bits(s.position[3 * k + d], reference.position[3 * j + d]) ||
-                  !same_bits(s.velocity[3 * k + d], reference.velocity[3 * j + d]) || !same_bits(s.omega[3 * k + d], reference.omega[3 * j + d]);
-    }
-    return differ;
+    return bits_differing(e, reference);
   };
   {  // the ranks' checkpoint on one rank
     auto e = fresh();
@@ -325,3 +333,58 @@ TEST(SlabDecomposition, CheckpointRestartsOnAnyRankCount) {
 }
 
 }  // namespace
+
+// Each rank starting from its share of the grains (sim/slab_share.hpp), set up once
+// decomposed or restored from its share of a checkpoint, runs the run of one rank bitwise:
+// no rank holds the whole run's engine.
+TEST(SlabDecomposition, EachRankStartsFromItsShareAsFromTheWhole) {
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const int cols = 80;
+  EngineConfig cfg;
+  ParticleInit p;
+  drifting_column_2d(cols, cfg, p);
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  const std::array<double, 3> x{cols * 0.15, 18.0, 0.0}, v{0.0, -8.0, 0.0};
+  auto one = make_engine(2, ContactLaw::hooke, true, cfg, p);
+  one->setup();
+  one->advance(1000);
+  one->add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
+  one->advance(300);
+  const CheckpointState mid = one->checkpoint();
+  one->advance(1200);
+  Snapshot reference;
+  SnapshotFields all;
+  all.velocities = all.spins = true;
+  one->snapshot(all, reference);
+  const auto differing = [&](Engine& e) { return bits_differing(e, reference); };
+  const SlabShare share = share_of_rank(cfg, rmax, MPI_COMM_WORLD);
+  {  // from the bed: its share, set up once decomposed
+    ParticleInit mine = p;
+    share.keep(mine);
+    if (ranks > 1) {
+      EXPECT_LT(mine.size(), p.size() * 3 / 4) << "a share, not the whole";
+    }
+    auto e = decompose(make_engine(2, ContactLaw::hooke, true, cfg, mine), cfg, MPI_COMM_WORLD);
+    e->setup();
+    e->advance(1000);
+    e->add_intruder(0.5, sphere_mass(0.5, 32.0), x, v);
+    e->advance(1500);
+    EXPECT_EQ(differing(*e), 0) << "from the bed's share";
+  }
+  {  // from the checkpoint: its share, restored (the grains' keys of the whole run's order kept)
+    CheckpointState mine = mid;
+    mine.sort_cell.clear();  // as read from a file
+    share.keep(mine);
+    if (ranks > 1) {
+      EXPECT_LT(mine.id.size(), mid.id.size() * 3 / 4) << "a share, not the whole";
+    }
+    EXPECT_EQ(mine.sort_cell.size() + 1, mine.id.size());
+    auto r = make_engine(2, ContactLaw::hooke, true, cfg, ParticleInit{});
+    r->restore(mine);
+    auto e = decompose(std::move(r), cfg, MPI_COMM_WORLD);
+    e->advance(1200);
+    EXPECT_EQ(differing(*e), 0) << "from the checkpoint's share";
+  }
+}

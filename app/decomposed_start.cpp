@@ -1,0 +1,49 @@
+#include "app/decomposed_start.hpp"
+
+#include <algorithm>
+
+#include "app/bed_source.hpp"
+#include "sim/bed_hash.hpp"
+#include "sim/decomposed_engine.hpp"
+#include "sim/run_setup.hpp"
+
+namespace crater {
+
+namespace {
+EngineConfig without_ledger(const Scene& s, const DerivedParameters& p) {
+  EngineConfig c = engine_config(s, p);
+  c.ledger = false;
+  return c;
+}
+}  // namespace
+
+std::unique_ptr<Engine> decomposed_bed(const Scene& s, const DerivedParameters& p, RunLog& log, MPI_Comm comm) {
+  if (s.bed.source != BedSource::lammps_data) {
+    CheckpointState state = read_checkpoint(bed_checkpoint_path(s, p), bed_hash(s, p));
+    log.printf("bed: %s (checkpoint, hash %s, %zu particles)", bed_checkpoint_path(s, p).c_str(), bed_hash(s, p).c_str(),
+               state.id.size());
+    return decomposed_restore(s, p, state, comm);
+  }
+  LammpsBed bed = bed_from_lammps_data(s, p);
+  for (const std::string& note : bed.notes) log.line(note);
+  double rmax = 0;
+  for (std::size_t k = 0; k < bed.grains.size(); ++k)
+    if (bed.grains.kind[k] == ParticleKind::grain) rmax = std::max(rmax, bed.grains.radius[k]);
+  const EngineConfig c = without_ledger(s, p);
+  share_of_rank(c, rmax, comm).keep(bed.grains);
+  // set up once decomposed: a grain's first forces need its ghosts
+  auto e = decompose(make_scene_engine(s, c, bed.grains), c, comm);
+  e->setup();
+  return e;
+}
+
+std::unique_ptr<Engine> decomposed_restore(const Scene& s, const DerivedParameters& p, CheckpointState& state, MPI_Comm comm) {
+  double rmax = 0;
+  for (std::size_t k = 0; k < state.id.size(); ++k)
+    if (state.kind[k] == 0) rmax = std::max(rmax, state.radius[k]);
+  const EngineConfig c = without_ledger(s, p);
+  share_of_rank(c, rmax, comm).keep(state);
+  return decompose(restored_scene_engine(s, c, state), c, comm);
+}
+
+}  // namespace crater

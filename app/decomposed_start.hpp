@@ -1,0 +1,25 @@
+#pragma once
+// The engine of a run shared among the ranks of an MPI communicator (sim/decomposed_engine.hpp),
+// each rank starting from its share of the grains (sim/slab_share.hpp): every rank reads
+// the bed or the checkpoint, keeps its share and builds its engine from it, so that no rank
+// holds the engine of the whole run. No energy ledger (not built over ranks).
+#include <mpi.h>
+
+#include <memory>
+
+#include "sim/checkpoint_state.hpp"
+#include "sim/derived_parameters.hpp"
+#include "sim/engine.hpp"
+#include "sim/run_log.hpp"
+#include "sim/scene.hpp"
+
+namespace crater {
+
+// The scene's bed, which must exist (a LAMMPS data file, a checkpoint, or the bed cache's
+// copy of a pour or pack: obtain_bed prepares it), ready to advance.
+std::unique_ptr<Engine> decomposed_bed(const Scene& scene, const DerivedParameters& p, RunLog& log, MPI_Comm comm);
+// A run from its checkpoint (or a bed's), every rank given the whole of it: `state` is left
+// holding this rank's share.
+std::unique_ptr<Engine> decomposed_restore(const Scene& scene, const DerivedParameters& p, CheckpointState& state, MPI_Comm comm);
+
+}  // namespace crater

@@ -1,0 +1,43 @@
+#include "app/memory_log.hpp"
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "sim/resident_memory.hpp"
+
+namespace crater {
+
+void log_memory(RunLog& log, std::size_t particles, MPI_Comm comm) {
+  // what the run holds, not what the allocator kept of what it freed (the whole-run frames
+  // and checkpoints gathered on every rank, the bed as read)
+  malloc_trim(0);
+  const ResidentMemory m = resident_memory();
+  int ranks = 1;
+  std::vector<std::int64_t> all{m.now, m.peak};
+  if (comm != MPI_COMM_NULL) {
+    MPI_Comm_size(comm, &ranks);
+    all.resize(2 * static_cast<std::size_t>(ranks));
+    const std::int64_t mine[2] = {m.now, m.peak};
+    MPI_Gather(mine, 2, MPI_INT64_T, all.data(), 2, MPI_INT64_T, 0, comm);
+  }
+  std::int64_t now_lo = all[0], now_hi = all[0], peak_lo = all[1], peak_hi = all[1], sum = 0;
+  for (int r = 0; r < ranks; ++r) {
+    const std::int64_t now = all[2 * static_cast<std::size_t>(r)], peak = all[2 * static_cast<std::size_t>(r) + 1];
+    now_lo = std::min(now_lo, now); now_hi = std::max(now_hi, now);
+    peak_lo = std::min(peak_lo, peak); peak_hi = std::max(peak_hi, peak);
+    sum += now;
+  }
+  if (m.now == 0) return;  // (no /proc)
+  const double mb = 1024.0 * 1024.0, per = particles > 0 ? static_cast<double>(sum) / static_cast<double>(particles) : 0.0;
+  if (ranks == 1)
+    log.printf("memory           %.0f MB resident at the end, %.0f MB at the peak; %.0f bytes per particle", now_hi / mb,
+               peak_hi / mb, per);
+  else
+    log.printf("memory           per rank %.0f-%.0f MB resident at the end, %.0f-%.0f MB at the peak; %.0f bytes per particle "
+               "over the %d ranks",
+               now_lo / mb, now_hi / mb, peak_lo / mb, peak_hi / mb, per, ranks);
+}
+
+}  // namespace crater

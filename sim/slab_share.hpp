@@ -1,0 +1,34 @@
+#pragma once
+// The part of a run's particles one rank of a slab decomposition starts with
+// (slab_decomposition.hpp): the grains within `reach` (m) of its slab, the ones it will own
+// and the ones it will hold as ghosts, and the intruder, which every rank holds. A rank
+// builds (and sets up) or restores its engine from its share alone, so no rank ever holds the
+// engine of the whole run: every contact of a grain it owns is among its share, so its
+// forces and the histories of its contacts are those of the whole run, and the first
+// exchange of the decomposition sorts out who owns what.
+#include <cstdint>
+#include <vector>
+
+#include "sim/checkpoint_state.hpp"
+#include "sim/particle_init.hpp"
+#include "sim/slab_geometry.hpp"
+
+namespace crater {
+
+class SlabShare {
+ public:
+  SlabShare(const SlabGeometry& slabs, int rank, double reach) : slabs_(slabs), rank_(rank), reach_(reach) {}
+
+  bool holds(double x) const { return slabs_.distance_to_slab(x, rank_) < reach_; }
+  void keep(ParticleInit& bed) const;
+  // Also the grains' keys in the whole run's order (sort_cell: their places in it, if the
+  // state does not hold them), which the share's own places would not be.
+  void keep(CheckpointState& state) const;
+
+ private:
+  SlabGeometry slabs_;
+  int rank_;
+  double reach_;
+};
+
+}  // namespace crater
