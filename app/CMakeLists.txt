@@ -13,7 +13,7 @@ add_executable(crater
   run_sinks.cpp
   frame_peers.cpp
   decomposed_start.cpp
-  memory_log.cpp
+  run_footprint.cpp
   binary_identity.cpp
   run_resume.cpp
   mpi_ranks.cpp

@@ -15,7 +15,7 @@
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "app/frame_peers.hpp"
-#include "app/memory_log.hpp"
+#include "app/run_footprint.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "app/decomposed_start.hpp"
@@ -159,8 +159,9 @@ int decomposed_run(const RunArgs& a) {
   }
   RunLog log(root ? dir + "/log.txt" : std::string(), !root || a.quiet, true);
   if (resuming) log_resumed(log, dir, checkpoint);
-  log.printf("ranks            %d MPI ranks x %d threads: slabs of %.6g m along x (docs/parallel.md)", ranks::size(),
-             omp_get_max_threads(), (scene.box.width) / ranks::size());
+  log.printf("ranks            %d MPI ranks x %d threads: slabs of %.6g m along x, ghosts within %.6g m (D_max + skin) of "
+             "a slab (docs/parallel.md)",
+             ranks::size(), omp_get_max_threads(), scene.box.width / ranks::size(), p.d_max + engine_config(scene, p).skin);
   if (energy) log.line("energy.csv       not written: the energy ledger is not built for a run over several MPI ranks");
   if (scene.output.hdf5_interval > 0 || scene.output.vtu_interval > 0)
     log.line("frames           without the dissipated energy: the energy ledger is not built for a run over several MPI ranks");
@@ -188,6 +189,7 @@ int decomposed_run(const RunArgs& a) {
     run_impact(scene, p, *engine, root ? dir : std::string(), std::move(sinks), log, resuming ? &checkpoint.run : nullptr,
                ranks::size());
     log_memory(log, engine->particle_count(), MPI_COMM_WORLD);
+    log_decomposition(log, *engine);
   } catch (const std::exception& e) {  // (a guard's RunError, or an output failing on rank 0)
     // a guard on one rank: its message, its stop in the run directory, every rank stopped
     if (!root) write_text_file(dir + "/FAILED", std::string(e.what()) + " (rank " + std::to_string(ranks::rank()) + ")\n");

@@ -24,6 +24,7 @@
 #include "app/run_resume.hpp"
 #include "app/run_sinks.hpp"
 #include "app/frame_peers.hpp"
+#include "app/run_footprint.hpp"
 #include "app/decomposed_start.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/run_setup.hpp"
@@ -182,13 +183,17 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
           run_log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(),
                          static_cast<long long>(checkpoint->step), checkpoint->time, crater_binary_identity().c_str());
         else run_log.line(describe(scene, p));
-        run_log.printf("ranks            %d MPI ranks (%s of the sweep) x %d threads: slabs of %.6g m along x", w.per,
-                       ranks_of(group).c_str(), omp_get_max_threads(), scene.box.width / w.per);
+        run_log.printf("ranks            %d MPI ranks (%s of the sweep) x %d threads: slabs of %.6g m along x, ghosts within "
+                       "%.6g m (D_max + skin) of a slab",
+                       w.per, ranks_of(group).c_str(), omp_get_max_threads(), scene.box.width / w.per,
+                       p.d_max + engine_config(scene, p).skin);
         std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
         if (!leader) sinks = frame_peers(sinks);
         auto e = decomposed_restore(scene, p, checkpoint ? *w.state[k].checkpoint : bed_share, comm);
         result = run_impact(scene, p, *e, leader ? sub : std::string(), std::move(sinks), run_log,
                             checkpoint ? &checkpoint->run : nullptr, w.per);
+        log_memory(run_log, e->particle_count(), comm);
+        log_decomposition(run_log, *e);
         w.state[k].checkpoint.reset();
       } catch (const std::exception& ex) {
         // the group's other ranks wait in the step for this one: every rank stops (the run's

@@ -213,6 +213,17 @@ class DecomposedEngine final : public Engine {
   }
   void set_halo(GrainHaloBase*) override { throw std::logic_error("a decomposed engine is decomposed once"); }
 
+  DecompositionCounts counts() const {
+    const std::int64_t ghosts = static_cast<std::int64_t>(halo_->ghost_count());
+    const std::int64_t owned = static_cast<std::int64_t>(halo_->owned().size()) - ghosts;
+    const std::int64_t mine[3] = {owned, ghosts, ghosts * static_cast<std::int64_t>((2 * Dim + R) * sizeof(double))};
+    const std::int64_t low[2] = {-owned, -ghosts};
+    std::int64_t most[3], least[2];
+    MPI_Allreduce(mine, most, 3, MPI_INT64_T, MPI_MAX, comm_);
+    MPI_Allreduce(low, least, 2, MPI_INT64_T, MPI_MAX, comm_);
+    return DecompositionCounts{-least[0], most[0], -least[1], most[1], most[2]};
+  }
+
  private:
   // A snapshot's per-particle and per-contact arrays (but the contacts' particles), with
   // their values per row.
@@ -265,6 +276,12 @@ class DecomposedEngine final : public Engine {
 };
 
 }  // namespace
+
+DecompositionCounts decomposition_counts(const Engine& e) {
+  if (const auto* d2 = dynamic_cast<const DecomposedEngine<2>*>(&e)) return d2->counts();
+  if (const auto* d3 = dynamic_cast<const DecomposedEngine<3>*>(&e)) return d3->counts();
+  throw std::logic_error("decomposition_counts: not a decomposed engine");
+}
 
 SlabShare share_of_rank(const EngineConfig& c, double max_grain_radius, MPI_Comm comm) {
   int rank = 0, ranks = 1;

@@ -24,6 +24,15 @@ namespace crater {
 // decompose() (its forces need the ghosts); `config` the one it was made with (box, skin).
 std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm);
 
+// How the grains of a decomposed engine lie over its ranks (collective): the fewest and most
+// grains a rank owns and holds as ghosts, and the bytes a rank receives in a step's ghost
+// refresh (positions, velocities, spins), at most.
+struct DecompositionCounts {
+  std::int64_t owned_min = 0, owned_max = 0, ghosts_min = 0, ghosts_max = 0;
+  std::int64_t refresh_bytes_max = 0;
+};
+DecompositionCounts decomposition_counts(const Engine& decomposed);
+
 // This rank's share of a run's grains: those within the decomposition's reach (2 r_max +
 // skin, m) of its slab, r_max the largest of every rank's `max_grain_radius` (collective).
 SlabShare share_of_rank(const EngineConfig& config, double max_grain_radius, MPI_Comm comm);

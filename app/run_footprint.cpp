@@ -1,10 +1,11 @@
-#include "app/memory_log.hpp"
+#include "app/run_footprint.hpp"
 
 #include <malloc.h>
 
 #include <algorithm>
 #include <vector>
 
+#include "sim/decomposed_engine.hpp"
 #include "sim/resident_memory.hpp"
 
 namespace crater {
@@ -38,6 +39,14 @@ void log_memory(RunLog& log, std::size_t particles, MPI_Comm comm) {
     log.printf("memory           per rank %.0f-%.0f MB resident at the end, %.0f-%.0f MB at the peak; %.0f bytes per particle "
                "over the %d ranks",
                now_lo / mb, now_hi / mb, peak_lo / mb, peak_hi / mb, per, ranks);
+}
+
+void log_decomposition(RunLog& log, const Engine& decomposed) {
+  const DecompositionCounts c = decomposition_counts(decomposed);
+  log.printf("decomposition    per rank %lld-%lld grains owned, %lld-%lld ghosts at the end; a ghost refresh brings a rank at "
+             "most %.4g kB a step",
+             static_cast<long long>(c.owned_min), static_cast<long long>(c.owned_max), static_cast<long long>(c.ghosts_min),
+             static_cast<long long>(c.ghosts_max), static_cast<double>(c.refresh_bytes_max) / 1024.0);
 }
 
 }  // namespace crater
