@@ -35,8 +35,8 @@ p.add_argument("--alpha", type=float, default=2e-6, help="s, network latency (as
 p.add_argument("--beta", type=float, default=10e9, help="bytes/s, network bandwidth per rank (assumed)")
 p.add_argument("--t-cell", type=float, default=1e-9, help="s per cell and list build (assumed: a few stores)")
 p.add_argument("--steps-per-build", type=float, default=100.0, help="steps between list builds (reference impacts: 81 in 2D, 125 in 3D)")
-p.add_argument("--grain-bytes", type=float, default=1790.0,
-               help="bytes per grain held (3D over 2 ranks: 266-270 MB at the end, less 47 MB of a process with a 240-grain run, over 125000 owned and 4350 ghosts)")
+p.add_argument("--grain-bytes", type=float, default=1800.0,
+               help="bytes per grain held (3D over 2 ranks: 267-271 MB (MiB) at the end, less the 47 MB of a process with a 240-grain run, over 125000 owned and 4350 ghosts)")
 p.add_argument("--read-bytes", type=float, default=390.0,
                help="bytes per grain of the run, the bed as read whole at the start (3D, one rank: 469 MB at the peak, 376 MB at the end, over 250000)")
 a = p.parse_args()
