@@ -72,15 +72,18 @@ class DecomposedEngine final : public Engine {
     std::vector<std::uint8_t> keep(rows);
     for (std::size_t k = 0; k < rows; ++k) keep[k] = k < owned.size() ? owned[k] : rank_ == 0;
     // (a field not asked for is empty on every rank, and stays so)
-    particle_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, rows, keep); });
+    // a frame of positions alone (the intruder's placement, made on every rank) goes to every
+    // rank; one with fields (an output's, which rank 0 writes) to rank 0 alone
+    const bool everywhere = !(fields.velocities || fields.spins || fields.displacements || fields.contacts || fields.dissipation);
+    particle_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, rows, keep, everywhere); });
     const std::vector<std::size_t> order = by_id(out.id, out.kind);
     particle_fields(out, [&](auto& v, std::size_t stride) { reorder(v, stride, order); });
     if (!fields.contacts) return;
     // each contact comes from one rank (the one owning the grain it acts on)
     const std::vector<std::uint8_t> all;
-    gather(ci, 1, contacts, all);
-    gather(cj, 1, contacts, all);
-    contact_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, contacts, all); });
+    gather(ci, 1, contacts, all, everywhere);
+    gather(cj, 1, contacts, all, everywhere);
+    contact_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, contacts, all, everywhere); });
     // ids to the gathered rows (the grains sorted by id, the intruder after them)
     const std::size_t grains = static_cast<std::size_t>(
         std::partition_point(out.kind.begin(), out.kind.end(), [](ParticleKind k) { return k == ParticleKind::grain; }) -
@@ -169,11 +172,13 @@ class DecomposedEngine final : public Engine {
     // the grains' rows (list positions and keys) and the histories from every rank, whole
     const std::vector<std::uint8_t> all;
     const std::size_t grains = s.sort_cell.size();
-    for_each_grain_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, grains, all); });
-    for_each_particle_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, np, keep); });
+    // (on rank 0 alone, which writes it: the whole run's state on every rank would be a rank's
+    // share of memory many times over)
+    for_each_grain_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, grains, all, false); });
+    for_each_particle_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, np, keep, false); });
     // histories: a pair across two ranks comes from both (the same bits), once kept
     const std::size_t histories = s.history_id_i.size();
-    for_each_history_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, histories, all); });
+    for_each_history_array(s, [&](auto& v, std::size_t stride) { gather(v, stride, histories, all, false); });
     std::vector<std::size_t> h(s.history_id_i.size());
     std::iota(h.begin(), h.end(), 0);
     const auto pair = [&](std::size_t k) { return std::make_pair(s.history_id_i[k], s.history_id_j[k]); };
@@ -246,12 +251,15 @@ class DecomposedEngine final : public Engine {
       for (std::size_t k = 0; k < rows; ++k) keep[k] = is_grain(k);
     return keep;
   }
-  // Every rank's kept rows of v (keep_rows), concatenated in rank order, in v.
+  // Every rank's kept rows of v (keep_rows), concatenated in rank order, in v: on every rank,
+  // or on rank 0 alone (v empty elsewhere).
   template <class T>
-  void gather(std::vector<T>& v, std::size_t stride, std::size_t rows, const std::vector<std::uint8_t>& keep) const {
+  void gather(std::vector<T>& v, std::size_t stride, std::size_t rows, const std::vector<std::uint8_t>& keep,
+              bool everywhere = true) const {
     keep_rows(v, stride, rows, keep);
     std::vector<T> all;
-    gather_(v, all);
+    if (everywhere) gather_(v, all);
+    else gather_.at_root(v, all);
     v.swap(all);
   }
 

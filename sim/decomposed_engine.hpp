@@ -6,7 +6,9 @@
 // last) and their contacts (ordered by their two particles), checkpoint() the grains in one
 // rank's order with their histories, the intruder and the wall force are summed over the
 // ranks inside the step, the largest overlap and the grain statistics are reduced;
-// restore() decomposes the restored run afresh. Every rank calls every method in the same
+// restore() decomposes the restored run afresh. A checkpoint, and a frame with any field
+// beyond the positions (an output's), are gathered on rank 0 alone, which writes them (the
+// other ranks get them empty of particles); a frame of positions alone on every rank. Every rank calls every method in the same
 // order (the run loop is the same on all); the trajectory is bitwise the run on one rank.
 // Not built over several ranks: the energy ledger (frames carry no dissipated energy), FIRE
 // and held grains (bed preparation).

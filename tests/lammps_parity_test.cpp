@@ -151,6 +151,9 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
     SnapshotFields all;
     all.velocities = true;
     engine->snapshot(all, s);
+#ifdef CRATER_PARITY_OVER_RANKS
+    if (rank != 0) continue;  // (a frame with velocities is gathered on rank 0, every rank's grains)
+#endif
 
     ASSERT_EQ(s.particle_count(), ref.atoms.size());
     double worst = 0;

@@ -103,13 +103,37 @@ Outcome run(ContactLaw law, bool distributed, int steps_before, int steps_after)
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// A checkpoint gathered on rank 0 (DecomposedEngine::checkpoint), as every rank restores it
+// from the file rank 0 writes: its rows, its histories and what restore() reads besides.
+void broadcast_from_rank_0(CheckpointState& s) {
+  const auto vector = [](auto& v, std::size_t) {
+    long n = static_cast<long>(v.size());
+    MPI_Bcast(&n, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+    v.resize(static_cast<std::size_t>(n));
+    MPI_Bcast(v.data(), static_cast<int>(v.size() * sizeof(v[0])), MPI_BYTE, 0, MPI_COMM_WORLD);
+  };
+  for_each_particle_array(s, vector);
+  for_each_grain_array(s, vector);
+  for_each_history_array(s, vector);
+  vector(s.ledger, 1);
+  double values[5] = {s.time, s.peak_force, s.peak_time, s.lowest, s.overlap_fraction};
+  std::int64_t ints[5] = {s.step, s.overlap_step, s.overlap_id_i, s.overlap_id_j, s.has_records ? 1 : 0};
+  MPI_Bcast(values, 5, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Bcast(ints, 5, MPI_INT64_T, 0, MPI_COMM_WORLD);
+  s.time = values[0]; s.peak_force = values[1]; s.peak_time = values[2]; s.lowest = values[3]; s.overlap_fraction = values[4];
+  s.step = ints[0]; s.overlap_step = ints[1]; s.overlap_id_i = ints[2]; s.overlap_id_j = ints[3]; s.has_records = ints[4] != 0;
+}
+
 // The values of positions, velocities and spins of the engine's frame that are not the
 // reference frame's to the bit, particle by particle (matched by id).
 int bits_differing(const Engine& e, const Snapshot& reference) {
   SnapshotFields all;
   all.velocities = all.spins = true;
   Snapshot s;
-  e.snapshot(all, s);
+  e.snapshot(all, s);  // (a decomposed engine's on rank 0: every rank's grains)
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0 && s.particle_count() == 0) return 0;
   EXPECT_EQ(s.particle_count(), reference.particle_count());
   std::map<std::int64_t, std::size_t> at;
   for (std::size_t k = 0; k < reference.particle_count(); ++k) at[reference.id[k]] = k;
@@ -223,6 +247,19 @@ TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
   Snapshot a, b;
   one->snapshot(all, a);
   many->snapshot(all, b);
+  SnapshotFields chains;
+  chains.contacts = true;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) {  // frames with fields and checkpoints are gathered on rank 0: the same calls here
+    EXPECT_EQ(b.particle_count(), 0u);
+    Snapshot c;
+    many->snapshot(chains, c);
+    EXPECT_EQ(c.contact_count(), 0u);
+    EXPECT_TRUE(many->checkpoint().id.empty());
+    EXPECT_EQ(many->largest_overlap().fraction, one->largest_overlap().fraction);
+    return;
+  }
   ASSERT_EQ(b.particle_count(), a.particle_count());
   std::map<std::int64_t, std::size_t> at;
   for (std::size_t k = 0; k < a.particle_count(); ++k) at[a.id[k]] = k;
@@ -236,8 +273,6 @@ TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
   EXPECT_EQ(differ, 0);
   EXPECT_TRUE(std::is_sorted(b.id.begin(), b.id.end()));
   // the contacts (force chains): each once, with one rank's forces to the bit
-  SnapshotFields chains;
-  chains.contacts = true;
   Snapshot ca_frame, cb_frame;
   one->snapshot(chains, ca_frame);
   many->snapshot(chains, cb_frame);
@@ -305,7 +340,8 @@ TEST(SlabDecomposition, CheckpointRestartsOnAnyRankCount) {
   auto many = decompose(fresh(), cfg, MPI_COMM_WORLD);
   many->setup();
   first_part(*many);
-  const CheckpointState many_at = many->checkpoint();
+  CheckpointState many_at = many->checkpoint();  // (on rank 0: handed to every rank)
+  broadcast_from_rank_0(many_at);
   ASSERT_EQ(many_at.id.size(), one_at.id.size());
   Snapshot reference;
   SnapshotFields all;
