@@ -169,9 +169,11 @@ int decomposed_run(const RunArgs& a) {
   if (resuming) {
     engine = decomposed_restore(scene, p, checkpoint, MPI_COMM_WORLD);
   } else {
-    // the bed: rank 0 prepares it if it is not cached, then every rank reads it and keeps its share
+    // the bed: rank 0 prepares a pour or pack the cache does not hold, then every rank reads
+    // its share of it
     int status = kExitOk;
-    if (root) {
+    const bool prepared = scene.bed.source == BedSource::pour || scene.bed.source == BedSource::pack;
+    if (root && prepared && !std::filesystem::exists(bed_checkpoint_path(scene, p))) {
       try {
         obtain_bed(scene, p, log, false);
       } catch (const RunError& e) {
@@ -182,8 +184,7 @@ int decomposed_run(const RunArgs& a) {
     }
     status = ranks::broadcast(status);
     if (status != kExitOk) return status;
-    RunLog quiet(std::string(), true);
-    engine = decomposed_bed(scene, p, quiet, MPI_COMM_WORLD);
+    engine = decomposed_bed(scene, p, log, MPI_COMM_WORLD);
   }
   try {
     run_impact(scene, p, *engine, root ? dir : std::string(), std::move(sinks), log, resuming ? &checkpoint.run : nullptr,

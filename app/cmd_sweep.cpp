@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -28,6 +29,7 @@
 #include "app/decomposed_start.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/run_setup.hpp"
+#include "sim/slab_share.hpp"
 #include "sim/impact_run.hpp"
 
 namespace crater {
@@ -117,6 +119,15 @@ std::string outcome_of(const std::string& name, const DerivedParameters& p, cons
   return "O" + summary_csv_row(p, result) + "\n" + line;
 }
 
+// Which grains of a bed this rank's group shares with it (--ranks-per-impact `per`: the
+// groups of consecutive ranks of run_in_rank_groups): a slab of the box among `per`.
+std::function<bool(double)> group_share(const Scene& scene, const DerivedParameters& p, const std::string& bed, int per) {
+  EngineConfig c = engine_config(scene, p);
+  const double rmax = checkpoint_max_grain_radius(bed);  // (the same file on every rank)
+  const SlabShare share(SlabGeometry{c.box_lo[0], c.box_hi[0], c.periodic[0], per}, ranks::rank() % per, 2.0 * rmax + c.skin);
+  return [share](double x) { return share.holds(x); };
+}
+
 // A sweep whose impacts are each shared among a group of ranks (--ranks-per-impact R): the
 // world's ranks form K/R groups of R consecutive ranks, group g runs the speeds g, g + K/R,
 // ... one after the other, each as `mpirun -np R crater run` runs one impact (the domain
@@ -154,7 +165,6 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
   };
   // this group's outcomes ("k\n" outcome '\x1e' each) for rank 0, which logs its own group's as they end
   std::string mine;
-  CheckpointState bed_share = w.bed;  // (the same share of it for each run of the group)
   for (std::size_t k = static_cast<std::size_t>(group); k < w.speeds.size(); k += static_cast<std::size_t>(groups)) {
     if (w.state[k].finished()) continue;
     const std::string name = sweep_run_name(w.speeds[k], w.ratio), sub = w.dir + "/" + name;
@@ -189,6 +199,8 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
                        p.d_max + engine_config(scene, p).skin);
         std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
         if (!leader) sinks = frame_peers(sinks);
+        CheckpointState bed_share;  // (each run from the group's share of the bed)
+        if (!checkpoint) bed_share = w.bed;
         auto e = decomposed_restore(scene, p, checkpoint ? *w.state[k].checkpoint : bed_share, comm);
         result = run_impact(scene, p, *e, leader ? sub : std::string(), std::move(sinks), run_log,
                             checkpoint ? &checkpoint->run : nullptr, w.per);
@@ -388,7 +400,10 @@ int cmd_sweep(const std::vector<std::string>& args) {
     }
     if (ranks::broadcast(status) != kExitOk) return kExitRunFailed;
     if (ranks::size() > 1) {
-      if (!root) bed = read_checkpoint(handed, bed_hash(scenes.front(), params.front()));
+      // (impacts shared among rank groups: each rank reads its part of it, one chunk at a time)
+      if (per > 1) bed = read_checkpoint_part(handed, bed_hash(scenes.front(), params.front()),
+                                              group_share(scenes.front(), params.front(), handed, per));
+      else if (!root) bed = read_checkpoint(handed, bed_hash(scenes.front(), params.front()));
       (void)ranks::gather("");  // every rank has read it
       std::error_code ec;
       if (root) std::filesystem::remove(handed, ec);

@@ -19,10 +19,14 @@ EngineConfig without_ledger(const Scene& s, const DerivedParameters& p) {
 
 std::unique_ptr<Engine> decomposed_bed(const Scene& s, const DerivedParameters& p, RunLog& log, MPI_Comm comm) {
   if (s.bed.source != BedSource::lammps_data) {
-    CheckpointState state = read_checkpoint(bed_checkpoint_path(s, p), bed_hash(s, p));
-    log.printf("bed: %s (checkpoint, hash %s, %zu particles)", bed_checkpoint_path(s, p).c_str(), bed_hash(s, p).c_str(),
+    // this rank's part of the checkpoint alone, read one chunk at a time
+    const std::string path = bed_checkpoint_path(s, p);
+    const EngineConfig c = without_ledger(s, p);
+    const SlabShare share = share_of_rank(c, checkpoint_max_grain_radius(path), comm);
+    CheckpointState state = read_checkpoint_part(path, bed_hash(s, p), [&](double x) { return share.holds(x); });
+    log.printf("bed: %s (checkpoint, hash %s; this rank's share: %zu particles)", path.c_str(), bed_hash(s, p).c_str(),
                state.id.size());
-    return decomposed_restore(s, p, state, comm);
+    return decompose(restored_scene_engine(s, c, state), c, comm);
   }
   LammpsBed bed = bed_from_lammps_data(s, p);
   for (const std::string& note : bed.notes) log.line(note);

@@ -4,7 +4,9 @@
 # V0/V_a = 0.03 (lammps_comparison --tile writes the start as a LAMMPS data file), STEPS2D and
 # STEPS3D steps (default 300 and 200), on 1 rank and over 2 MPI ranks, 1 thread each. Prints
 # each run's peak resident memory per process (/usr/bin/time), the log's memory and
-# decomposition lines, and whether the run over ranks wrote the one-rank intruder.csv.
+# decomposition lines, and whether the run over ranks wrote the one-rank intruder.csv; then
+# the same over 2 ranks from the bed as a crater checkpoint (the one-rank run's reference.h5,
+# which every rank reads in part).
 # usage: bash bench/rank_memory.sh BEDS_DIR [WORK_DIR]
 #   BEDS_DIR/2d/bed.data, BEDS_DIR/3d/bed.data: crater prepare of the reference scenes
 set -euo pipefail
@@ -43,4 +45,16 @@ for dim in 2d 3d; do
   done
   cmp -s "$work/$dim/run_1/intruder.csv" "$work/$dim/run_2/intruder.csv" && echo "intruder.csv over 2 ranks: the one-rank file" \
     || echo "intruder.csv over 2 ranks: DIFFERS from the one-rank file"
+  # the same bed as a crater checkpoint (the one-rank run's reference.h5), which each rank
+  # reads in part, and the intruder placed by the scene as the data file's was
+  sed -e 's#^source = "lammps_data"#source = "checkpoint"#' -e "s#^file = .*#file = \"$work/$dim/run_1/reference.h5\"#" \
+    -e '/^intruder_type/d' -e 's/^\[intruder\]$/[intruder]\ndiameter_over_dp = 10\nv0_over_va = 0.03/' \
+    "$work/$dim/scene.toml" > "$work/$dim/scene_checkpoint.toml"
+  out="$work/$dim/run_checkpoint_2"
+  OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 2 /usr/bin/time -f "peak resident %M kB (process)" \
+    build/app/crater run "$work/$dim/scene_checkpoint.toml" -o "$out" -q 2> "$out.err"
+  echo "2 ranks from the checkpoint: $(grep 'peak resident' "$out.err" | tr '\n' ';')"
+  grep -E '^(bed:|memory  |decomposition)' "$out/log.txt"
+  cmp -s "$work/$dim/run_1/intruder.csv" "$out/intruder.csv" && echo "intruder.csv: the one-rank file" \
+    || echo "intruder.csv: DIFFERS from the one-rank file"
 done

@@ -6,7 +6,11 @@
 
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
+#include <functional>
+#include <tuple>
+#include <unordered_set>
 #include <vector>
 #include <stdexcept>
 
@@ -207,7 +211,8 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
 }
 
 namespace {
-CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed);
+using GrainFilter = std::function<bool(double)>;
+CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed, const GrainFilter* holds);
 }  // namespace
 
 CheckpointState read_checkpoint(const std::string& path, const std::string& expected_hash) {
@@ -215,12 +220,44 @@ CheckpointState read_checkpoint(const std::string& path, const std::string& expe
   const bool sealed = check_seal(path);
   // first in a child (hdf5_file.hpp): a file with a seal that matches was written by crater,
   // but one without is anybody's
-  hdf5::probe_in_child(path, [&] { (void)read_sealed_or_not(path, expected_hash, sealed); });
-  return read_sealed_or_not(path, expected_hash, sealed);
+  hdf5::probe_in_child(path, [&] { (void)read_sealed_or_not(path, expected_hash, sealed, nullptr); });
+  return read_sealed_or_not(path, expected_hash, sealed, nullptr);
+}
+
+CheckpointState read_checkpoint_part(const std::string& path, const std::string& expected_hash, const GrainFilter& holds) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint file");
+  const bool sealed = check_seal(path);
+  hdf5::probe_in_child(path, [&] { (void)read_sealed_or_not(path, expected_hash, sealed, &holds); });
+  return read_sealed_or_not(path, expected_hash, sealed, &holds);
+}
+
+double checkpoint_max_grain_radius(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint file");
+  const auto read = [&] {
+    const hdf5::ConcurrentUse use;
+    hdf5::QuietErrors quiet;
+    hdf5::Handle file = hdf5::open_read_only(path);
+    std::vector<std::uint8_t> kind;
+    hdf5::read_dataset(file.get(), "kind", kind, path);
+    double rmax = 0;
+    hdf5::visit_dataset(file.get(), "radius", std::function<void(std::size_t, std::size_t, const double*)>(
+                                                  [&](std::size_t first, std::size_t rows, const double* r) {
+                                                    for (std::size_t k = 0; k < rows; ++k)
+                                                      if (first + k < kind.size() && kind[first + k] == 0) rmax = std::max(rmax, r[k]);
+                                                  }),
+                        path);
+    return rmax;
+  };
+  hdf5::probe_in_child(path, [&] { (void)read(); });
+  return read();
 }
 
 namespace {
-CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed) {
+// The particle datasets read whole, or (holds) only the rows of the grains whose first
+// coordinate it holds and of the intruder, with the histories of those grains' contacts
+// (a history with a kept grain, or the intruder's with the wall) and the kept grains' places
+// among the file's grains as their order keys (sort_cell).
+CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed, const GrainFilter* holds) {
   const hdf5::ConcurrentUse use;
   hdf5::QuietErrors quiet;
   hdf5::Handle file = hdf5::open_read_only(path);
@@ -249,34 +286,91 @@ CheckpointState read_sealed_or_not(const std::string& path, const std::string& e
   const auto h = static_cast<std::size_t>(hdf5::read_int_attribute(f, "history_count", path));
   const std::size_t dim = static_cast<std::size_t>(s.dimension), spin = s.dimension == 2 ? 1 : 3;
 
-  read_exact(f, "id", s.id, n, 1, path);
-  read_exact(f, "kind", s.kind, n, 1, path);
-  read_exact(f, "radius", s.radius, n, 1, path);
-  read_exact(f, "mass", s.mass, n, 1, path);
-  read_exact(f, "position", s.position, n, dim, path);
-  read_exact(f, "velocity", s.velocity, n, dim, path);
-  read_exact(f, "omega", s.omega, n, spin, path);
-  read_exact(f, "force", s.force, n, dim, path);
-  read_exact(f, "torque", s.torque, n, spin, path);
-  const hdf5::Shape reference = hdf5::read_dataset(f, "reference_position", s.reference_position, path);
+  // the rows to read: every one, or those of a part
+  std::vector<std::uint8_t> keep, keep_history;
+  if (holds) {
+    std::vector<std::uint8_t> kind;
+    read_exact(f, "kind", kind, n, 1, path);
+    keep.assign(n, 1);
+    hdf5::visit_dataset(f, "position", std::function<void(std::size_t, std::size_t, const double*)>(
+                                           [&](std::size_t first, std::size_t rows, const double* x) {
+                                             for (std::size_t k = 0; k < rows && first + k < n; ++k)
+                                               if (kind[first + k] == 0) keep[first + k] = (*holds)(x[k * dim]);
+                                           }),
+                        path);
+    std::size_t grains = 0;
+    while (grains < n && kind[grains] == 0) ++grains;
+    for (std::size_t k = grains; k < n; ++k)
+      if (kind[k] == 0) throw InputError(path + ": a checkpoint whose grains are not all before its intruder");
+    for (std::size_t k = 0; k < grains; ++k)
+      if (keep[k]) s.sort_cell.push_back(k);
+  }
+  // (one of two ways: whole, or the rows of `keep`)
+  const auto rows_of = [&](const char* name, auto& out, std::size_t rows, std::size_t columns) {
+    if (!holds) return read_exact(f, name, out, rows, columns, path);
+    const hdf5::Shape shape = hdf5::read_dataset_rows(f, name, out, keep, path);
+    if (shape.rows != rows || shape.columns != columns)
+      throw InputError(path + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
+                       ", expected " + std::to_string(rows) + " x " + std::to_string(columns));
+  };
+  rows_of("id", s.id, n, 1);
+  rows_of("kind", s.kind, n, 1);
+  rows_of("radius", s.radius, n, 1);
+  rows_of("mass", s.mass, n, 1);
+  rows_of("position", s.position, n, dim);
+  rows_of("velocity", s.velocity, n, dim);
+  rows_of("omega", s.omega, n, spin);
+  rows_of("force", s.force, n, dim);
+  rows_of("torque", s.torque, n, spin);
+  const hdf5::Shape reference = holds ? hdf5::read_dataset_rows(f, "reference_position", s.reference_position, keep, path)
+                                      : hdf5::read_dataset(f, "reference_position", s.reference_position, path);
   if (reference.rows != 0 && (reference.rows != n || reference.columns != dim))
     throw InputError(path + ": dataset 'reference_position' does not match the particle count");
   if (hdf5::has_link(f, "list_position")) {  // absent from the oldest checkpoints
-    const hdf5::Shape listed = hdf5::read_dataset(f, "list_position", s.list_position, path);
+    const hdf5::Shape listed = holds ? hdf5::read_dataset_rows(f, "list_position", s.list_position, keep, path)
+                                     : hdf5::read_dataset(f, "list_position", s.list_position, path);
     if (listed.rows > n || (listed.rows != 0 && listed.columns != dim))
       throw InputError(path + ": dataset 'list_position' does not match the particle count");
   }
-  read_exact(f, "history_id_i", s.history_id_i, h, 1, path);
-  read_exact(f, "history_id_j", s.history_id_j, h, 1, path);
-  read_exact(f, "history_shear", s.history_shear, h, dim, path);
+  if (holds) {
+    std::unordered_set<std::int64_t> grains, bodies;
+    for (std::size_t k = 0; k < s.id.size(); ++k) (s.kind[k] == 0 ? grains : bodies).insert(s.id[k]);
+    keep_history.assign(h, 0);
+    const auto mark = [&](const char* name, bool first_end) {
+      hdf5::visit_dataset(f, name, std::function<void(std::size_t, std::size_t, const std::int64_t*)>(
+                                       [&](std::size_t first, std::size_t rows, const std::int64_t* ids) {
+                                         for (std::size_t k = 0; k < rows && first + k < h; ++k)
+                                           keep_history[first + k] |= grains.count(ids[k]) || (first_end && bodies.count(ids[k]));
+                                       }),
+                          path);
+    };
+    mark("history_id_i", true);
+    mark("history_id_j", false);
+    keep.swap(keep_history);  // (rows_of reads by `keep`)
+  }
+  rows_of("history_id_i", s.history_id_i, h, 1);
+  rows_of("history_id_j", s.history_id_j, h, 1);
+  rows_of("history_shear", s.history_shear, h, dim);
+  if (holds) keep.swap(keep_history);
   hdf5::read_dataset(f, "ledger", s.ledger, path);
   if (version < 2) return s;
 
-  read_optional_rows(f, "image", s.image, n, dim, path);
-  read_optional_rows(f, "dissipated", s.dissipated, n, 1, path);
+  if (holds) {
+    // (optional: absent, 0 rows, or every particle's)
+    for (const auto& [name, out, columns] : {std::tuple<const char*, std::vector<double>*, std::size_t>{"dissipated", &s.dissipated, 1}})
+      if (hdf5::has_link(f, name) && hdf5::read_dataset_rows(f, name, *out, keep, path).rows != 0 && out->size() != s.id.size() * columns)
+        throw InputError(path + ": dataset '" + name + "' does not match the particle count");
+    if (hdf5::has_link(f, "image") && hdf5::read_dataset_rows(f, "image", s.image, keep, path).rows != 0 &&
+        s.image.size() != s.id.size() * dim)
+      throw InputError(path + ": dataset 'image' does not match the particle count");
+  } else {
+    read_optional_rows(f, "image", s.image, n, dim, path);
+    read_optional_rows(f, "dissipated", s.dissipated, n, 1, path);
+  }
   const hdf5::Shape pending = hdf5::read_dataset(f, "damping_pending", s.damping_pending, path);
   read_exact(f, "damping_id_i", s.damping_id_i, pending.rows, 1, path);
   read_exact(f, "damping_id_j", s.damping_id_j, pending.rows, 1, path);
+  if (holds) { s.damping_pending.clear(); s.damping_id_i.clear(); s.damping_id_j.clear(); }
   s.has_records = hdf5::has_attribute(f, "overlap_fraction");
   if (s.has_records) {
     s.peak_force = hdf5::read_double_attribute(f, "peak_force", path);

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
@@ -109,8 +110,9 @@ hsize_t largest_content(hsize_t bytes) { return 1100 * bytes + (1 << 20); }
 // shuffle and deflate, in that order. Its chunks are then read raw (H5Dread_chunk) and
 // decoded here with every size checked (chunk_filters.hpp): HDF5 1.10's own read path
 // copied a malformed chunk out of bounds (found by fuzz_run_archive; docs/reliability.md).
-template <class T>
-void read_chunks(hid_t set, const std::string& name, int rank, const Shape& shape, std::vector<T>& out, const std::string& where) {
+// Calls f(first row, rows, decoded values) for each chunk in order (not in a probe's child).
+template <class T, class F>
+void for_each_chunk(hid_t set, const std::string& name, int rank, const Shape& shape, const std::string& where, const F& f) {
   Handle type(H5Dget_type(set));
   if (!type.valid() || H5Tget_class(type.get()) != type_class<T>() || H5Tget_size(type.get()) != sizeof(T))
     fail_read(where, "dataset '" + name + "' has another type than crater writes (" + std::to_string(sizeof(T)) + "-byte " +
@@ -137,7 +139,6 @@ void read_chunks(hid_t set, const std::string& name, int rank, const Shape& shap
   if (chunk[0] > limit / (shape.columns * sizeof(T)))
     fail_read(where, "dataset '" + name + "' claims chunks larger than the file can hold (corrupt)");
   const std::size_t row_bytes = shape.columns * sizeof(T), chunk_bytes = chunk[0] * row_bytes;
-  out.resize(shape.rows * shape.columns);
   std::vector<unsigned char> stored, plain;
   for (hsize_t first = 0; first < shape.rows; first += chunk[0]) {
     const hsize_t offset[2] = {first, 0};
@@ -156,26 +157,81 @@ void read_chunks(hid_t set, const std::string& name, int rank, const Shape& shap
                            " does not decode to " + std::to_string(chunk_bytes) + " bytes" +
                            (filters.fletcher32 ? " with its Fletcher32 checksum" : ""));
     const std::size_t rows = static_cast<std::size_t>(std::min<hsize_t>(chunk[0], shape.rows - first));
-    std::memcpy(out.data() + first * shape.columns, plain.data(), rows * row_bytes);
+    f(static_cast<std::size_t>(first), rows, plain.data());
   }
 }
 
+
 template <class T>
-Shape read_dataset_of(hid_t loc, const std::string& name, std::vector<T>& out, const std::string& where) {
+void read_chunks(hid_t set, const std::string& name, int rank, const Shape& shape, std::vector<T>& out, const std::string& where) {
+  out.assign(shape.rows * shape.columns, T{});
+  const std::size_t row_bytes = shape.columns * sizeof(T);
+  for_each_chunk<T>(set, name, rank, shape, where, [&](std::size_t first, std::size_t rows, const unsigned char* values) {
+    std::memcpy(out.data() + first * shape.columns, values, rows * row_bytes);
+  });
+}
+
+// Opens a dataset of rank 1 or 2 and checks its size against the file's.
+template <class T>
+Handle open_dataset(hid_t loc, const std::string& name, const std::string& where, int& rank, Shape& shape) {
   if (!has_link(loc, name)) fail_read(where, "no dataset '" + name + "'");
   Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT));
   if (!set.valid()) fail_read(where, "cannot open dataset '" + name + "': " + innermost_error());
   Handle space(H5Dget_space(set.get()));
-  const int rank = H5Sget_simple_extent_ndims(space.get());
+  rank = H5Sget_simple_extent_ndims(space.get());
   if (rank < 1 || rank > 2) fail_read(where, "dataset '" + name + "' has rank " + std::to_string(rank) + ", expected 1 or 2");
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-  Shape shape{dims[0], rank == 2 ? dims[1] : 1};
+  shape = Shape{dims[0], rank == 2 ? dims[1] : 1};
   const hsize_t limit = largest_content(file_bytes(loc)) / sizeof(T);
   if (shape.rows > limit || shape.columns > limit || (shape.columns > 0 && shape.rows > limit / shape.columns))
     fail_read(where, "dataset '" + name + "' claims " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
                          " values, more than the file can hold (corrupt)");
+  return set;
+}
+
+template <class T>
+Shape read_dataset_of(hid_t loc, const std::string& name, std::vector<T>& out, const std::string& where) {
+  int rank = 1;
+  Shape shape;
+  const Handle set = open_dataset<T>(loc, name, where, rank, shape);
   read_chunks<T>(set.get(), name, rank, shape, out, where);
+  return shape;
+}
+
+template <class T>
+Shape read_rows_of(hid_t loc, const std::string& name, std::vector<T>& out, const std::vector<std::uint8_t>& keep,
+                   const std::string& where) {
+  int rank = 1;
+  Shape shape;
+  const Handle set = open_dataset<T>(loc, name, where, rank, shape);
+  if (keep.size() < shape.rows)
+    fail_read(where, "dataset '" + name + "' has " + std::to_string(shape.rows) + " rows, more than the " +
+                         std::to_string(keep.size()) + " expected");
+  std::size_t kept = 0;
+  for (std::size_t r = 0; r < shape.rows; ++r) kept += keep[r] != 0;
+  out.assign(kept * shape.columns, T{});
+  std::size_t at = 0;
+  const std::size_t row_bytes = shape.columns * sizeof(T);
+  for_each_chunk<T>(set.get(), name, rank, shape, where, [&](std::size_t first, std::size_t rows, const unsigned char* values) {
+    for (std::size_t r = 0; r < rows; ++r)
+      if (keep[first + r]) { std::memcpy(out.data() + at * shape.columns, values + r * row_bytes, row_bytes); ++at; }
+  });
+  return shape;
+}
+
+template <class T>
+Shape visit_rows_of(hid_t loc, const std::string& name, const std::function<void(std::size_t, std::size_t, const T*)>& f,
+                    const std::string& where) {
+  int rank = 1;
+  Shape shape;
+  const Handle set = open_dataset<T>(loc, name, where, rank, shape);
+  std::vector<T> aligned;  // (the decoded bytes, as values)
+  for_each_chunk<T>(set.get(), name, rank, shape, where, [&](std::size_t first, std::size_t rows, const unsigned char* values) {
+    aligned.resize(rows * shape.columns);
+    std::memcpy(aligned.data(), values, aligned.size() * sizeof(T));
+    f(first, rows, aligned.data());
+  });
   return shape;
 }
 
@@ -387,6 +443,30 @@ Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::int32_t>
 }
 Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::uint8_t>& out, const std::string& where) {
   return read_dataset_of(loc, name, out, where);
+}
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<double>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where) {
+  return read_rows_of(loc, name, out, keep, where);
+}
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<std::int64_t>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where) {
+  return read_rows_of(loc, name, out, keep, where);
+}
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<std::int32_t>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where) {
+  return read_rows_of(loc, name, out, keep, where);
+}
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<std::uint8_t>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where) {
+  return read_rows_of(loc, name, out, keep, where);
+}
+Shape visit_dataset(hid_t loc, const std::string& name, const std::function<void(std::size_t, std::size_t, const double*)>& f,
+                    const std::string& where) {
+  return visit_rows_of<double>(loc, name, f, where);
+}
+Shape visit_dataset(hid_t loc, const std::string& name, const std::function<void(std::size_t, std::size_t, const std::int64_t*)>& f,
+                    const std::string& where) {
+  return visit_rows_of<std::int64_t>(loc, name, f, where);
 }
 
 void write_attribute(hid_t loc, const std::string& name, double value) { write_scalar_attribute(loc, name, value); }

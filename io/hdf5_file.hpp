@@ -134,6 +134,22 @@ Shape read_dataset(hid_t loc, const std::string& name, std::vector<double>& out,
 Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::int64_t>& out, const std::string& where);
 Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::int32_t>& out, const std::string& where);
 Shape read_dataset(hid_t loc, const std::string& name, std::vector<std::uint8_t>& out, const std::string& where);
+// The rows r of a dataset with keep[r] set, in order (keep: at least a value per row), as
+// read_dataset reads them, one chunk at a time: a reader of a part holds only that part.
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<double>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where);
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<std::int64_t>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where);
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<std::int32_t>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where);
+Shape read_dataset_rows(hid_t loc, const std::string& name, std::vector<std::uint8_t>& out, const std::vector<std::uint8_t>& keep,
+                        const std::string& where);
+// f(first row, rows, values: rows x columns) for each chunk of a dataset, in order (no call
+// in a probe's child, metadata_only()).
+Shape visit_dataset(hid_t loc, const std::string& name, const std::function<void(std::size_t, std::size_t, const double*)>& f,
+                    const std::string& where);
+Shape visit_dataset(hid_t loc, const std::string& name, const std::function<void(std::size_t, std::size_t, const std::int64_t*)>& f,
+                    const std::string& where);
 
 // Attributes: scalars, small arrays and text (fixed-length strings).
 void write_attribute(hid_t loc, const std::string& name, double value);

@@ -3,6 +3,7 @@
 // by io/checkpoint.cpp. Vectors hold `dimension` components per particle (xy or xyz)
 // and spins 1 (2D, z) or 3 (3D) components per particle, in the engine's current order.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -105,5 +106,14 @@ void for_each_history_array(CheckpointState& s, F&& f) {
 // wrong hash when expected_hash is not empty).
 void write_checkpoint(const std::string& path, const CheckpointState& state);
 CheckpointState read_checkpoint(const std::string& path, const std::string& expected_hash = "");
+// A part of a checkpoint, read one chunk at a time so that the whole is never in memory: the
+// grains whose first coordinate (m) `holds` (a slab's share, sim/slab_share.hpp), the
+// intruder, the histories of those grains' contacts and the intruder's with the wall, and the
+// grains' places in the whole (sort_cell), so that the part is what SlabShare::keep leaves of
+// read_checkpoint's state; the pending dashpot work (the energy ledger's) is left out.
+CheckpointState read_checkpoint_part(const std::string& path, const std::string& expected_hash,
+                                     const std::function<bool(double)>& holds);
+// The largest grain radius (m) of a checkpoint, read one chunk at a time.
+double checkpoint_max_grain_radius(const std::string& path);
 
 }  // namespace crater

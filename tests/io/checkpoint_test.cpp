@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <random>
 
 #include "sim/checkpoint_state.hpp"
+#include "sim/slab_share.hpp"
 #include "sim/scene.hpp"
 #include "tests/io/expect_input_error.hpp"
 #include "tests/io/scratch_dir.hpp"
@@ -261,4 +263,40 @@ TEST(Checkpoint, InconsistentStateIsNotWritten) {
   state.velocity.pop_back();
   EXPECT_THROW(write_checkpoint(dir / "bad.h5", state), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir / "bad.h5"));
+}
+
+// A slab's part of a checkpoint read one chunk at a time (read_checkpoint_part) is what
+// SlabShare::keep leaves of the whole: every row and history, bit for bit, over several
+// chunks (70000 particles: 2 chunks of positions), in 2D and 3D, for each of 3 slabs.
+TEST(Checkpoint, APartReadChunkByChunkIsTheShareOfTheWhole) {
+  ScratchDir dir;
+  for (int dimension : {2, 3}) {
+    auto state = make_state(dimension, 70000, 140000);
+    const std::size_t grains = state.id.size() - 1;
+    for (std::size_t i = 0; i < grains * static_cast<std::size_t>(dimension); ++i) state.list_position.push_back(state.position[i] + 1e-3);
+    for (std::size_t c = 0; c < 10; ++c) {  // the intruder's contacts, and its own with the wall
+      state.history_id_i.push_back(state.id[c * 97]);
+      state.history_id_j.push_back(state.id.back());
+      for (int a = 0; a < dimension; ++a) state.history_shear.push_back(1e-7 * static_cast<double>(c));
+    }
+    state.history_id_i.push_back(state.id.back());
+    state.history_id_j.push_back(-2);
+    for (int a = 0; a < dimension; ++a) state.history_shear.push_back(2e-7);
+    const fs::path path = dir / ("bed" + std::to_string(dimension) + ".h5");
+    write_checkpoint(path, state);
+    EXPECT_DOUBLE_EQ(checkpoint_max_grain_radius(path), 0.14);
+    for (int rank = 0; rank < 3; ++rank) {
+      SCOPED_TRACE("slab " + std::to_string(rank) + " of 3, " + std::to_string(dimension) + "D");
+      const SlabShare share(SlabGeometry{-3.0, 3.0, true, 3}, rank, 0.34);
+      const CheckpointState part = read_checkpoint_part(path, state.bed_hash, [&](double x) { return share.holds(x); });
+      CheckpointState whole = read_checkpoint(path, state.bed_hash);
+      share.keep(whole);
+      EXPECT_GT(part.id.size(), 1000u);
+      EXPECT_LT(part.id.size(), 70000u) << "a part";
+      expect_same_state(part, whole);
+      EXPECT_EQ(part.sort_cell, whole.sort_cell);
+      EXPECT_TRUE(bitwise_equal(part.list_position, whole.list_position));
+      EXPECT_GT(std::count(part.history_id_j.begin(), part.history_id_j.end(), -2), 0) << "the intruder's with the wall";
+    }
+  }
 }
