@@ -19,6 +19,7 @@
 #include "sim/bed_hash.hpp"
 #include "sim/checkpoint_state.hpp"
 #include "app/decomposed_start.hpp"
+#include "sim/decomposed_engine.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/impact_run.hpp"
 #include "sim/run_setup.hpp"
@@ -68,7 +69,9 @@ struct RunToResume {
   Scene scene;
   CheckpointState checkpoint;
 };
-RunToResume run_to_resume(const RunArgs& a) {
+// Over the ranks of `comm` (not MPI_COMM_NULL) each rank reads only its share of the
+// checkpoint (read_run_checkpoint_part), its slabs those of DIR's scene.
+RunToResume run_to_resume(const RunArgs& a, MPI_Comm comm = MPI_COMM_NULL) {
   const std::string& dir = a.resume;
   require_run_directory(dir);
   const std::string text = read_scene_text(dir + "/scene.toml");
@@ -79,7 +82,16 @@ RunToResume run_to_resume(const RunArgs& a) {
                        first_difference(given, text) + "); crater run --resume " + dir + " resumes that run");
   }
   RunToResume r;
-  r.checkpoint = read_run_checkpoint(dir);
+  if (comm == MPI_COMM_NULL) {
+    r.checkpoint = read_run_checkpoint(dir);
+  } else {
+    const Scene begun = parse_scene(text, dir + "/scene.toml");
+    EngineConfig c = engine_config(begun, derive_parameters(begun));
+    const std::string path = dir + "/checkpoint.h5";
+    // (a missing checkpoint is refused, with the reason, by the read below)
+    const SlabShare share = share_of_rank(c, std::filesystem::exists(path) ? checkpoint_max_grain_radius(path) : 0.0, comm);
+    r.checkpoint = read_run_checkpoint_part(dir, [&](double x) { return share.holds(x); });
+  }
   r.scene = scene_as_begun(text, r.checkpoint.scene_text, r.checkpoint.run.scene_path,
                            dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
   return r;
@@ -131,7 +143,7 @@ int decomposed_run(const RunArgs& a) {
   const bool resuming = !a.resume.empty();
   const std::string dir = resuming ? a.resume : a.dir;
   RunToResume r;
-  if (resuming) r = run_to_resume(a);
+  if (resuming) r = run_to_resume(a, MPI_COMM_WORLD);
   else r.scene = load_scene(a.scene);
   Scene& scene = r.scene;
   CheckpointState& checkpoint = r.checkpoint;

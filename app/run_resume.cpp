@@ -38,7 +38,8 @@ CheckpointState read_run_checkpoint(const std::string& dir, const std::string& s
   return state;
 }
 
-CheckpointState read_run_checkpoint(const std::string& dir) {
+namespace {
+CheckpointState read_run_checkpoint_of(const std::string& dir, const std::function<bool(double)>* holds) {
   namespace fs = std::filesystem;
   std::error_code ec;
   require_run_directory(dir);
@@ -47,12 +48,19 @@ CheckpointState read_run_checkpoint(const std::string& dir) {
   if (!fs::exists(path, ec))
     throw InputError(path + ": missing: the run stopped before its first checkpoint ([output] checkpoint_interval), so it "
                      "cannot be resumed; run the scene again");
-  CheckpointState state = read_checkpoint(path);
+  CheckpointState state = holds ? read_checkpoint_part(path, "", *holds) : read_checkpoint(path);
   if (!state.run.present) throw InputError(path + ": the checkpoint of a bed, not of a run (it has no run progress)");
   if (state.run.crater_version != crater_binary_identity())
     throw InputError(path + ": written by " + state.run.crater_version + ", this is " + crater_binary_identity() +
                      "; a run continues bitwise only on the binary that began it (resume with that one, or run the scene again)");
   return state;
+}
+}  // namespace
+
+CheckpointState read_run_checkpoint(const std::string& dir) { return read_run_checkpoint_of(dir, nullptr); }
+
+CheckpointState read_run_checkpoint_part(const std::string& dir, const std::function<bool(double)>& holds) {
+  return read_run_checkpoint_of(dir, &holds);
 }
 
 Scene scene_as_begun(const std::string& dir_text, const std::string& source_text, const std::string& scene_path,
