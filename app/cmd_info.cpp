@@ -5,6 +5,7 @@
 #include "app/command.hpp"
 #include "sim/run_setup.hpp"
 #include "app/mpi_ranks.hpp"
+#include "sim/decomposed_engine.hpp"
 #include "sim/derived_parameters.hpp"
 #include "sim/scene.hpp"
 
@@ -18,10 +19,10 @@ int cmd_info(const std::vector<std::string>& args) {
   const int n = ranks::size();
   std::printf("parallel: %d OpenMP thread(s) per process (--threads, OMP_NUM_THREADS); %d MPI rank(s)", omp_get_max_threads(), n);
   if (n > 1)
-    std::printf(": crater run shares the run among them, each rank the grains of a slab %.6g m (%.4g D_p) wide along x and, "
-                "as ghosts, those within %.4g m of it (D_max + skin); crater sweep and crater prepare --seeds spread their "
-                "runs over them (docs/parallel.md)\n",
-                scene.box.width / n, scene.box.width / n / p.d_p, p.d_max + kRunSkinOverDp * p.d_p);
+    std::printf(": crater run shares the run among them, %s, each rank the grains of its own and, as ghosts, those within "
+                "%.4g m of it (D_max + skin); crater sweep and crater prepare --seeds spread their runs over them "
+                "(docs/parallel.md)\n",
+                bricks_for(engine_config(scene, p), scene.dimension, n).describe().c_str(), p.d_max + kRunSkinOverDp * p.d_p);
   else
     std::printf(" (under mpirun, crater run shares one run among the ranks, crater sweep and crater prepare --seeds spread "
                 "their runs over them: docs/parallel.md)\n");

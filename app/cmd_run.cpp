@@ -70,7 +70,7 @@ struct RunToResume {
   CheckpointState checkpoint;
 };
 // Over the ranks of `comm` (not MPI_COMM_NULL) each rank reads only its share of the
-// checkpoint (read_run_checkpoint_part), its slabs those of DIR's scene.
+// checkpoint (read_run_checkpoint_part), its bricks those of DIR's scene.
 RunToResume run_to_resume(const RunArgs& a, MPI_Comm comm = MPI_COMM_NULL) {
   const std::string& dir = a.resume;
   require_run_directory(dir);
@@ -89,8 +89,8 @@ RunToResume run_to_resume(const RunArgs& a, MPI_Comm comm = MPI_COMM_NULL) {
     EngineConfig c = engine_config(begun, derive_parameters(begun));
     const std::string path = dir + "/checkpoint.h5";
     // (a missing checkpoint is refused, with the reason, by the read below)
-    const SlabShare share = share_of_rank(c, std::filesystem::exists(path) ? checkpoint_max_grain_radius(path) : 0.0, comm);
-    r.checkpoint = read_run_checkpoint_part(dir, [&](double x) { return share.holds(x); });
+    const BrickShare share = share_of_rank(c, begun.dimension, std::filesystem::exists(path) ? checkpoint_max_grain_radius(path) : 0.0, comm);
+    r.checkpoint = read_run_checkpoint_part(dir, [&](double x, double y) { return share.holds(x, y); });
   }
   r.scene = scene_as_begun(text, r.checkpoint.scene_text, r.checkpoint.run.scene_path,
                            dir + "/checkpoint.h5: written for another scene than " + dir + "/scene.toml");
@@ -171,9 +171,9 @@ int decomposed_run(const RunArgs& a) {
   }
   RunLog log(root ? dir + "/log.txt" : std::string(), !root || a.quiet, true);
   if (resuming) log_resumed(log, dir, checkpoint);
-  log.printf("ranks            %d MPI ranks x %d threads: slabs of %.6g m along x, ghosts within %.6g m (D_max + skin) of "
-             "a slab (docs/parallel.md)",
-             ranks::size(), omp_get_max_threads(), scene.box.width / ranks::size(), p.d_max + engine_config(scene, p).skin);
+  log.printf("ranks            %d MPI ranks x %d threads: %s, ghosts within %.6g m (D_max + skin) of a rank's (docs/parallel.md)",
+             ranks::size(), omp_get_max_threads(), bricks_for(engine_config(scene, p), scene.dimension, ranks::size()).describe().c_str(),
+             p.d_max + engine_config(scene, p).skin);
   if (energy) log.line("energy.csv       not written: the energy ledger is not built for a run over several MPI ranks");
   if (scene.output.hdf5_interval > 0 || scene.output.vtu_interval > 0)
     log.line("frames           without the dissipated energy: the energy ledger is not built for a run over several MPI ranks");

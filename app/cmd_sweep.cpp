@@ -29,7 +29,8 @@
 #include "app/decomposed_start.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/run_setup.hpp"
-#include "sim/slab_share.hpp"
+#include "sim/brick_share.hpp"
+#include "sim/decomposed_engine.hpp"
 #include "sim/impact_run.hpp"
 
 namespace crater {
@@ -120,12 +121,13 @@ std::string outcome_of(const std::string& name, const DerivedParameters& p, cons
 }
 
 // Which grains of a bed this rank's group shares with it (--ranks-per-impact `per`: the
-// groups of consecutive ranks of run_in_rank_groups): a slab of the box among `per`.
-std::function<bool(double)> group_share(const Scene& scene, const DerivedParameters& p, const std::string& bed, int per) {
-  EngineConfig c = engine_config(scene, p);
+// groups of consecutive ranks of run_in_rank_groups): a brick of the box among `per`, as
+// share_of_rank gives it on the group's communicator.
+std::function<bool(double, double)> group_share(const Scene& scene, const DerivedParameters& p, const std::string& bed, int per) {
+  const EngineConfig c = engine_config(scene, p);
   const double rmax = checkpoint_max_grain_radius(bed);  // (the same file on every rank)
-  const SlabShare share(SlabGeometry{c.box_lo[0], c.box_hi[0], c.periodic[0], per}, ranks::rank() % per, 2.0 * rmax + c.skin);
-  return [share](double x) { return share.holds(x); };
+  const BrickShare share(bricks_for(c, scene.dimension, per), ranks::rank() % per, 2.0 * rmax + c.skin);
+  return [share](double x, double y) { return share.holds(x, y); };
 }
 
 // A sweep whose impacts are each shared among a group of ranks (--ranks-per-impact R): the
@@ -193,10 +195,10 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
           run_log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(),
                          static_cast<long long>(checkpoint->step), checkpoint->time, crater_binary_identity().c_str());
         else run_log.line(describe(scene, p));
-        run_log.printf("ranks            %d MPI ranks (%s of the sweep) x %d threads: slabs of %.6g m along x, ghosts within "
-                       "%.6g m (D_max + skin) of a slab",
-                       w.per, ranks_of(group).c_str(), omp_get_max_threads(), scene.box.width / w.per,
-                       p.d_max + engine_config(scene, p).skin);
+        run_log.printf("ranks            %d MPI ranks (%s of the sweep) x %d threads: %s, ghosts within %.6g m (D_max + skin) "
+                       "of a rank's",
+                       w.per, ranks_of(group).c_str(), omp_get_max_threads(),
+                       bricks_for(engine_config(scene, p), scene.dimension, w.per).describe().c_str(), p.d_max + engine_config(scene, p).skin);
         std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
         if (!leader) sinks = frame_peers(sinks);
         CheckpointState bed_share;  // (each run from the group's share of the bed)

@@ -22,8 +22,8 @@ std::unique_ptr<Engine> decomposed_bed(const Scene& s, const DerivedParameters& 
     // this rank's part of the checkpoint alone, read one chunk at a time
     const std::string path = bed_checkpoint_path(s, p);
     const EngineConfig c = without_ledger(s, p);
-    const SlabShare share = share_of_rank(c, checkpoint_max_grain_radius(path), comm);
-    CheckpointState state = read_checkpoint_part(path, bed_hash(s, p), [&](double x) { return share.holds(x); });
+    const BrickShare share = share_of_rank(c, s.dimension, checkpoint_max_grain_radius(path), comm);
+    CheckpointState state = read_checkpoint_part(path, bed_hash(s, p), [&](double x, double y) { return share.holds(x, y); });
     log.printf("bed: %s (checkpoint, hash %s; this rank's share: %zu particles)", path.c_str(), bed_hash(s, p).c_str(),
                state.id.size());
     return decompose(restored_scene_engine(s, c, state), c, comm);
@@ -34,7 +34,7 @@ std::unique_ptr<Engine> decomposed_bed(const Scene& s, const DerivedParameters& 
   for (std::size_t k = 0; k < bed.grains.size(); ++k)
     if (bed.grains.kind[k] == ParticleKind::grain) rmax = std::max(rmax, bed.grains.radius[k]);
   const EngineConfig c = without_ledger(s, p);
-  share_of_rank(c, rmax, comm).keep(bed.grains);
+  share_of_rank(c, s.dimension, rmax, comm).keep(bed.grains);
   // set up once decomposed: a grain's first forces need its ghosts
   auto e = decompose(make_scene_engine(s, c, bed.grains), c, comm);
   e->setup();
@@ -46,7 +46,7 @@ std::unique_ptr<Engine> decomposed_restore(const Scene& s, const DerivedParamete
   for (std::size_t k = 0; k < state.id.size(); ++k)
     if (state.kind[k] == 0) rmax = std::max(rmax, state.radius[k]);
   const EngineConfig c = without_ledger(s, p);
-  share_of_rank(c, rmax, comm).keep(state);
+  share_of_rank(c, s.dimension, rmax, comm).keep(state);
   return decompose(restored_scene_engine(s, c, state), c, comm);
 }
 

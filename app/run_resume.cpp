@@ -39,7 +39,7 @@ CheckpointState read_run_checkpoint(const std::string& dir, const std::string& s
 }
 
 namespace {
-CheckpointState read_run_checkpoint_of(const std::string& dir, const std::function<bool(double)>* holds) {
+CheckpointState read_run_checkpoint_of(const std::string& dir, const std::function<bool(double, double)>* holds) {
   namespace fs = std::filesystem;
   std::error_code ec;
   require_run_directory(dir);
@@ -59,7 +59,7 @@ CheckpointState read_run_checkpoint_of(const std::string& dir, const std::functi
 
 CheckpointState read_run_checkpoint(const std::string& dir) { return read_run_checkpoint_of(dir, nullptr); }
 
-CheckpointState read_run_checkpoint_part(const std::string& dir, const std::function<bool(double)>& holds) {
+CheckpointState read_run_checkpoint_part(const std::string& dir, const std::function<bool(double, double)>& holds) {
   return read_run_checkpoint_of(dir, &holds);
 }
 

@@ -18,9 +18,9 @@ void require_run_directory(const std::string& dir);
 CheckpointState read_run_checkpoint(const std::string& dir, const std::string& scene_text);
 // The checkpoint of the run in DIR, its scene not checked (scene_as_begun does).
 CheckpointState read_run_checkpoint(const std::string& dir);
-// Its part (read_checkpoint_part): the grains whose first coordinate `holds` (a rank's share
+// Its part (read_checkpoint_part): the grains whose first two coordinates `holds` (a rank's share
 // of a run over several MPI ranks), read one chunk at a time.
-CheckpointState read_run_checkpoint_part(const std::string& dir, const std::function<bool(double)>& holds);
+CheckpointState read_run_checkpoint_part(const std::string& dir, const std::function<bool(double, double)>& holds);
 
 // DIR/scene.toml read back as the scene a run (or sweep) began with. The file holds the
 // scene's text with its [bed] file made absolute (resolved_scene_text), so it is parsed as

@@ -4,18 +4,19 @@ bench/rank_memory.sh and bench/decomposition.sh measure on one node, projected t
 10^8 grains on 64-1024 ranks. Every input is a command-line value (defaults: the 3D
 measurements of BENCHMARKS.md section 9); the printed table is the model's, not a measurement.
 
-Per step on a rank (slabs along x, equal width, as built):
+Per step on a rank, for bricks of equal size: slabs along x (2D, or 3D on a prime rank count)
+or bricks over x and y (what crater picks in 3D: the nearest to squares, sim/brick_geometry.hpp):
   compute  t_c (N/P + kappa G)         t_c: s per owned grain-step (measured over 2 ranks,
                                        which includes the ghosts' share at that size);
                                        kappa: a ghost's cost against an owned grain's (1: it is
                                        integrated and its pairs evaluated like one)
-  halo     2 (alpha + b_g G/2 / beta)  the ghost refresh from the two neighbouring slabs
+  halo     2 (alpha + b_g G/2 / beta)  the ghost refresh from the neighbouring bricks
   reduce   2 alpha log2 P              the rebuild test's maximum and the intruder's shares
   cells    t_cell C / n_b              the whole box's cell grid, binned at every list build
                                        (every n_b steps), C cells on every rank
 G, the ghosts of a rank, is the grains within the reach of its two faces: g_face per metre of
-face (measured) times the face length (the bed's depth), twice, whatever P (slabs); for
-bricks over x and y (not built) four faces of the side sqrt(A/P).
+face (measured) times the face length: for slabs the bed's depth, twice, whatever P; for
+bricks over x and y four faces of the side sqrt(A/P).
 Memory per rank: m_grain bytes per grain held (owned and ghosts, measured over 2 ranks) plus
 the cell grid (24 bytes a cell) plus the whole bed as every rank reads it at the start
 (m_read bytes per grain of the run, transient).
@@ -67,5 +68,5 @@ for n in (1e7, 1e8):
     for ranks in (64, 256, 1024):
         for bricks in (False, True):
             owned, ghosts, step, eff, mem, read = row(n, ranks, bricks)
-            print(f"| {n:.0e} | {ranks} | {'bricks x-y (not built)' if bricks else 'slabs (built)'} | {owned:.3g} | {ghosts:.3g} | "
+            print(f"| {n:.0e} | {ranks} | {'bricks over x and y' if bricks else 'slabs along x'} | {owned:.3g} | {ghosts:.3g} | "
                   f"{step * 1e3:.3g} | {eff:.2f} | {mem / 1e9:.2g} | {read / 1e9:.2g} |")

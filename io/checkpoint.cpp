@@ -211,7 +211,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& s) {
 }
 
 namespace {
-using GrainFilter = std::function<bool(double)>;
+using GrainFilter = std::function<bool(double, double)>;
 CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed, const GrainFilter* holds);
 }  // namespace
 
@@ -253,8 +253,8 @@ double checkpoint_max_grain_radius(const std::string& path) {
 }
 
 namespace {
-// The particle datasets read whole, or (holds) only the rows of the grains whose first
-// coordinate it holds and of the intruder, with the histories of those grains' contacts
+// The particle datasets read whole, or (holds) only the rows of the grains whose first two
+// coordinates it holds and of the intruder, with the histories of those grains' contacts
 // (a history with a kept grain, or the intruder's with the wall) and the kept grains' places
 // among the file's grains as their order keys (sort_cell).
 CheckpointState read_sealed_or_not(const std::string& path, const std::string& expected_hash, bool sealed, const GrainFilter* holds) {
@@ -295,7 +295,7 @@ CheckpointState read_sealed_or_not(const std::string& path, const std::string& e
     hdf5::visit_dataset(f, "position", std::function<void(std::size_t, std::size_t, const double*)>(
                                            [&](std::size_t first, std::size_t rows, const double* x) {
                                              for (std::size_t k = 0; k < rows && first + k < n; ++k)
-                                               if (kind[first + k] == 0) keep[first + k] = (*holds)(x[k * dim]);
+                                               if (kind[first + k] == 0) keep[first + k] = (*holds)(x[k * dim], x[k * dim + 1]);
                                            }),
                         path);
     std::size_t grains = 0;

@@ -18,13 +18,13 @@ add_library(crater_sim
   interrupt.cpp
   fork_guard.cpp
   csv_series.cpp
-  slab_share.cpp
+  brick_share.cpp
 )
 target_link_libraries(crater_sim PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
 
-# The MPI domain decomposition (slab_decomposition.hpp): apart from crater_sim, so that the
+# The MPI domain decomposition (brick_decomposition.hpp): apart from crater_sim, so that the
 # engine itself needs no MPI.
-add_library(crater_parallel slab_decomposition.cpp decomposed_engine.cpp)
+add_library(crater_parallel brick_decomposition.cpp decomposed_engine.cpp)
 target_link_libraries(crater_parallel PUBLIC crater_sim MPI::MPI_C)
 # the C API only (Open MPI's mpi.h pulls in its C++ bindings otherwise, which MPI::MPI_C does not link)
 target_compile_definitions(crater_parallel PUBLIC OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)

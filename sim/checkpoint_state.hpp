@@ -107,12 +107,12 @@ void for_each_history_array(CheckpointState& s, F&& f) {
 void write_checkpoint(const std::string& path, const CheckpointState& state);
 CheckpointState read_checkpoint(const std::string& path, const std::string& expected_hash = "");
 // A part of a checkpoint, read one chunk at a time so that the whole is never in memory: the
-// grains whose first coordinate (m) `holds` (a slab's share, sim/slab_share.hpp), the
+// grains whose first two coordinates (m) `holds` (a brick's share, sim/brick_share.hpp), the
 // intruder, the histories of those grains' contacts and the intruder's with the wall, and the
-// grains' places in the whole (sort_cell), so that the part is what SlabShare::keep leaves of
+// grains' places in the whole (sort_cell), so that the part is what BrickShare::keep leaves of
 // read_checkpoint's state; the pending dashpot work (the energy ledger's) is left out.
 CheckpointState read_checkpoint_part(const std::string& path, const std::string& expected_hash,
-                                     const std::function<bool(double)>& holds);
+                                     const std::function<bool(double, double)>& holds);
 // The largest grain radius (m) of a checkpoint, read one chunk at a time.
 double checkpoint_max_grain_radius(const std::string& path);
 

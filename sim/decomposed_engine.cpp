@@ -7,7 +7,7 @@
 
 #include "sim/keep_rows.hpp"
 #include "sim/mpi_all_gather.hpp"
-#include "sim/slab_decomposition.hpp"
+#include "sim/brick_decomposition.hpp"
 
 namespace crater {
 
@@ -38,11 +38,11 @@ class DecomposedEngine final : public Engine {
     for (std::size_t k = 0; k < all.particle_count(); ++k)
       if (all.kind[k] == ParticleKind::grain) mine = std::max(mine, all.radius[k]);
     MPI_Allreduce(&mine, &rmax, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    lo_ = c.box_lo[0];
-    hi_ = c.box_hi[0];
-    periodic_ = c.periodic[0];
+    int ranks = 1;
+    MPI_Comm_size(comm_, &ranks);
+    bricks_ = bricks_for(c, Dim, ranks);
     reach_ = 2.0 * rmax + c.skin;
-    halo_ = std::make_unique<SlabDecomposition<Dim>>(comm_, lo_, hi_, periodic_, reach_);
+    halo_ = std::make_unique<BrickDecomposition<Dim>>(comm_, bricks_, reach_);
     inner_->set_halo(halo_.get());
   }
 
@@ -213,7 +213,7 @@ class DecomposedEngine final : public Engine {
   void restore(const CheckpointState& state) override {
     inner_->set_halo(nullptr);
     inner_->restore(state);
-    halo_ = std::make_unique<SlabDecomposition<Dim>>(comm_, lo_, hi_, periodic_, reach_);
+    halo_ = std::make_unique<BrickDecomposition<Dim>>(comm_, bricks_, reach_);
     inner_->set_halo(halo_.get());
   }
   void set_halo(GrainHaloBase*) override { throw std::logic_error("a decomposed engine is decomposed once"); }
@@ -278,12 +278,18 @@ class DecomposedEngine final : public Engine {
   MPI_Comm comm_;
   mutable AllGather gather_;
   int rank_ = 0;
-  double lo_ = 0, hi_ = 0, reach_ = 0;  // the slabs' box along x and the ghosts' reach (m)
-  bool periodic_ = false;
-  std::unique_ptr<SlabDecomposition<Dim>> halo_;
+  BrickGeometry bricks_;
+  double reach_ = 0;  // the ghosts' reach (m)
+  std::unique_ptr<BrickDecomposition<Dim>> halo_;
 };
 
 }  // namespace
+
+BrickGeometry bricks_for(const EngineConfig& c, int dimension, int ranks) {
+  const double lo[2] = {c.box_lo[0], c.box_lo[1]}, hi[2] = {c.box_hi[0], c.box_hi[1]};
+  const bool periodic[2] = {c.periodic[0], c.periodic[1]};
+  return BrickGeometry::for_ranks(ranks, lo, hi, periodic, dimension == 3);
+}
 
 DecompositionCounts decomposition_counts(const Engine& e) {
   if (const auto* d2 = dynamic_cast<const DecomposedEngine<2>*>(&e)) return d2->counts();
@@ -291,13 +297,13 @@ DecompositionCounts decomposition_counts(const Engine& e) {
   throw std::logic_error("decomposition_counts: not a decomposed engine");
 }
 
-SlabShare share_of_rank(const EngineConfig& c, double max_grain_radius, MPI_Comm comm) {
+BrickShare share_of_rank(const EngineConfig& c, int dimension, double max_grain_radius, MPI_Comm comm) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
   double rmax = 0;  // (a rank may hold a share already: its largest grain need not be the run's)
   MPI_Allreduce(&max_grain_radius, &rmax, 1, MPI_DOUBLE, MPI_MAX, comm);
-  return SlabShare(SlabGeometry{c.box_lo[0], c.box_hi[0], c.periodic[0], ranks}, rank, 2.0 * rmax + c.skin);
+  return BrickShare(bricks_for(c, dimension, ranks), rank, 2.0 * rmax + c.skin);
 }
 
 std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm) {

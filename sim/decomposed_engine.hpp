@@ -1,7 +1,7 @@
 #pragma once
 // One run over the ranks of an MPI communicator, behind the interface of one engine: each
-// rank's engine holds the grains of its slab and the ghosts around them
-// (slab_decomposition.hpp), and what the run reads back is the whole run's, the same on
+// rank's engine holds the grains of its brick and the ghosts around them
+// (brick_decomposition.hpp), and what the run reads back is the whole run's, the same on
 // every rank: snapshot() gathers every rank's owned grains (ordered by id, the intruder
 // last) and their contacts (ordered by their two particles), checkpoint() the grains in one
 // rank's order with their histories, the intruder and the wall force are summed over the
@@ -17,12 +17,12 @@
 #include <memory>
 
 #include "sim/engine.hpp"
-#include "sim/slab_share.hpp"
+#include "sim/brick_share.hpp"
 
 namespace crater {
 
 // `engine`: every grain of the run, the same on every rank, set up or restored; or this
-// rank's share of them (share_of_rank, sim/slab_share.hpp), restored, or set up after
+// rank's share of them (share_of_rank, sim/brick_share.hpp), restored, or set up after
 // decompose() (its forces need the ghosts); `config` the one it was made with (box, skin).
 std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm);
 
@@ -35,8 +35,12 @@ struct DecompositionCounts {
 };
 DecompositionCounts decomposition_counts(const Engine& decomposed);
 
+// The bricks of a run of `dimension` over `ranks` ranks: over x and y in 3D, the nearest to
+// squares the rank count allows (BrickGeometry::for_ranks); slabs along x in 2D.
+BrickGeometry bricks_for(const EngineConfig& config, int dimension, int ranks);
+
 // This rank's share of a run's grains: those within the decomposition's reach (2 r_max +
-// skin, m) of its slab, r_max the largest of every rank's `max_grain_radius` (collective).
-SlabShare share_of_rank(const EngineConfig& config, double max_grain_radius, MPI_Comm comm);
+// skin, m) of its brick, r_max the largest of every rank's `max_grain_radius` (collective).
+BrickShare share_of_rank(const EngineConfig& config, int dimension, double max_grain_radius, MPI_Comm comm);
 
 }  // namespace crater

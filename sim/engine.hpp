@@ -94,7 +94,7 @@ class Engine {
   virtual CheckpointState checkpoint() const = 0;
   virtual void restore(const CheckpointState& state) = 0;
 
-  // A run over several MPI ranks (slab_decomposition.hpp): from the next list build on, the
+  // A run over several MPI ranks (brick_decomposition.hpp): from the next list build on, the
   // engine keeps the grains the halo gives it, integrates them all but reads the ghosts'
   // state from their owners every step, and sums the intruder's and the wall's forces over
   // the owned grains of every rank. Call before setup(), with the same particles on every

@@ -2929,7 +2929,7 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
   max_radius_ = 0;
   for (double r : g_.radius) max_radius_ = std::max(max_radius_, r);
   // until the next sort the order is the saved one: as keys, the state's own (a share of a
-  // run's grains, sim/slab_share.hpp), or their places in it (the same on every rank
+  // run's grains, sim/brick_share.hpp), or their places in it (the same on every rank
   // restoring this state, grain_halo.hpp)
   const bool keyed = s.sort_cell.size() == n_;
   for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = keyed ? s.sort_cell[i] : i;

@@ -1,5 +1,5 @@
 #pragma once
-// What the engine sees of a domain decomposition (slab_decomposition.hpp): each rank keeps
+// What the engine sees of a domain decomposition (brick_decomposition.hpp): each rank keeps
 // the grains it owns and, as ghosts, copies of the other ranks' grains within reach of its
 // own, so that every contact of an owned grain is evaluated on its rank exactly as in a run
 // on one rank. The engine calls the halo at three points: every list build (grains move to

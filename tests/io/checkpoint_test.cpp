@@ -12,7 +12,7 @@
 #include <random>
 
 #include "sim/checkpoint_state.hpp"
-#include "sim/slab_share.hpp"
+#include "sim/brick_share.hpp"
 #include "sim/scene.hpp"
 #include "tests/io/expect_input_error.hpp"
 #include "tests/io/scratch_dir.hpp"
@@ -266,7 +266,7 @@ TEST(Checkpoint, InconsistentStateIsNotWritten) {
 }
 
 // A slab's part of a checkpoint read one chunk at a time (read_checkpoint_part) is what
-// SlabShare::keep leaves of the whole: every row and history, bit for bit, over several
+// BrickShare::keep leaves of the whole: every row and history, bit for bit, over several
 // chunks (70000 particles: 2 chunks of positions), in 2D and 3D, for each of 3 slabs.
 TEST(Checkpoint, APartReadChunkByChunkIsTheShareOfTheWhole) {
   ScratchDir dir;
@@ -287,8 +287,13 @@ TEST(Checkpoint, APartReadChunkByChunkIsTheShareOfTheWhole) {
     EXPECT_DOUBLE_EQ(checkpoint_max_grain_radius(path), 0.14);
     for (int rank = 0; rank < 3; ++rank) {
       SCOPED_TRACE("slab " + std::to_string(rank) + " of 3, " + std::to_string(dimension) + "D");
-      const SlabShare share(SlabGeometry{-3.0, 3.0, true, 3}, rank, 0.34);
-      const CheckpointState part = read_checkpoint_part(path, state.bed_hash, [&](double x) { return share.holds(x); });
+      BrickGeometry slabs;  // 3 slabs along x over [-3, 3), periodic (the positions are N(0, 1))
+      slabs.lo[0] = -3.0;
+      slabs.hi[0] = 3.0;
+      slabs.periodic[0] = true;
+      slabs.n[0] = 3;
+      const BrickShare share(slabs, rank, 0.34);
+      const CheckpointState part = read_checkpoint_part(path, state.bed_hash, [&](double x, double y) { return share.holds(x, y); });
       CheckpointState whole = read_checkpoint(path, state.bed_hash);
       share.keep(whole);
       EXPECT_GT(part.id.size(), 1000u);

@@ -1,4 +1,4 @@
-#include "sim/slab_decomposition.hpp"
+#include "sim/brick_decomposition.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,12 +11,12 @@
 namespace crater {
 
 template <int Dim>
-SlabDecomposition<Dim>::SlabDecomposition(MPI_Comm comm, double lo, double hi, bool periodic, double reach)
-    : comm_(comm), reach_(reach), gather_(comm) {
+BrickDecomposition<Dim>::BrickDecomposition(MPI_Comm comm, const BrickGeometry& bricks, double reach)
+    : comm_(comm), bricks_(bricks), reach_(reach), gather_(comm) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
-  slabs_ = SlabGeometry{lo, hi, periodic, ranks_};
-  if (!(hi > lo) || !(reach_ > 0)) throw std::invalid_argument("slab decomposition: the box and the reach must be positive");
+  if (bricks_.ranks() != ranks_) throw std::invalid_argument("brick decomposition: as many bricks as ranks");
+  if (!(bricks_.length(0) > 0) || !(bricks_.length(1) > 0) || !(reach_ > 0)) throw std::invalid_argument("brick decomposition: the box and the reach must be positive");
   send_plan_.resize(static_cast<std::size_t>(ranks_));
   recv_plan_.resize(static_cast<std::size_t>(ranks_));
   send_buf_.resize(static_cast<std::size_t>(ranks_));
@@ -25,12 +25,12 @@ SlabDecomposition<Dim>::SlabDecomposition(MPI_Comm comm, double lo, double hi, b
 }
 
 template <int Dim>
-std::size_t SlabDecomposition<Dim>::ghost_count() const {
+std::size_t BrickDecomposition<Dim>::ghost_count() const {
   return owned_.size() - static_cast<std::size_t>(std::count(owned_.begin(), owned_.end(), std::uint8_t{1}));
 }
 
 template <int Dim>
-void SlabDecomposition<Dim>::pack(double* out, const GrainState<Dim>& g, std::size_t i, bool owned) const {
+void BrickDecomposition<Dim>::pack(double* out, const GrainState<Dim>& g, std::size_t i, bool owned) const {
   *out++ = owned ? 1.0 : 0.0;
   *out++ = static_cast<double>(g.id[i]);
   *out++ = static_cast<double>(g.sort_cell[i]);
@@ -48,7 +48,7 @@ void SlabDecomposition<Dim>::pack(double* out, const GrainState<Dim>& g, std::si
 }
 
 template <int Dim>
-void SlabDecomposition<Dim>::all_to_all(const std::vector<double>& out, const std::vector<int>& count, std::vector<double>& in,
+void BrickDecomposition<Dim>::all_to_all(const std::vector<double>& out, const std::vector<int>& count, std::vector<double>& in,
                                         std::vector<int>& from) {
   const std::size_t p = static_cast<std::size_t>(ranks_);
   std::vector<int> recv_count(p), send_at(p + 1, 0);
@@ -62,13 +62,13 @@ void SlabDecomposition<Dim>::all_to_all(const std::vector<double>& out, const st
 }
 
 template <int Dim>
-void SlabDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRecord>& histories) {
+void BrickDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRecord>& histories) {
   const std::size_t n = g.size(), p = static_cast<std::size_t>(ranks_);
-  // the first exchange: every rank holds every grain, or its share (slab_share.hpp), and
-  // keeps those of its slab
+  // the first exchange: every rank holds every grain, or its share (brick_share.hpp), and
+  // keeps those of its brick
   if (first_) {
     owned_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) owned_[i] = owner_of(g.x[0][i]) == rank_;
+    for (std::size_t i = 0; i < n; ++i) owned_[i] = owner_of(g.x[0][i], y_of(g, i)) == rank_;
   }
   // Each owned grain goes whole to its new owner and to every rank it is a ghost of; one
   // that stays on this rank, owned or as a ghost, stays in place (only the others travel).
@@ -78,18 +78,18 @@ void SlabDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRec
   std::unordered_map<std::int64_t, int> new_owner;
   new_owner.reserve(n);
   const auto destinations = [&](std::size_t i, auto&& visit) {  // (rank, owned there) of an owned grain other than this rank
-    const double x = g.x[0][i];
-    const int o = owner_of(x);
+    const double x = g.x[0][i], y = y_of(g, i);
+    const int o = owner_of(x, y);
     if (o != rank_) visit(o, true);
     for (int r = 0; r < ranks_; ++r)
-      if (r != o && r != rank_ && distance_to_slab(x, r) < reach_) visit(r, false);
+      if (r != o && r != rank_ && distance_to_brick(x, y, r) < reach_) visit(r, false);
     return o;
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!owned_[i]) continue;
     const int o = destinations(i, [&](int r, bool) { count[static_cast<std::size_t>(r)] += static_cast<int>(kRecord); });
     new_owner.emplace(g.id[i], o);
-    stays[i] = o == rank_ ? 1 : distance_to_slab(g.x[0][i], rank_) < reach_ ? 0 : -1;
+    stays[i] = o == rank_ ? 1 : distance_to_brick(g.x[0][i], y_of(g, i), rank_) < reach_ ? 0 : -1;
   }
   std::vector<int> at(p + 1, 0);
   for (std::size_t r = 0; r < p; ++r) at[r + 1] = at[r] + count[r];
@@ -193,18 +193,18 @@ void SlabDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRec
   // ghost's rank receives in its own, and both orders are the global one
   for (std::size_t r = 0; r < p; ++r) { send_plan_[r].clear(); recv_plan_[r].clear(); }
   for (std::size_t k = 0; k < m; ++k) {
-    const double x = g.x[0][k];
+    const double x = g.x[0][k], y = y_of(g, k);
     if (owned_[k]) {
       for (int r = 0; r < ranks_; ++r)
-        if (r != rank_ && distance_to_slab(x, r) < reach_) send_plan_[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(k));
+        if (r != rank_ && distance_to_brick(x, y, r) < reach_) send_plan_[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(k));
     } else {
-      recv_plan_[static_cast<std::size_t>(owner_of(x))].push_back(static_cast<std::uint32_t>(k));
+      recv_plan_[static_cast<std::size_t>(owner_of(x, y))].push_back(static_cast<std::uint32_t>(k));
     }
   }
 }
 
 template <int Dim>
-double SlabDecomposition<Dim>::refresh(GrainState<Dim>& g) {
+double BrickDecomposition<Dim>::refresh(GrainState<Dim>& g) {
   const std::size_t p = static_cast<std::size_t>(ranks_);
   requests_.clear();
   for (std::size_t s = 0; s < p; ++s) {
@@ -252,7 +252,7 @@ double SlabDecomposition<Dim>::refresh(GrainState<Dim>& g) {
 }
 
 template <int Dim>
-void SlabDecomposition<Dim>::gather_shares(std::vector<BodyShare>& shares) {
+void BrickDecomposition<Dim>::gather_shares(std::vector<BodyShare>& shares) {
   gather_(shares, all_shares_);
   shares.swap(all_shares_);
   std::sort(shares.begin(), shares.end(),
@@ -260,13 +260,13 @@ void SlabDecomposition<Dim>::gather_shares(std::vector<BodyShare>& shares) {
 }
 
 template <int Dim>
-double SlabDecomposition<Dim>::max_over_ranks(double value) {
+double BrickDecomposition<Dim>::max_over_ranks(double value) {
   double out = value;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, comm_);
   return out;
 }
 
-template class SlabDecomposition<2>;
-template class SlabDecomposition<3>;
+template class BrickDecomposition<2>;
+template class BrickDecomposition<3>;
 
 }  // namespace crater

@@ -1,4 +1,4 @@
-// One run over several MPI ranks (slab_decomposition.hpp) against the same run on one rank,
+// One run over several MPI ranks (brick_decomposition.hpp) against the same run on one rank,
 // bitwise: every rank evaluates the contacts of its owned grains with the same numbers and
 // sums each grain's forces, and the intruder's, in the order of one rank (grain_halo.hpp),
 // so positions, velocities and spins must agree to the last bit (no tolerance: an order
@@ -18,7 +18,7 @@
 #include <map>
 
 #include "sim/decomposed_engine.hpp"
-#include "sim/slab_decomposition.hpp"
+#include "sim/brick_decomposition.hpp"
 #include "tests/physics/physics_helpers.hpp"
 
 using namespace crater;
@@ -67,7 +67,14 @@ Outcome run(ContactLaw law, bool distributed, int steps_before, int steps_after)
     p.add(id++, ParticleKind::grain, g.radius, g.mass, g.x.data(), g.v.data(), g.w.data());
   }
   auto e = make_engine(Dim, law, true, cfg, p);
-  SlabDecomposition<Dim> halo(MPI_COMM_WORLD, cfg.box_lo[0], cfg.box_hi[0], cfg.periodic[0], 2 * 0.14 + cfg.skin);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const BrickGeometry bricks = bricks_for(cfg, Dim, ranks);
+  if (Dim == 3 && ranks == 4) {  // (the column's square base: bricks over both axes)
+    EXPECT_EQ(bricks.n[0], 2);
+    EXPECT_EQ(bricks.n[1], 2);
+  }
+  BrickDecomposition<Dim> halo(MPI_COMM_WORLD, bricks, 2 * 0.14 + cfg.skin);
   if (distributed) e->set_halo(&halo);
   e->setup();
   e->advance(steps_before);
@@ -184,25 +191,46 @@ void expect_same_as_one_rank(ContactLaw law) {
   for (std::size_t d = 0; d < one.body.omega.size(); ++d) EXPECT_TRUE(same_bits(many.body.omega[d], one.body.omega[d]));
 }
 
-TEST(SlabDecomposition, OwnerAndDistanceOnAPeriodicBox) {
+TEST(BrickDecomposition, OwnerAndDistanceOnAPeriodicBox) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  SlabDecomposition<2> s(MPI_COMM_WORLD, 0.0, 12.0, true, 0.5);
+  // 2D: slabs along x
+  const double lo[2] = {0.0, 0.0}, hi[2] = {12.0, 3.0};
+  const bool periodic[2] = {true, true};
+  const BrickGeometry slabs = BrickGeometry::for_ranks(ranks, lo, hi, periodic, false);
+  EXPECT_EQ(slabs.n[0], ranks);
+  EXPECT_EQ(slabs.n[1], 1);
+  BrickDecomposition<2> s(MPI_COMM_WORLD, slabs, 0.5);
   const double w = 12.0 / ranks;
-  EXPECT_EQ(s.owner_of(0.0), 0);
-  EXPECT_EQ(s.owner_of(11.999), ranks - 1);
-  EXPECT_EQ(s.owner_of(12.0 + 0.25 * w), 0);   // an image past the top end
-  EXPECT_EQ(s.owner_of(-0.25 * w), ranks - 1);  // and before the bottom one
-  EXPECT_DOUBLE_EQ(s.distance_to_slab(0.5 * w, 0), 0.0);
+  EXPECT_EQ(s.owner_of(0.0, 2.0), 0);
+  EXPECT_EQ(s.owner_of(11.999, 2.0), ranks - 1);
+  EXPECT_EQ(s.owner_of(12.0 + 0.25 * w, 0.0), 0);   // an image past the top end
+  EXPECT_EQ(s.owner_of(-0.25 * w, 0.0), ranks - 1);  // and before the bottom one
+  EXPECT_DOUBLE_EQ(s.distance_to_brick(0.5 * w, 2.9, 0), 0.0);
   if (ranks > 1) {
-    EXPECT_NEAR(s.distance_to_slab(w + 0.1, 0), 0.1, 1e-12);          // just past slab 0's end
-    EXPECT_NEAR(s.distance_to_slab(12.0 - 0.1, 0), 0.1, 1e-12);       // across the periodic boundary
+    EXPECT_NEAR(s.distance_to_brick(w + 0.1, 1.0, 0), 0.1, 1e-12);     // just past slab 0's end
+    EXPECT_NEAR(s.distance_to_brick(12.0 - 0.1, 1.0, 0), 0.1, 1e-12);  // across the periodic boundary
   }
+  // 3D: bricks as near to squares as the count allows, more along x on a tie
+  const double square[2] = {6.0, 6.0}, long_x[2] = {24.0, 6.0};
+  const auto bricks = [&](int p, const double* box) { return BrickGeometry::for_ranks(p, lo, box, periodic, true); };
+  EXPECT_EQ(bricks(4, square).n[0], 2);
+  EXPECT_EQ(bricks(4, square).n[1], 2);
+  EXPECT_EQ(bricks(3, square).n[0], 3);
+  EXPECT_EQ(bricks(4, long_x).n[0], 4);
+  EXPECT_EQ(bricks(16, long_x).n[0], 8);
+  EXPECT_EQ(bricks(16, long_x).n[1], 2);
+  const BrickGeometry b = bricks(4, square);  // 3 m x 3 m bricks: rank 3 holds x, y in [3, 6)
+  EXPECT_EQ(b.owner_of(4.0, 4.0), 3);
+  EXPECT_EQ(b.owner_of(4.0, 1.0), 1);
+  EXPECT_NEAR(b.distance_to_brick(0.3, 0.4, 3), 0.5, 1e-12);  // across both periodic boundaries, to its corner
+  EXPECT_NEAR(b.distance_to_brick(2.9, 4.0, 3), 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(b.distance_to_brick(5.9, 3.1, 3), 0.0);
 }
 
-TEST(SlabDecomposition, Hooke2DSameAsOneRankBitwise) { expect_same_as_one_rank<2>(ContactLaw::hooke); }
-TEST(SlabDecomposition, Hooke3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hooke); }
-TEST(SlabDecomposition, Hertz3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hertz); }
+TEST(BrickDecomposition, Hooke2DSameAsOneRankBitwise) { expect_same_as_one_rank<2>(ContactLaw::hooke); }
+TEST(BrickDecomposition, Hooke3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hooke); }
+TEST(BrickDecomposition, Hertz3DSameAsOneRankBitwise) { expect_same_as_one_rank<3>(ContactLaw::hertz); }
 
 // The 2D column of expect_same_as_one_rank's runs, drifting at 1 m/s along x, at t_col/12.5.
 void drifting_column_2d(int cols, EngineConfig& cfg, ParticleInit& p) {
@@ -219,7 +247,7 @@ void drifting_column_2d(int cols, EngineConfig& cfg, ParticleInit& p) {
 
 // The run as decompose() shows it (sim/decomposed_engine.hpp): frames and checkpoints hold
 // every grain once, with one rank's bits; the overlap record and the wall force are the run's.
-TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
+TEST(BrickDecomposition, DecomposedEngineShowsTheWholeRun) {
   const int cols = 80;
   EngineConfig cfg;
   ParticleInit p;
@@ -316,7 +344,7 @@ TEST(SlabDecomposition, DecomposedEngineShowsTheWholeRun) {
 
 // A checkpoint of a run over the ranks restarts bitwise on one rank and on the ranks, and one
 // of a run on one rank restarts bitwise on the ranks: the run never stopped, to the last bit.
-TEST(SlabDecomposition, CheckpointRestartsOnAnyRankCount) {
+TEST(BrickDecomposition, CheckpointRestartsOnAnyRankCount) {
   const int cols = 80;
   EngineConfig cfg;
   ParticleInit p;
@@ -370,10 +398,10 @@ TEST(SlabDecomposition, CheckpointRestartsOnAnyRankCount) {
 
 }  // namespace
 
-// Each rank starting from its share of the grains (sim/slab_share.hpp), set up once
+// Each rank starting from its share of the grains (sim/brick_share.hpp), set up once
 // decomposed or restored from its share of a checkpoint, runs the run of one rank bitwise:
 // no rank holds the whole run's engine.
-TEST(SlabDecomposition, EachRankStartsFromItsShareAsFromTheWhole) {
+TEST(BrickDecomposition, EachRankStartsFromItsShareAsFromTheWhole) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const int cols = 80;
@@ -395,7 +423,7 @@ TEST(SlabDecomposition, EachRankStartsFromItsShareAsFromTheWhole) {
   all.velocities = all.spins = true;
   one->snapshot(all, reference);
   const auto differing = [&](Engine& e) { return bits_differing(e, reference); };
-  const SlabShare share = share_of_rank(cfg, rmax, MPI_COMM_WORLD);
+  const BrickShare share = share_of_rank(cfg, 2, rmax, MPI_COMM_WORLD);
   {  // from the bed: its share, set up once decomposed
     ParticleInit mine = p;
     share.keep(mine);

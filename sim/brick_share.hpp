@@ -1,6 +1,6 @@
 #pragma once
-// The part of a run's particles one rank of a slab decomposition starts with
-// (slab_decomposition.hpp): the grains within `reach` (m) of its slab, the ones it will own
+// The part of a run's particles one rank of a brick decomposition starts with
+// (brick_decomposition.hpp): the grains within `reach` (m) of its brick, the ones it will own
 // and the ones it will hold as ghosts, and the intruder, which every rank holds. A rank
 // builds (and sets up) or restores its engine from its share alone, so no rank ever holds the
 // engine of the whole run: every contact of a grain it owns is among its share, so its
@@ -11,22 +11,23 @@
 
 #include "sim/checkpoint_state.hpp"
 #include "sim/particle_init.hpp"
-#include "sim/slab_geometry.hpp"
+#include "sim/brick_geometry.hpp"
 
 namespace crater {
 
-class SlabShare {
+class BrickShare {
  public:
-  SlabShare(const SlabGeometry& slabs, int rank, double reach) : slabs_(slabs), rank_(rank), reach_(reach) {}
+  BrickShare(const BrickGeometry& bricks, int rank, double reach) : bricks_(bricks), rank_(rank), reach_(reach) {}
 
-  bool holds(double x) const { return slabs_.distance_to_slab(x, rank_) < reach_; }
+  // Whether a grain at (x, y) (m; y ignored in 2D, where the bricks are slabs along x) is in the share.
+  bool holds(double x, double y) const { return bricks_.distance_to_brick(x, y, rank_) < reach_; }
   void keep(ParticleInit& bed) const;
   // Also the grains' keys in the whole run's order (sort_cell: their places in it, if the
   // state does not hold them), which the share's own places would not be.
   void keep(CheckpointState& state) const;
 
  private:
-  SlabGeometry slabs_;
+  BrickGeometry bricks_;
   int rank_;
   double reach_;
 };

@@ -1,4 +1,4 @@
-#include "sim/slab_share.hpp"
+#include "sim/brick_share.hpp"
 
 #include <stdexcept>
 #include <unordered_set>
@@ -7,10 +7,10 @@
 
 namespace crater {
 
-void SlabShare::keep(ParticleInit& bed) const {
+void BrickShare::keep(ParticleInit& bed) const {
   const std::size_t n = bed.size();
   std::vector<std::uint8_t> mask(n);
-  for (std::size_t k = 0; k < n; ++k) mask[k] = bed.kind[k] != ParticleKind::grain || holds(bed.position[3 * k]);
+  for (std::size_t k = 0; k < n; ++k) mask[k] = bed.kind[k] != ParticleKind::grain || holds(bed.position[3 * k], bed.position[3 * k + 1]);
   keep_rows(bed.id, 1, n, mask);
   keep_rows(bed.kind, 1, n, mask);
   keep_rows(bed.radius, 1, n, mask);
@@ -21,7 +21,7 @@ void SlabShare::keep(ParticleInit& bed) const {
   keep_rows(bed.image, 3, n, mask);
 }
 
-void SlabShare::keep(CheckpointState& s) const {
+void BrickShare::keep(CheckpointState& s) const {
   const int dim = s.dimension;
   const std::size_t n = s.id.size();
   std::size_t grains = 0;
@@ -34,7 +34,7 @@ void SlabShare::keep(CheckpointState& s) const {
   std::unordered_set<std::int64_t> kept, bodies;
   for (std::size_t k = grains; k < n; ++k) bodies.insert(s.id[k]);
   for (std::size_t k = 0; k < grains; ++k) {
-    mask[k] = holds(s.position[k * static_cast<std::size_t>(dim)]);
+    mask[k] = holds(s.position[k * static_cast<std::size_t>(dim)], s.position[k * static_cast<std::size_t>(dim) + 1]);
     if (mask[k]) kept.insert(s.id[k]);
   }
   for_each_particle_array(s, [&](auto& v, std::size_t stride) { keep_rows(v, stride, n, mask); });

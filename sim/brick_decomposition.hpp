@@ -1,17 +1,18 @@
 #pragma once
-// MPI domain decomposition of the grains into slabs along x (grain_halo.hpp has what the
-// engine asks of it). Rank r owns the grains whose x (wrapped into a periodic box) lies in
-// [lo + r L / P, lo + (r + 1) L / P) at the last list build, and holds as ghosts every other
-// grain within `reach` (2 r_max + skin, m: every grain a list entry of its own can name) of
-// that slab. Ownership changes only at list builds, where each rank sends each of its owned
-// grains, whole, to its new owner and to every rank it is a ghost of, with the histories of
-// its contacts (as LAMMPS's fix neigh/history moves them in pack_exchange); between builds
-// the owners send the ghosts' positions, velocities and spins once a step.
+// MPI domain decomposition of the grains into bricks over the horizontal axes (slabs along x
+// in 2D; brick_geometry.hpp; grain_halo.hpp has what the engine asks of it). Rank r owns the
+// grains whose horizontal position (wrapped into a periodic box) lies in its brick at the last
+// list build, and holds as ghosts every other grain within `reach` (2 r_max + skin, m: every
+// grain a list entry of its own can name) of that brick. Ownership changes only at list
+// builds, where each rank sends each of its owned grains that leaves it, whole, to its new
+// owner and to every other rank it is a ghost of, with the histories of its contacts (as
+// LAMMPS's fix neigh/history moves them in pack_exchange); between builds the owners send the
+// ghosts' positions, velocities and spins once a step.
 //
 // The engine evaluates on each rank every contact of an owned grain with the same numbers
 // and in the same order as on one rank (the grain order is global, grain_halo.hpp), and the
 // intruder's force is summed over every rank's shares in that order, so a run over any
-// number of ranks is bitwise the run on one (tests/mpi/slab_decomposition_test.cpp).
+// number of ranks is bitwise the run on one (tests/mpi/brick_decomposition_test.cpp).
 #include <mpi.h>
 
 #include <cstdint>
@@ -19,15 +20,15 @@
 
 #include "sim/grain_halo.hpp"
 #include "sim/mpi_all_gather.hpp"
-#include "sim/slab_geometry.hpp"
+#include "sim/brick_geometry.hpp"
 
 namespace crater {
 
 template <int Dim>
-class SlabDecomposition final : public GrainHalo<Dim> {
+class BrickDecomposition final : public GrainHalo<Dim> {
  public:
-  // comm: the run's ranks; [lo, hi) the box along x (m), periodic or not; reach in m.
-  SlabDecomposition(MPI_Comm comm, double lo, double hi, bool periodic, double reach);
+  // comm: the run's ranks, as many as `bricks` has; reach in m.
+  BrickDecomposition(MPI_Comm comm, const BrickGeometry& bricks, double reach);
 
   const std::vector<std::uint8_t>& owned() const override { return owned_; }
   void exchange(GrainState<Dim>& g, std::vector<HistoryRecord>& histories) override;
@@ -38,9 +39,10 @@ class SlabDecomposition final : public GrainHalo<Dim> {
 
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
-  // The rank owning a grain at x (m), and the distance (m) from x to rank r's slab.
-  int owner_of(double x) const { return slabs_.owner_of(x); }
-  double distance_to_slab(double x, int r) const { return slabs_.distance_to_slab(x, r); }
+  // The rank owning a grain at (x, y) (m; y ignored in 2D), and the distance (m) from it to
+  // rank r's brick.
+  int owner_of(double x, double y) const { return bricks_.owner_of(x, y); }
+  double distance_to_brick(double x, double y, int r) const { return bricks_.distance_to_brick(x, y, r); }
   std::size_t ghost_count() const;
   // grains that came to this rank from another one's ownership, over all exchanges
   std::int64_t arrivals() const { return arrivals_; }
@@ -53,6 +55,8 @@ class SlabDecomposition final : public GrainHalo<Dim> {
   static constexpr std::size_t kHistory = 2 + Dim;
   static constexpr std::size_t kGhost = 2 * Dim + R;  // refresh(): x, v, spin
 
+  // grain i's horizontal coordinate across x (y in 3D; in 2D, where y is the vertical, 0)
+  static double y_of(const GrainState<Dim>& g, std::size_t i) { return Dim == 3 ? g.x[1][i] : 0.0; }
   // grain i's record at out (kRecord values)
   void pack(double* out, const GrainState<Dim>& g, std::size_t i, bool owned) const;
   // MPI_Alltoallv of `out`, count[r] values for rank r in rank order; returns the received
@@ -61,7 +65,7 @@ class SlabDecomposition final : public GrainHalo<Dim> {
 
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
-  SlabGeometry slabs_;
+  BrickGeometry bricks_;
   double reach_;
   std::vector<std::uint8_t> owned_;
   std::int64_t arrivals_ = 0;
