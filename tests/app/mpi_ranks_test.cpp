@@ -192,6 +192,31 @@ TEST(MpiRanks, OneRunOverTwoAndThreeRanksGivesTheOneRankFiles) {
   }
 }
 
+TEST(MpiRanks, A3DRunOverFourRanksInBricksGivesTheOneRankFiles) {
+  // 3D over 4 ranks: 2 x 2 bricks over x and y (the log says so), the files of one rank
+  const fs::path dir = fs::temp_directory_path() / "crater_mpi_bricks_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = read_text(fs::path(CRATER_SOURCE_DIR) / "tests/data/prepare_small_3d.toml");
+  text += "\n[intruder]\ndiameter_over_dp = 3\nv0_over_va = 0.03\nmax_time = 0.03\n\n[output]\ninterval = 20\nenergy_csv = false\n";
+  const fs::path scene = dir / "scene.toml";
+  std::ofstream(scene) << text;
+  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
+  auto crater_run = [&](const std::string& launcher, const std::string& name) {
+    return run(launcher + cache + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / name).string() + "' -q > '" +
+               (dir / (name + ".txt")).string() + "' 2>&1");
+  };
+  ASSERT_EQ(crater_run("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
+  ASSERT_EQ(crater_run(mpirun(4), "four"), 0) << read_text(dir / "four.txt");
+  for (const char* f : {"intruder.csv", "wall.csv"}) {
+    EXPECT_FALSE(read_text(dir / "one" / f).empty()) << f;
+    EXPECT_EQ(read_text(dir / "four" / f), read_text(dir / "one" / f)) << f;
+  }
+  const std::string log = read_text(dir / "four" / "log.txt");
+  EXPECT_NE(log.find("4 MPI ranks x 1 threads: 2 x 2 bricks of 0.5 x 0.5 m over x and y"), std::string::npos) << log;
+  EXPECT_NE(log.find("decomposition    per rank"), std::string::npos) << log;
+}
+
 TEST(MpiRanks, ARunStoppedOnSomeRanksResumesOnOthersAsNeverStopped) {
   // a checkpoint holds the whole run in one rank's order: it goes on over any rank count
   const fs::path dir = fs::temp_directory_path() / "crater_mpi_resume_test";
