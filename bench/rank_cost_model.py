@@ -25,7 +25,7 @@ import argparse
 import math
 
 p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-p.add_argument("--t-c", type=float, default=226e-9, help="s per owned grain-step (3D: 2 ranks, 250000 spheres, 8.83e6 atom-steps/s)")
+p.add_argument("--t-c", type=float, default=296e-9, help="s per owned grain-step (3D: 2 ranks, 250000 spheres, 6.75e6 atom-steps/s)")
 p.add_argument("--kappa", type=float, default=1.0, help="a ghost's cost relative to an owned grain's")
 p.add_argument("--ghosts-per-metre", type=float, default=362.0, help="ghosts per metre of a slab face (3D: 4337-4363 ghosts per rank, two 6 m faces)")
 p.add_argument("--areal-density", type=float, default=1389.0, help="grains per m^2 of bed (3D reference: 50000 on 6 m x 6 m)")
