@@ -22,6 +22,10 @@ std::string bed_checkpoint_path(const Scene& s, const DerivedParameters& p) {
   return s.bed.file;
 }
 
+bool bed_needs_preparing(const Scene& s, const DerivedParameters& p) {
+  return (s.bed.source == BedSource::pour || s.bed.source == BedSource::pack) && !std::filesystem::exists(bed_checkpoint_path(s, p));
+}
+
 std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, RunLog& log, bool ledger) {
   ledger = ledger && scene_needs_ledger(s);
   const std::string hash = bed_hash(s, p);
@@ -33,21 +37,19 @@ std::unique_ptr<Engine> obtain_bed(const Scene& s, const DerivedParameters& p, R
     return e;
   }
   const std::string path = bed_checkpoint_path(s, p);
-  if (s.bed.source == BedSource::pour || s.bed.source == BedSource::pack) {
-    if (!std::filesystem::exists(path)) {
-      log.printf("bed: not in the cache (%s); preparing it", path.c_str());
-      BedReport rep;
-      auto e = prepare_bed(s, p, log, rep);
-      log.line(describe(rep));
-      if (rep.max_check_move_over_dp > 1e-6)
-        throw RunError("the prepared bed did not pass the undisturbed check (largest move " + std::to_string(rep.max_check_move_over_dp) +
-                       " D_p > 1e-6); raise [bed] settle_time");
-      const CheckpointState st = scene_checkpoint(*e, s, p);
-      std::filesystem::create_directories(bed_cache_dir());
-      write_checkpoint(path, st);
-      log.printf("bed: cached as %s", path.c_str());
-      return ledger == scene_needs_ledger(s) ? std::move(e) : restored_scene_engine(s, p, st, ledger);
-    }
+  if (bed_needs_preparing(s, p)) {
+    log.printf("bed: not in the cache (%s); preparing it", path.c_str());
+    BedReport rep;
+    auto e = prepare_bed(s, p, log, rep);
+    log.line(describe(rep));
+    if (rep.max_check_move_over_dp > 1e-6)
+      throw RunError("the prepared bed did not pass the undisturbed check (largest move " + std::to_string(rep.max_check_move_over_dp) +
+                     " D_p > 1e-6); raise [bed] settle_time");
+    const CheckpointState st = scene_checkpoint(*e, s, p);
+    std::filesystem::create_directories(bed_cache_dir());
+    write_checkpoint(path, st);
+    log.printf("bed: cached as %s", path.c_str());
+    return ledger == scene_needs_ledger(s) ? std::move(e) : restored_scene_engine(s, p, st, ledger);
   }
   CheckpointState st = read_checkpoint(path, hash);
   auto e = restored_scene_engine(s, p, st, ledger);

@@ -22,7 +22,8 @@ int cmd_info(const std::vector<std::string>& args) {
     std::printf(": crater run shares the run among them, %s, each rank the grains of its own and, as ghosts, those within "
                 "%.4g m of it (D_max + skin); crater sweep and crater prepare --seeds spread their runs over them "
                 "(docs/parallel.md)\n",
-                bricks_for(engine_config(scene, p), scene.dimension, n).describe().c_str(), p.d_max + kRunSkinOverDp * p.d_p);
+                bricks_for(engine_config(scene, p), scene.dimension, n).describe().c_str(),
+                ghost_reach(engine_config(scene, p), 0.5 * p.d_max));
   else
     std::printf(" (under mpirun, crater run shares one run among the ranks, crater sweep and crater prepare --seeds spread "
                 "their runs over them: docs/parallel.md)\n");

@@ -171,9 +171,7 @@ int decomposed_run(const RunArgs& a) {
   }
   RunLog log(root ? dir + "/log.txt" : std::string(), !root || a.quiet, true);
   if (resuming) log_resumed(log, dir, checkpoint);
-  log.printf("ranks            %d MPI ranks x %d threads: %s, ghosts within %.6g m (D_max + skin) of a rank's (docs/parallel.md)",
-             ranks::size(), omp_get_max_threads(), bricks_for(engine_config(scene, p), scene.dimension, ranks::size()).describe().c_str(),
-             p.d_max + engine_config(scene, p).skin);
+  log_ranks(log, scene, p, ranks::size(), "");
   if (energy) log.line("energy.csv       not written: the energy ledger is not built for a run over several MPI ranks");
   if (scene.output.hdf5_interval > 0 || scene.output.vtu_interval > 0)
     log.line("frames           without the dissipated energy: the energy ledger is not built for a run over several MPI ranks");
@@ -184,8 +182,7 @@ int decomposed_run(const RunArgs& a) {
     // the bed: rank 0 prepares a pour or pack the cache does not hold, then every rank reads
     // its share of it
     int status = kExitOk;
-    const bool prepared = scene.bed.source == BedSource::pour || scene.bed.source == BedSource::pack;
-    if (root && prepared && !std::filesystem::exists(bed_checkpoint_path(scene, p))) {
+    if (root && bed_needs_preparing(scene, p)) {
       try {
         obtain_bed(scene, p, log, false);
       } catch (const RunError& e) {

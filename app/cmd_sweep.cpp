@@ -120,13 +120,35 @@ std::string outcome_of(const std::string& name, const DerivedParameters& p, cons
   return "O" + summary_csv_row(p, result) + "\n" + line;
 }
 
+// Runs run(log) for a run of the sweep in its directory `sub`, which only `writes` touches:
+// made afresh with its scene.toml, or, resuming from `checkpoint`, its FAILED removed; the
+// log (sub/log.txt where it writes) begun with the scene's description or the resume.
+template <class Run>
+RunSummary in_run_directory(const std::string& sub, const Scene& scene, const DerivedParameters& p,
+                            const CheckpointState* checkpoint, bool writes, const Run& run) {
+  if (writes) {
+    std::error_code ec;
+    if (checkpoint) std::filesystem::remove(sub + "/FAILED", ec);
+    else {
+      prepare_run_directory(sub);
+      write_text_file(sub + "/scene.toml", scene.source_text);
+    }
+  }
+  RunLog log(writes ? sub + "/log.txt" : std::string(), true, checkpoint != nullptr);
+  if (checkpoint)
+    log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(), static_cast<long long>(checkpoint->step),
+               checkpoint->time, crater_binary_identity().c_str());
+  else
+    log.line(describe(scene, p));
+  return run(log);
+}
+
 // Which grains of a bed this rank's group shares with it (--ranks-per-impact `per`: the
 // groups of consecutive ranks of run_in_rank_groups): a brick of the box among `per`, as
 // share_of_rank gives it on the group's communicator.
 std::function<bool(double, double)> group_share(const Scene& scene, const DerivedParameters& p, const std::string& bed, int per) {
-  const EngineConfig c = engine_config(scene, p);
-  const double rmax = checkpoint_max_grain_radius(bed);  // (the same file on every rank)
-  const BrickShare share(bricks_for(c, scene.dimension, per), ranks::rank() % per, 2.0 * rmax + c.skin);
+  // (the same file on every rank: the same largest grain)
+  const BrickShare share = share_of(engine_config(scene, p), scene.dimension, checkpoint_max_grain_radius(bed), ranks::rank() % per, per);
   return [share](double x, double y) { return share.holds(x, y); };
 }
 
@@ -182,32 +204,19 @@ void run_in_rank_groups(const RankGroupSweep& w, std::vector<std::string>& rows,
       const CheckpointState* checkpoint = w.state[k].checkpoint.get();
       RunSummary result;
       try {
-        if (leader) {
-          std::error_code ec;
-          if (checkpoint) std::filesystem::remove(sub + "/FAILED", ec);
-          else {
-            prepare_run_directory(sub);
-            write_text_file(sub + "/scene.toml", scene.source_text);
-          }
-        }
-        RunLog run_log(leader ? sub + "/log.txt" : std::string(), true, checkpoint != nullptr);
-        if (checkpoint)
-          run_log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(),
-                         static_cast<long long>(checkpoint->step), checkpoint->time, crater_binary_identity().c_str());
-        else run_log.line(describe(scene, p));
-        run_log.printf("ranks            %d MPI ranks (%s of the sweep) x %d threads: %s, ghosts within %.6g m (D_max + skin) "
-                       "of a rank's",
-                       w.per, ranks_of(group).c_str(), omp_get_max_threads(),
-                       bricks_for(engine_config(scene, p), scene.dimension, w.per).describe().c_str(), p.d_max + engine_config(scene, p).skin);
-        std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
-        if (!leader) sinks = frame_peers(sinks);
-        CheckpointState bed_share;  // (each run from the group's share of the bed)
-        if (!checkpoint) bed_share = w.bed;
-        auto e = decomposed_restore(scene, p, checkpoint ? *w.state[k].checkpoint : bed_share, comm);
-        result = run_impact(scene, p, *e, leader ? sub : std::string(), std::move(sinks), run_log,
-                            checkpoint ? &checkpoint->run : nullptr, w.per);
-        log_memory(run_log, e->particle_count(), comm);
-        log_decomposition(run_log, *e);
+        result = in_run_directory(sub, scene, p, checkpoint, leader, [&](RunLog& run_log) {
+          log_ranks(run_log, scene, p, w.per, " (" + ranks_of(group) + " of the sweep)");
+          std::vector<std::unique_ptr<SnapshotSink>> sinks = scene_sinks(scene);
+          if (!leader) sinks = frame_peers(sinks);
+          CheckpointState bed_share;  // (each run from the group's share of the bed)
+          if (!checkpoint) bed_share = w.bed;
+          auto e = decomposed_restore(scene, p, checkpoint ? *w.state[k].checkpoint : bed_share, comm);
+          const RunSummary r = run_impact(scene, p, *e, leader ? sub : std::string(), std::move(sinks), run_log,
+                                          checkpoint ? &checkpoint->run : nullptr, w.per);
+          log_memory(run_log, e->particle_count(), comm);
+          log_decomposition(run_log, *e);
+          return r;
+        });
         w.state[k].checkpoint.reset();
       } catch (const std::exception& ex) {
         // the group's other ranks wait in the step for this one: every rank stops (the run's
@@ -468,22 +477,12 @@ int cmd_sweep(const std::vector<std::string>& args) {
           // (the run may hold the allocator's lock whenever it is not between two steps:
           // another run's probe of a file forks only then, sim/fork_guard.hpp)
           const fork_guard::Busy busy;
-          if (const CheckpointState* checkpoint = state[k].checkpoint.get()) {
-            std::error_code ec;
-            std::filesystem::remove(sub + "/FAILED", ec);
-            RunLog run_log(sub + "/log.txt", true, true);
-            run_log.printf("resumed from %s/checkpoint.h5 at step %lld (t = %.6g s) by %s", sub.c_str(),
-                           static_cast<long long>(checkpoint->step), checkpoint->time, crater_binary_identity().c_str());
-            auto e = restored_scene_engine(scenes[k], params[k], *checkpoint, scene_needs_ledger(scenes[k]) && checkpoint->run.ledger_kept);
-            result = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log, &checkpoint->run);
-          } else {
-            prepare_run_directory(sub);
-            write_text_file(sub + "/scene.toml", scenes[k].source_text);
-            RunLog run_log(sub + "/log.txt", true);
-            run_log.line(describe(scenes[k], params[k]));
-            auto e = restored_scene_engine(scenes[k], params[k], bed, scene_needs_ledger(scenes[k]));
-            result = run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log);
-          }
+          const CheckpointState* checkpoint = state[k].checkpoint.get();
+          result = in_run_directory(sub, scenes[k], params[k], checkpoint, true, [&](RunLog& run_log) {
+            const bool ledger = scene_needs_ledger(scenes[k]) && (!checkpoint || checkpoint->run.ledger_kept);
+            auto e = restored_scene_engine(scenes[k], params[k], checkpoint ? *checkpoint : bed, ledger);
+            return run_impact(scenes[k], params[k], *e, sub, scene_sinks(scenes[k]), run_log, checkpoint ? &checkpoint->run : nullptr);
+          });
           state[k].checkpoint.reset();
         } catch (const std::exception& ex) {
           error = ex.what();

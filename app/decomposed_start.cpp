@@ -1,7 +1,5 @@
 #include "app/decomposed_start.hpp"
 
-#include <algorithm>
-
 #include "app/bed_source.hpp"
 #include "sim/bed_hash.hpp"
 #include "sim/decomposed_engine.hpp"
@@ -30,11 +28,8 @@ std::unique_ptr<Engine> decomposed_bed(const Scene& s, const DerivedParameters& 
   }
   LammpsBed bed = bed_from_lammps_data(s, p);
   for (const std::string& note : bed.notes) log.line(note);
-  double rmax = 0;
-  for (std::size_t k = 0; k < bed.grains.size(); ++k)
-    if (bed.grains.kind[k] == ParticleKind::grain) rmax = std::max(rmax, bed.grains.radius[k]);
   const EngineConfig c = without_ledger(s, p);
-  share_of_rank(c, s.dimension, rmax, comm).keep(bed.grains);
+  share_of_rank(c, s.dimension, max_grain_radius(bed.grains), comm).keep(bed.grains);
   // set up once decomposed: a grain's first forces need its ghosts
   auto e = decompose(make_scene_engine(s, c, bed.grains), c, comm);
   e->setup();
@@ -42,11 +37,8 @@ std::unique_ptr<Engine> decomposed_bed(const Scene& s, const DerivedParameters& 
 }
 
 std::unique_ptr<Engine> decomposed_restore(const Scene& s, const DerivedParameters& p, CheckpointState& state, MPI_Comm comm) {
-  double rmax = 0;
-  for (std::size_t k = 0; k < state.id.size(); ++k)
-    if (state.kind[k] == 0) rmax = std::max(rmax, state.radius[k]);
   const EngineConfig c = without_ledger(s, p);
-  share_of_rank(c, s.dimension, rmax, comm).keep(state);
+  share_of_rank(c, s.dimension, max_grain_radius(state), comm).keep(state);
   return decompose(restored_scene_engine(s, c, state), c, comm);
 }
 

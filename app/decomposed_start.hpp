@@ -3,8 +3,8 @@
 // each rank starting from its share of the grains (sim/brick_share.hpp) and building its
 // engine from it, so that no rank holds the engine of the whole run: a bed's checkpoint is
 // read in part (read_checkpoint_part: no rank holds the whole of it either), as crater run
-// reads a run's checkpoint on resume; a LAMMPS data file is read whole, then cut to the share. No energy ledger (not built over
-// ranks).
+// reads a run's checkpoint on resume; a LAMMPS data file is read whole, then cut to the
+// share. No energy ledger (not built over ranks).
 #include <mpi.h>
 
 #include <memory>

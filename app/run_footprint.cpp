@@ -1,18 +1,20 @@
 #include "app/run_footprint.hpp"
 
 #include <malloc.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <vector>
 
 #include "sim/decomposed_engine.hpp"
 #include "sim/resident_memory.hpp"
+#include "sim/run_setup.hpp"
 
 namespace crater {
 
 void log_memory(RunLog& log, std::size_t particles, MPI_Comm comm) {
-  // what the run holds, not what the allocator kept of what it freed (the whole-run frames
-  // and checkpoints gathered on every rank, the bed as read)
+  // what the run holds, not what the allocator kept of what it freed (the bed as read, the
+  // frames and checkpoints gathered on rank 0)
   malloc_trim(0);
   const ResidentMemory m = resident_memory();
   int ranks = 1;
@@ -39,6 +41,13 @@ void log_memory(RunLog& log, std::size_t particles, MPI_Comm comm) {
     log.printf("memory           per rank %.0f-%.0f MB resident at the end, %.0f-%.0f MB at the peak; %.0f bytes per particle "
                "over the %d ranks",
                now_lo / mb, now_hi / mb, peak_lo / mb, peak_hi / mb, per, ranks);
+}
+
+void log_ranks(RunLog& log, const Scene& scene, const DerivedParameters& p, int ranks, const std::string& which) {
+  const EngineConfig c = engine_config(scene, p);
+  log.printf("ranks            %d MPI ranks%s x %d threads: %s, ghosts within %.6g m (D_max + skin) of a rank's (docs/parallel.md)",
+             ranks, which.c_str(), omp_get_max_threads(), bricks_for(c, scene.dimension, ranks).describe().c_str(),
+             ghost_reach(c, 0.5 * p.d_max));
 }
 
 void log_decomposition(RunLog& log, const Engine& decomposed) {

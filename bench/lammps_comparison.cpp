@@ -163,10 +163,7 @@ int main(int argc, char** argv) {
         omp_set_num_threads(decomposed);
         // each rank's share of the start, set up once decomposed, as crater run starts
         ParticleInit mine = start_read;
-        double rmax = 0;
-        for (std::size_t k = 0; k < mine.size(); ++k)
-          if (mine.kind[k] == ParticleKind::grain) rmax = std::max(rmax, mine.radius[k]);
-        share_of_rank(cfg, scene.dimension, rmax, MPI_COMM_WORLD).keep(mine);
+        share_of_rank(cfg, scene.dimension, max_grain_radius(mine), MPI_COMM_WORLD).keep(mine);
         auto e = decompose(make_scene_engine(scene, cfg, mine), cfg, MPI_COMM_WORLD);
         e->setup();
         MPI_Barrier(MPI_COMM_WORLD);

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
-#include <tuple>
 #include <unordered_set>
 #include <vector>
 #include <stdexcept>
@@ -34,10 +33,20 @@ hdf5::DatasetOptions checkpoint_options() {
   return o;
 }
 
-// Reads `name` and checks it is rows x columns (a 1-column dataset is rank 1).
+// Reads `name` whole, or with `part` only its rows r with (*part)[r] set; returns the file's
+// shape of it either way.
 template <class T>
-void read_exact(hid_t file, const char* name, std::vector<T>& out, std::size_t rows, std::size_t columns, const std::string& where) {
-  const hdf5::Shape shape = hdf5::read_dataset(file, name, out, where);
+hdf5::Shape read_rows(hid_t file, const char* name, std::vector<T>& out, const std::vector<std::uint8_t>* part,
+                      const std::string& where) {
+  return part ? hdf5::read_dataset_rows(file, name, out, *part, where) : hdf5::read_dataset(file, name, out, where);
+}
+
+// Reads `name` (whole, or its rows of `part`) and checks it is rows x columns (a 1-column
+// dataset is rank 1).
+template <class T>
+void read_exact(hid_t file, const char* name, std::vector<T>& out, std::size_t rows, std::size_t columns, const std::string& where,
+                const std::vector<std::uint8_t>* part = nullptr) {
+  const hdf5::Shape shape = read_rows(file, name, out, part, where);
   if (shape.rows != rows || shape.columns != columns)
     throw InputError(where + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
                      ", expected " + std::to_string(rows) + " x " + std::to_string(columns));
@@ -46,9 +55,9 @@ void read_exact(hid_t file, const char* name, std::vector<T>& out, std::size_t r
 // An optional dataset: absent, 0 rows, or exactly rows x columns.
 template <class T>
 void read_optional_rows(hid_t file, const char* name, std::vector<T>& out, std::size_t rows, std::size_t columns,
-                        const std::string& where) {
+                        const std::string& where, const std::vector<std::uint8_t>* part = nullptr) {
   if (!hdf5::has_link(file, name)) return;
-  const hdf5::Shape shape = hdf5::read_dataset(file, name, out, where);
+  const hdf5::Shape shape = read_rows(file, name, out, part, where);
   if (shape.rows != 0 && (shape.rows != rows || shape.columns != columns))
     throw InputError(where + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
                      ", expected " + std::to_string(rows) + " x " + std::to_string(columns) + " or none");
@@ -305,30 +314,23 @@ CheckpointState read_sealed_or_not(const std::string& path, const std::string& e
     for (std::size_t k = 0; k < grains; ++k)
       if (keep[k]) s.sort_cell.push_back(k);
   }
-  // (one of two ways: whole, or the rows of `keep`)
-  const auto rows_of = [&](const char* name, auto& out, std::size_t rows, std::size_t columns) {
-    if (!holds) return read_exact(f, name, out, rows, columns, path);
-    const hdf5::Shape shape = hdf5::read_dataset_rows(f, name, out, keep, path);
-    if (shape.rows != rows || shape.columns != columns)
-      throw InputError(path + ": dataset '" + name + "' is " + std::to_string(shape.rows) + " x " + std::to_string(shape.columns) +
-                       ", expected " + std::to_string(rows) + " x " + std::to_string(columns));
-  };
-  rows_of("id", s.id, n, 1);
-  rows_of("kind", s.kind, n, 1);
-  rows_of("radius", s.radius, n, 1);
-  rows_of("mass", s.mass, n, 1);
-  rows_of("position", s.position, n, dim);
-  rows_of("velocity", s.velocity, n, dim);
-  rows_of("omega", s.omega, n, spin);
-  rows_of("force", s.force, n, dim);
-  rows_of("torque", s.torque, n, spin);
-  const hdf5::Shape reference = holds ? hdf5::read_dataset_rows(f, "reference_position", s.reference_position, keep, path)
-                                      : hdf5::read_dataset(f, "reference_position", s.reference_position, path);
+  // (whole, or the rows of the part)
+  const std::vector<std::uint8_t>* particles = holds ? &keep : nullptr;
+  const std::vector<std::uint8_t>* contacts = holds ? &keep_history : nullptr;
+  read_exact(f, "id", s.id, n, 1, path, particles);
+  read_exact(f, "kind", s.kind, n, 1, path, particles);
+  read_exact(f, "radius", s.radius, n, 1, path, particles);
+  read_exact(f, "mass", s.mass, n, 1, path, particles);
+  read_exact(f, "position", s.position, n, dim, path, particles);
+  read_exact(f, "velocity", s.velocity, n, dim, path, particles);
+  read_exact(f, "omega", s.omega, n, spin, path, particles);
+  read_exact(f, "force", s.force, n, dim, path, particles);
+  read_exact(f, "torque", s.torque, n, spin, path, particles);
+  const hdf5::Shape reference = read_rows(f, "reference_position", s.reference_position, particles, path);
   if (reference.rows != 0 && (reference.rows != n || reference.columns != dim))
     throw InputError(path + ": dataset 'reference_position' does not match the particle count");
   if (hdf5::has_link(f, "list_position")) {  // absent from the oldest checkpoints
-    const hdf5::Shape listed = holds ? hdf5::read_dataset_rows(f, "list_position", s.list_position, keep, path)
-                                     : hdf5::read_dataset(f, "list_position", s.list_position, path);
+    const hdf5::Shape listed = read_rows(f, "list_position", s.list_position, particles, path);
     if (listed.rows > n || (listed.rows != 0 && listed.columns != dim))
       throw InputError(path + ": dataset 'list_position' does not match the particle count");
   }
@@ -346,31 +348,20 @@ CheckpointState read_sealed_or_not(const std::string& path, const std::string& e
     };
     mark("history_id_i", true);
     mark("history_id_j", false);
-    keep.swap(keep_history);  // (rows_of reads by `keep`)
   }
-  rows_of("history_id_i", s.history_id_i, h, 1);
-  rows_of("history_id_j", s.history_id_j, h, 1);
-  rows_of("history_shear", s.history_shear, h, dim);
-  if (holds) keep.swap(keep_history);
+  read_exact(f, "history_id_i", s.history_id_i, h, 1, path, contacts);
+  read_exact(f, "history_id_j", s.history_id_j, h, 1, path, contacts);
+  read_exact(f, "history_shear", s.history_shear, h, dim, path, contacts);
   hdf5::read_dataset(f, "ledger", s.ledger, path);
   if (version < 2) return s;
 
-  if (holds) {
-    // (optional: absent, 0 rows, or every particle's)
-    for (const auto& [name, out, columns] : {std::tuple<const char*, std::vector<double>*, std::size_t>{"dissipated", &s.dissipated, 1}})
-      if (hdf5::has_link(f, name) && hdf5::read_dataset_rows(f, name, *out, keep, path).rows != 0 && out->size() != s.id.size() * columns)
-        throw InputError(path + ": dataset '" + name + "' does not match the particle count");
-    if (hdf5::has_link(f, "image") && hdf5::read_dataset_rows(f, "image", s.image, keep, path).rows != 0 &&
-        s.image.size() != s.id.size() * dim)
-      throw InputError(path + ": dataset 'image' does not match the particle count");
-  } else {
-    read_optional_rows(f, "image", s.image, n, dim, path);
-    read_optional_rows(f, "dissipated", s.dissipated, n, 1, path);
+  read_optional_rows(f, "image", s.image, n, dim, path, particles);
+  read_optional_rows(f, "dissipated", s.dissipated, n, 1, path, particles);
+  if (!holds) {  // (the pending dashpot work is the energy ledger's, which a part is not read for)
+    const hdf5::Shape pending = hdf5::read_dataset(f, "damping_pending", s.damping_pending, path);
+    read_exact(f, "damping_id_i", s.damping_id_i, pending.rows, 1, path);
+    read_exact(f, "damping_id_j", s.damping_id_j, pending.rows, 1, path);
   }
-  const hdf5::Shape pending = hdf5::read_dataset(f, "damping_pending", s.damping_pending, path);
-  read_exact(f, "damping_id_i", s.damping_id_i, pending.rows, 1, path);
-  read_exact(f, "damping_id_j", s.damping_id_j, pending.rows, 1, path);
-  if (holds) { s.damping_pending.clear(); s.damping_id_i.clear(); s.damping_id_j.clear(); }
   s.has_records = hdf5::has_attribute(f, "overlap_fraction");
   if (s.has_records) {
     s.peak_force = hdf5::read_double_attribute(f, "peak_force", path);

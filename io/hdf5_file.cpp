@@ -161,7 +161,6 @@ void for_each_chunk(hid_t set, const std::string& name, int rank, const Shape& s
   }
 }
 
-
 template <class T>
 void read_chunks(hid_t set, const std::string& name, int rank, const Shape& shape, std::vector<T>& out, const std::string& where) {
   out.assign(shape.rows * shape.columns, T{});

@@ -21,7 +21,6 @@ BrickDecomposition<Dim>::BrickDecomposition(MPI_Comm comm, const BrickGeometry& 
   recv_plan_.resize(static_cast<std::size_t>(ranks_));
   send_buf_.resize(static_cast<std::size_t>(ranks_));
   recv_buf_.resize(static_cast<std::size_t>(ranks_));
-  out_histories_.resize(static_cast<std::size_t>(ranks_));
 }
 
 template <int Dim>
@@ -45,6 +44,22 @@ void BrickDecomposition<Dim>::pack(double* out, const GrainState<Dim>& g, std::s
   for (int d = 0; d < Dim; ++d) *out++ = g.xbuild[d][i];
   for (int d = 0; d < R; ++d) *out++ = g.w[d][i];
   for (int d = 0; d < R; ++d) *out++ = g.t[d][i];
+}
+
+template <int Dim>
+template <class Pack>
+void BrickDecomposition<Dim>::pack_by_rank(const std::vector<Send>& sends, std::size_t record, std::vector<int>& count,
+                                           std::vector<double>& out, const Pack& pack) const {
+  const std::size_t p = static_cast<std::size_t>(ranks_);
+  count.assign(p, 0);
+  for (const Send& s : sends) count[static_cast<std::size_t>(s.rank)] += static_cast<int>(record);
+  std::vector<std::size_t> at(p + 1, 0);
+  for (std::size_t r = 0; r < p; ++r) at[r + 1] = at[r] + static_cast<std::size_t>(count[r]);
+  out.resize(at[p]);
+  for (const Send& s : sends) {
+    pack(s, out.data() + at[static_cast<std::size_t>(s.rank)]);
+    at[static_cast<std::size_t>(s.rank)] += record;
+  }
 }
 
 template <int Dim>
@@ -72,61 +87,52 @@ void BrickDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRe
   }
   // Each owned grain goes whole to its new owner and to every rank it is a ghost of; one
   // that stays on this rank, owned or as a ghost, stays in place (only the others travel).
-  // Counted first, then packed, into one buffer in rank order.
   std::vector<std::int8_t> stays(n, -1);  // -1 leaves this rank, 1 stays owned, 0 stays a ghost
-  std::vector<int> count(p, 0);
   std::unordered_map<std::int64_t, int> new_owner;
   new_owner.reserve(n);
-  const auto destinations = [&](std::size_t i, auto&& visit) {  // (rank, owned there) of an owned grain other than this rank
-    const double x = g.x[0][i], y = y_of(g, i);
-    const int o = owner_of(x, y);
-    if (o != rank_) visit(o, true);
-    for (int r = 0; r < ranks_; ++r)
-      if (r != o && r != rank_ && distance_to_brick(x, y, r) < reach_) visit(r, false);
-    return o;
-  };
+  grain_sends_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (!owned_[i]) continue;
-    const int o = destinations(i, [&](int r, bool) { count[static_cast<std::size_t>(r)] += static_cast<int>(kRecord); });
+    const double x = g.x[0][i], y = y_of(g, i);
+    const int o = owner_of(x, y);
+    const auto item = static_cast<std::uint32_t>(i);
+    if (o != rank_) grain_sends_.push_back({item, o, true});
+    bool near = false;  // (this rank's brick within reach: a ghost here if it leaves)
+    bricks_.for_each_brick_within(x, y, reach_, [&](int r) {
+      if (r == rank_) near = true;
+      else if (r != o) grain_sends_.push_back({item, r, false});
+    });
     new_owner.emplace(g.id[i], o);
-    stays[i] = o == rank_ ? 1 : distance_to_brick(g.x[0][i], y_of(g, i), rank_) < reach_ ? 0 : -1;
+    stays[i] = o == rank_ ? 1 : near ? 0 : -1;
   }
-  std::vector<int> at(p + 1, 0);
-  for (std::size_t r = 0; r < p; ++r) at[r + 1] = at[r] + count[r];
-  out_grains_.resize(static_cast<std::size_t>(at[p]));
-  for (std::size_t i = 0; i < n; ++i)
-    if (owned_[i])
-      destinations(i, [&](int r, bool owned) { pack(out_grains_.data() + at[static_cast<std::size_t>(r)], g, i, owned); at[static_cast<std::size_t>(r)] += static_cast<int>(kRecord); });
+  std::vector<int> count, history_count;
+  pack_by_rank(grain_sends_, kRecord, count, out_grains_, [&](const Send& s, double* out) { pack(out, g, s.item, s.owned); });
   // a contact's history goes to the new owners of its grains that this rank owned (a pair
   // across two ranks comes from both, with the same bits); those owned here stay
   std::vector<HistoryRecord> kept_histories;
-  for (auto& o : out_histories_) o.clear();
-  for (const HistoryRecord& h : histories) {
+  history_sends_.clear();
+  for (std::size_t k = 0; k < histories.size(); ++k) {
+    const HistoryRecord& h = histories[k];
     const auto a = new_owner.find(h.a);
     const auto b = h.b >= 0 ? new_owner.find(h.b) : new_owner.end();
     const int da = a != new_owner.end() ? a->second : -1, db = b != new_owner.end() ? b->second : -1;
-    const auto send = [&](int dest) {
-      if (dest == rank_) { kept_histories.push_back(h); return; }
-      auto& o = out_histories_[static_cast<std::size_t>(dest)];
-      o.push_back(static_cast<double>(h.a));
-      o.push_back(static_cast<double>(h.b));
-      for (int d = 0; d < Dim; ++d) o.push_back(h.shear[d]);
-    };
-    if (da >= 0) send(da);
-    if (db >= 0 && db != da) send(db);
+    for (const int dest : {da, db != da ? db : -1}) {
+      if (dest == rank_) kept_histories.push_back(h);
+      else if (dest >= 0) history_sends_.push_back({static_cast<std::uint32_t>(k), dest, false});
+    }
   }
+  pack_by_rank(history_sends_, kHistory, history_count, out_histories_, [&](const Send& s, double* out) {
+    const HistoryRecord& h = histories[s.item];
+    out[0] = static_cast<double>(h.a);
+    out[1] = static_cast<double>(h.b);
+    for (int d = 0; d < Dim; ++d) out[2 + d] = h.shear[d];
+  });
   std::vector<int> from;
   all_to_all(out_grains_, count, in_grains_, from);
   if (!first_)
     for (std::size_t k = 0; k < in_grains_.size(); k += kRecord) arrivals_ += in_grains_[k] != 0.0;
   first_ = false;
-  std::vector<int> history_count(p);
-  out_history_flat_.clear();
-  for (std::size_t r = 0; r < p; ++r) {
-    history_count[r] = static_cast<int>(out_histories_[r].size());
-    out_history_flat_.insert(out_history_flat_.end(), out_histories_[r].begin(), out_histories_[r].end());
-  }
-  all_to_all(out_history_flat_, history_count, in_histories_, from);
+  all_to_all(out_histories_, history_count, in_histories_, from);
 
   // the new grains in global order: those that stayed (rows of g) and those that came
   // (records), each sorted by (sort_cell, id), then merged
@@ -153,13 +159,7 @@ void BrickDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRe
     if (local) {
       const std::size_t i = stayed[si++];
       owned_[k] = stays[i] == 1;
-      next.id[k] = g.id[i]; next.sort_cell[k] = g.sort_cell[i]; next.radius[k] = g.radius[i]; next.mass[k] = g.mass[i];
-      next.dissipated[k] = g.dissipated[i];
-      for (int d = 0; d < Dim; ++d) {
-        next.x[d][k] = g.x[d][i]; next.v[d][k] = g.v[d][i]; next.f[d][k] = g.f[d][i]; next.xref[d][k] = g.xref[d][i];
-        next.image[d][k] = g.image[d][i]; next.xbuild[d][k] = g.xbuild[d][i];
-      }
-      for (int d = 0; d < R; ++d) { next.w[d][k] = g.w[d][i]; next.t[d][k] = g.t[d][i]; }
+      next.copy_row(k, g, i);
       continue;
     }
     const double* q = rec + static_cast<std::size_t>(arrived[ai++]) * kRecord;
@@ -194,12 +194,13 @@ void BrickDecomposition<Dim>::exchange(GrainState<Dim>& g, std::vector<HistoryRe
   for (std::size_t r = 0; r < p; ++r) { send_plan_[r].clear(); recv_plan_[r].clear(); }
   for (std::size_t k = 0; k < m; ++k) {
     const double x = g.x[0][k], y = y_of(g, k);
-    if (owned_[k]) {
-      for (int r = 0; r < ranks_; ++r)
-        if (r != rank_ && distance_to_brick(x, y, r) < reach_) send_plan_[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(k));
-    } else {
-      recv_plan_[static_cast<std::size_t>(owner_of(x, y))].push_back(static_cast<std::uint32_t>(k));
-    }
+    const auto item = static_cast<std::uint32_t>(k);
+    if (owned_[k])
+      bricks_.for_each_brick_within(x, y, reach_, [&](int r) {
+        if (r != rank_) send_plan_[static_cast<std::size_t>(r)].push_back(item);
+      });
+    else
+      recv_plan_[static_cast<std::size_t>(owner_of(x, y))].push_back(item);
   }
 }
 

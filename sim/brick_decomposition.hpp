@@ -59,6 +59,17 @@ class BrickDecomposition final : public GrainHalo<Dim> {
   static double y_of(const GrainState<Dim>& g, std::size_t i) { return Dim == 3 ? g.x[1][i] : 0.0; }
   // grain i's record at out (kRecord values)
   void pack(double* out, const GrainState<Dim>& g, std::size_t i, bool owned) const;
+  // an item (a grain, a history) for a rank, as a ghost or owned there
+  struct Send {
+    std::uint32_t item;
+    int rank;
+    bool owned;
+  };
+  // `out`: every item of `sends` packed (pack(send, at): `record` values), the items for each
+  // rank together in rank order and in the order of `sends`; count[r] values for rank r
+  template <class Pack>
+  void pack_by_rank(const std::vector<Send>& sends, std::size_t record, std::vector<int>& count, std::vector<double>& out,
+                    const Pack& pack) const;
   // MPI_Alltoallv of `out`, count[r] values for rank r in rank order; returns the received
   // values, concatenated, with each source's offset in `from`
   void all_to_all(const std::vector<double>& out, const std::vector<int>& count, std::vector<double>& in, std::vector<int>& from);
@@ -75,8 +86,8 @@ class BrickDecomposition final : public GrainHalo<Dim> {
   std::vector<std::vector<std::uint32_t>> send_plan_, recv_plan_;
   std::vector<std::vector<double>> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
-  std::vector<double> out_grains_, out_history_flat_;  // exchange(): what travels, in rank order
-  std::vector<std::vector<double>> out_histories_;
+  std::vector<Send> grain_sends_, history_sends_;   // exchange(): what travels where
+  std::vector<double> out_grains_, out_histories_;  // ... packed, in rank order
   std::vector<double> in_grains_, in_histories_;
   AllGather gather_;                     // gather_shares()
   std::vector<BodyShare> all_shares_;

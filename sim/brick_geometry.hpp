@@ -49,6 +49,27 @@ struct BrickGeometry {
     return std::hypot(distance_along(0, x, r % n[0]), distance_along(1, y, r / n[0]));
   }
 
+  // f(r) for every rank r whose brick is within `reach` (m) of (x, y), its own among them:
+  // only the bricks up to ceil(reach / brick size) away along each axis are tried, so a
+  // grain's ghost ranks cost the same on 4 ranks as on 1024.
+  template <class F>
+  void for_each_brick_within(double x, double y, double reach, F&& f) const {
+    const double v[2] = {x, y};
+    int first[2] = {0, 0}, last[2] = {0, 0};
+    for (int a = 0; a < 2; ++a) {
+      if (n[a] == 1) continue;
+      const int k = index_along(a, v[a]), span = static_cast<int>(std::ceil(reach / (length(a) / n[a])));
+      if (2 * span + 1 >= n[a]) { first[a] = 0; last[a] = n[a] - 1; }
+      else if (periodic[a]) { first[a] = k - span; last[a] = k + span; }  // (wrapped below)
+      else { first[a] = std::max(0, k - span); last[a] = std::min(n[a] - 1, k + span); }
+    }
+    for (int j = first[1]; j <= last[1]; ++j)
+      for (int i = first[0]; i <= last[0]; ++i) {
+        const int r = (i % n[0] + n[0]) % n[0] + n[0] * ((j % n[1] + n[1]) % n[1]);
+        if (distance_to_brick(x, y, r) < reach) f(r);
+      }
+  }
+
   // "slabs of 15 m along x" or "2 x 2 bricks of 3 x 3 m over x and y"
   std::string describe() const {
     char text[160];

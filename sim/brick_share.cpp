@@ -1,11 +1,26 @@
 #include "sim/brick_share.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <unordered_set>
 
 #include "sim/keep_rows.hpp"
 
 namespace crater {
+
+double max_grain_radius(const ParticleInit& bed) {
+  double rmax = 0;
+  for (std::size_t k = 0; k < bed.size(); ++k)
+    if (bed.kind[k] == ParticleKind::grain) rmax = std::max(rmax, bed.radius[k]);
+  return rmax;
+}
+
+double max_grain_radius(const CheckpointState& state) {
+  double rmax = 0;
+  for (std::size_t k = 0; k < state.id.size(); ++k)
+    if (state.kind[k] == 0) rmax = std::max(rmax, state.radius[k]);
+  return rmax;
+}
 
 void BrickShare::keep(ParticleInit& bed) const {
   const std::size_t n = bed.size();

@@ -15,6 +15,10 @@
 
 namespace crater {
 
+// The largest grain radius (m) of a bed or a state (0 without grains).
+double max_grain_radius(const ParticleInit& bed);
+double max_grain_radius(const CheckpointState& state);
+
 class BrickShare {
  public:
   BrickShare(const BrickGeometry& bricks, int rank, double reach) : bricks_(bricks), rank_(rank), reach_(reach) {}

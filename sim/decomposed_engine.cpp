@@ -41,7 +41,7 @@ class DecomposedEngine final : public Engine {
     int ranks = 1;
     MPI_Comm_size(comm_, &ranks);
     bricks_ = bricks_for(c, Dim, ranks);
-    reach_ = 2.0 * rmax + c.skin;
+    reach_ = ghost_reach(c, rmax);
     halo_ = std::make_unique<BrickDecomposition<Dim>>(comm_, bricks_, reach_);
     inner_->set_halo(halo_.get());
   }
@@ -71,9 +71,9 @@ class DecomposedEngine final : public Engine {
     const std::vector<std::uint8_t>& owned = halo_->owned();
     std::vector<std::uint8_t> keep(rows);
     for (std::size_t k = 0; k < rows; ++k) keep[k] = k < owned.size() ? owned[k] : rank_ == 0;
-    // (a field not asked for is empty on every rank, and stays so)
     // a frame of positions alone (the intruder's placement, made on every rank) goes to every
-    // rank; one with fields (an output's, which rank 0 writes) to rank 0 alone
+    // rank; one with fields (an output's, which rank 0 writes) to rank 0 alone; a field not
+    // asked for is empty on every rank, and stays so
     const bool everywhere = !(fields.velocities || fields.spins || fields.displacements || fields.contacts || fields.dissipation);
     particle_fields(out, [&](auto& v, std::size_t stride) { gather(v, stride, rows, keep, everywhere); });
     const std::vector<std::size_t> order = by_id(out.id, out.kind);
@@ -297,13 +297,19 @@ DecompositionCounts decomposition_counts(const Engine& e) {
   throw std::logic_error("decomposition_counts: not a decomposed engine");
 }
 
+double ghost_reach(const EngineConfig& c, double max_grain_radius) { return 2.0 * max_grain_radius + c.skin; }
+
+BrickShare share_of(const EngineConfig& c, int dimension, double max_grain_radius, int rank, int ranks) {
+  return BrickShare(bricks_for(c, dimension, ranks), rank, ghost_reach(c, max_grain_radius));
+}
+
 BrickShare share_of_rank(const EngineConfig& c, int dimension, double max_grain_radius, MPI_Comm comm) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-  double rmax = 0;  // (a rank may hold a share already: its largest grain need not be the run's)
+  double rmax = 0;
   MPI_Allreduce(&max_grain_radius, &rmax, 1, MPI_DOUBLE, MPI_MAX, comm);
-  return BrickShare(bricks_for(c, dimension, ranks), rank, 2.0 * rmax + c.skin);
+  return share_of(c, dimension, rmax, rank, ranks);
 }
 
 std::unique_ptr<Engine> decompose(std::unique_ptr<Engine> engine, const EngineConfig& config, MPI_Comm comm) {

@@ -39,8 +39,14 @@ DecompositionCounts decomposition_counts(const Engine& decomposed);
 // squares the rank count allows (BrickGeometry::for_ranks); slabs along x in 2D.
 BrickGeometry bricks_for(const EngineConfig& config, int dimension, int ranks);
 
-// This rank's share of a run's grains: those within the decomposition's reach (2 r_max +
-// skin, m) of its brick, r_max the largest of every rank's `max_grain_radius` (collective).
+// The ghosts' reach (m): every grain a list entry of an owned grain can name, 2 r_max + skin.
+double ghost_reach(const EngineConfig& config, double max_grain_radius);
+
+// Rank `rank`'s share of a run's grains among `ranks`: those within the ghosts' reach of its
+// brick.
+BrickShare share_of(const EngineConfig& config, int dimension, double max_grain_radius, int rank, int ranks);
+// This rank's share in `comm`, r_max the largest of every rank's `max_grain_radius`
+// (collective: a rank holding a share already need not hold the run's largest grain).
 BrickShare share_of_rank(const EngineConfig& config, int dimension, double max_grain_radius, MPI_Comm comm);
 
 }  // namespace crater

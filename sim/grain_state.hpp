@@ -37,6 +37,17 @@ struct GrainState {
     radius.assign(n, 0); mass.assign(n, 0); id.assign(n, 0); dissipated.assign(n, 0); sort_cell.assign(n, 0);
   }
 
+  // Grain k of this state becomes grain i of `from`, every array with it (xbuild too).
+  void copy_row(std::size_t k, const GrainState& from, std::size_t i) {
+    for (int d = 0; d < Dim; ++d) {
+      x[d][k] = from.x[d][i]; v[d][k] = from.v[d][i]; f[d][k] = from.f[d][i]; xbuild[d][k] = from.xbuild[d][i];
+      xref[d][k] = from.xref[d][i]; image[d][k] = from.image[d][i];
+    }
+    for (int d = 0; d < R; ++d) { w[d][k] = from.w[d][i]; t[d][k] = from.t[d][i]; }
+    radius[k] = from.radius[i]; mass[k] = from.mass[i]; dissipated[k] = from.dissipated[i]; id[k] = from.id[i];
+    sort_cell[k] = from.sort_cell[i];
+  }
+
   // Grain k of the new order is grain order[k] of the old. xbuild is left as it is: a new
   // order means new lists, which set it.
   void permute(const std::vector<std::uint32_t>& order) {

@@ -1,7 +1,8 @@
 #pragma once
 // Every rank's values, concatenated in rank order, on every rank (MPI_Allgatherv of the
-// values' bytes: the ranks of one run share one machine type), or on rank 0 alone. The count buffers are kept
-// between calls, so a gather in every step allocates nothing once the sizes have settled.
+// values' bytes: the ranks of one run share one machine type), or on rank 0 alone. The count
+// buffers are kept between calls, so a gather in every step allocates nothing once the sizes
+// have settled.
 #include <mpi.h>
 
 #include <cstddef>

@@ -65,6 +65,14 @@ fs::path small_scene(const fs::path& dir, const std::string& output, const std::
   return scene;
 }
 
+// `launcher` crater run SCENE -o DIR/NAME OPTIONS, its bed cache DIR/cache, its output in
+// DIR/NAME.txt; the exit status.
+int crater_run(const std::string& launcher, const fs::path& dir, const fs::path& scene, const std::string& name,
+               const std::string& options) {
+  return run(launcher + "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' " + CRATER_BINARY + " run '" + scene.string() +
+             "' -o '" + (dir / name).string() + "' " + options + " > '" + (dir / (name + ".txt")).string() + "' 2>&1");
+}
+
 const char* kSpeeds[] = {"v0va_0.0080", "v0va_0.0300", "v0va_0.0600"};
 }  // namespace
 
@@ -170,10 +178,8 @@ TEST(MpiRanks, OneRunOverTwoAndThreeRanksGivesTheOneRankFiles) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scene = std::string(CRATER_SOURCE_DIR) + "/tests/data/sweep_small_2d.toml";
-  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
-  auto crater_run = [&](const std::string& launcher, const std::string& name) {
-    return run(launcher + cache + CRATER_BINARY + " run " + scene + " -o '" + (dir / name).string() + "' > '" +
-               (dir / (name + ".txt")).string() + "' 2>&1");
+  const auto crater_run = [&](const std::string& launcher, const std::string& name) {
+    return ::crater_run(launcher, dir, scene, name, "");
   };
   ASSERT_EQ(crater_run("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
   for (int ranks : {2, 3}) {
@@ -201,10 +207,8 @@ TEST(MpiRanks, A3DRunOverFourRanksInBricksGivesTheOneRankFiles) {
   text += "\n[intruder]\ndiameter_over_dp = 3\nv0_over_va = 0.03\nmax_time = 0.03\n\n[output]\ninterval = 20\nenergy_csv = false\n";
   const fs::path scene = dir / "scene.toml";
   std::ofstream(scene) << text;
-  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
-  auto crater_run = [&](const std::string& launcher, const std::string& name) {
-    return run(launcher + cache + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / name).string() + "' -q > '" +
-               (dir / (name + ".txt")).string() + "' 2>&1");
+  const auto crater_run = [&](const std::string& launcher, const std::string& name) {
+    return ::crater_run(launcher, dir, scene, name, "-q");
   };
   ASSERT_EQ(crater_run("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
   ASSERT_EQ(crater_run(mpirun(4), "four"), 0) << read_text(dir / "four.txt");
@@ -269,10 +273,8 @@ TEST(MpiRanks, OneRunOverTwoRanksWritesItsFramesAndVideosOnce) {
   fs::create_directories(dir);
   const fs::path scene = small_scene(dir, "hdf5_interval = 400\nvtu_interval = 1200\nenergy_csv = false",
                                      "\n[[video]]\nview = \"force-chains\"\ninterval = 1200\nwidth = 160\nheight = 96\n");
-  const std::string cache = "env CRATER_BED_CACHE='" + (dir / "cache").string() + "' ";
-  auto crater_run = [&](const std::string& launcher, const std::string& name) {
-    return run(launcher + cache + CRATER_BINARY + " run '" + scene.string() + "' -o '" + (dir / name).string() + "' -q > '" +
-               (dir / (name + ".txt")).string() + "' 2>&1");
+  const auto crater_run = [&](const std::string& launcher, const std::string& name) {
+    return ::crater_run(launcher, dir, scene, name, "-q");
   };
   ASSERT_EQ(crater_run("OMP_NUM_THREADS=1 ", "one"), 0) << read_text(dir / "one.txt");
   ASSERT_EQ(crater_run(mpirun(2), "two"), 0) << read_text(dir / "two.txt");

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <vector>
 
 #include "sim/decomposed_engine.hpp"
 #include "sim/brick_decomposition.hpp"
@@ -74,7 +75,7 @@ Outcome run(ContactLaw law, bool distributed, int steps_before, int steps_after)
     EXPECT_EQ(bricks.n[0], 2);
     EXPECT_EQ(bricks.n[1], 2);
   }
-  BrickDecomposition<Dim> halo(MPI_COMM_WORLD, bricks, 2 * 0.14 + cfg.skin);
+  BrickDecomposition<Dim> halo(MPI_COMM_WORLD, bricks, ghost_reach(cfg, 0.14));
   if (distributed) e->set_halo(&halo);
   e->setup();
   e->advance(steps_before);
@@ -226,6 +227,24 @@ TEST(BrickDecomposition, OwnerAndDistanceOnAPeriodicBox) {
   EXPECT_NEAR(b.distance_to_brick(0.3, 0.4, 3), 0.5, 1e-12);  // across both periodic boundaries, to its corner
   EXPECT_NEAR(b.distance_to_brick(2.9, 4.0, 3), 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(b.distance_to_brick(5.9, 3.1, 3), 0.0);
+  // the bricks within reach, found among the near ones, are those of a search of every brick
+  int differ = 0;
+  for (const bool wrap : {true, false})
+    for (const int p : {1, 3, 4, 16, 24}) {
+      const bool box_periodic[2] = {wrap, wrap};
+      const BrickGeometry g = BrickGeometry::for_ranks(p, lo, long_x, box_periodic, true);
+      for (double x = -0.3; x < 24.3; x += 0.37)
+        for (double y = -0.2; y < 6.2; y += 0.29)
+          for (const double reach : {0.26, 2.0, 7.0}) {
+            std::vector<int> near, every;
+            g.for_each_brick_within(x, y, reach, [&](int r) { near.push_back(r); });
+            for (int r = 0; r < p; ++r)
+              if (g.distance_to_brick(x, y, r) < reach) every.push_back(r);
+            std::sort(near.begin(), near.end());
+            differ += near != every;
+          }
+    }
+  EXPECT_EQ(differ, 0);
 }
 
 TEST(BrickDecomposition, Hooke2DSameAsOneRankBitwise) { expect_same_as_one_rank<2>(ContactLaw::hooke); }
@@ -408,8 +427,6 @@ TEST(BrickDecomposition, EachRankStartsFromItsShareAsFromTheWhole) {
   EngineConfig cfg;
   ParticleInit p;
   drifting_column_2d(cols, cfg, p);
-  double rmax = 0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
   const std::array<double, 3> x{cols * 0.15, 18.0, 0.0}, v{0.0, -8.0, 0.0};
   auto one = make_engine(2, ContactLaw::hooke, true, cfg, p);
   one->setup();
@@ -423,7 +440,7 @@ TEST(BrickDecomposition, EachRankStartsFromItsShareAsFromTheWhole) {
   all.velocities = all.spins = true;
   one->snapshot(all, reference);
   const auto differing = [&](Engine& e) { return bits_differing(e, reference); };
-  const BrickShare share = share_of_rank(cfg, 2, rmax, MPI_COMM_WORLD);
+  const BrickShare share = share_of_rank(cfg, 2, max_grain_radius(p), MPI_COMM_WORLD);
   {  // from the bed: its share, set up once decomposed
     ParticleInit mine = p;
     share.keep(mine);
