@@ -30,10 +30,9 @@ std::string bed_hash(const Scene& s, const DerivedParameters& p) {
   // on under FIRE; v5: lists of skin 0.05 D_p (the same physics, but a contact that forms
   // between two list builds is summed in another order, so the bed differs in its bits);
   // v6: grains sorted by (cell, id), ties no longer by their order before the sort (the
-  // order of a decomposed run, grain_halo.hpp; again other bits); v7: at a damped plateau
-  // every grain is stopped and the damping goes on (beds that never reach one are v6's bits)
+  // order of a decomposed run, grain_halo.hpp; again other bits)
   // (a bed cached by an earlier protocol is prepared again)
-  o << "|settle-v7";
+  o << "|settle-v6";
   // FNV-1a, 64 bit
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : o.str()) { h ^= c; h *= 1099511628211ull; }

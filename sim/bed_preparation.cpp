@@ -92,12 +92,6 @@ constexpr double kLargestForce = 1e-5;
 // or in a groove) keeps its speed for ever. The 3D 250000 bed at the study's parameters: mean
 // 4.5e-7 from 4.1 s to 7.2 s of settling, one sphere at a steady 5.27e-3 m/s for 2 s.
 constexpr double kPlateauWatch = 1e-5;
-// At such a plateau every grain is first stopped (freeze_grains), at most this many times,
-// and the damping goes on: a bed at rest but for a free roller then falls to the floor as
-// fast as one without (the damped 3D 50000 beds: from 1e-5 to the floor in under 1 s of
-// settling), where FIRE from the plateau on took 6.6 s (the 3D 250000 bed, settle-v6).
-// A second plateau after the last stop goes on under FIRE as before.
-constexpr int kPlateauStops = 2;
 
 // Cundall local damping used while pouring and settling (0.7: falling grains still
 // accelerate at 0.3 g, ringing dies within a few periods).
@@ -346,7 +340,7 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
   const auto started = std::chrono::steady_clock::now();
   double settled = 0, best = INFINITY, damped_best = INFINITY;
   bool best_whole = false;
-  int chunks = 0, since_best = 0, since_damped_best = 0, plateau_stops = 0;
+  int chunks = 0, since_best = 0, since_damped_best = 0;
   for (;;) {
     e.advance(chunk);
     steps_run += chunk;
@@ -371,18 +365,10 @@ bool settle(const Scene& s, const DerivedParameters& p, double dt, Engine& e, st
         damped_best = fr;
         since_damped_best = 0;
       } else if (++since_damped_best >= kFloorPatience) {
-        const bool stop = plateau_stops < kPlateauStops;
-        if (stop) {
-          e.freeze_grains();
-          ++plateau_stops;
-          since_damped_best = 0;
-        } else {
-          fire_from_here();
-        }
+        fire_from_here();
         log.printf("settle: the damped mean stopped falling at t = %.4g s (mean |F|/(m g) = %.3g, no new lowest by a factor %.2g "
-                   "in %lld steps, largest %.3g, largest speed %.3g m/s); %s",
-                   settled, fr, kFloorGain, static_cast<long long>(kFloorPatience * chunk), fmax, st[0],
-                   stop ? "every grain stopped, the damping goes on" : "FIRE from here");
+                   "in %lld steps, largest %.3g, largest speed %.3g m/s); FIRE from here",
+                   settled, fr, kFloorGain, static_cast<long long>(kFloorPatience * chunk), fmax, st[0]);
       }
     }
     if (fr < floor_ratio && (whole > best_whole || (whole == best_whole && fr < best))) {
