@@ -27,12 +27,14 @@
 #include "sim/fire_relaxation.hpp"
 #include "sim/fixed_order_sum.hpp"
 #include "sim/boundary_contacts.hpp"
+#include "sim/cell_grid.hpp"
 #include "sim/double_lanes.hpp"
 #include "sim/granular_contact_lanes.hpp"
 #include "sim/granular_contact.hpp"
 #include "sim/grain_state.hpp"
 #include "sim/interrupt.hpp"
 #include "sim/keep_rows.hpp"
+#include "sim/minimum_image.hpp"
 #include "sim/pair_history_table.hpp"
 #include "sim/sphere_integrator.hpp"
 
@@ -55,8 +57,6 @@ class EngineImpl final : public Engine {
   // entries per chunk of the one-thread pair loop: 4 (2D) or 7 (3D) results of 8 bytes each,
   // 32 or 56 kB, in L2 (256 measured 1-2% slower, 64 25% slower: the loop's set-up per chunk)
   static constexpr std::size_t kPairChunk = 1024;
-  // visit_neighbours: candidates tested per vectorised pass
-  static constexpr std::size_t kCandidates = 512;
 
  public:
   EngineImpl(const EngineConfig& c, const ParticleInit& p) : cfg_(c) {
@@ -69,6 +69,7 @@ class EngineImpl final : public Engine {
       len_[d] = hi_[d] - lo_[d];
       periodic_[d] = d == V ? false : c.periodic[d];
     }
+    cells_.set_box(lo_, len_, periodic_);
     std::size_t n = 0;
     for (std::size_t k = 0; k < p.size(); ++k) n += p.kind[k] == ParticleKind::grain;
     resize(n);
@@ -433,45 +434,8 @@ class EngineImpl final : public Engine {
   }
 
   // --- neighbour search ----------------------------------------------------------------
-  // Cell index along d of coordinate x (periodic axes wrap, others clamp), in a grid of n
-  // cells of size `size` (the lists' grid, or the sort's).
-  int cell_index(int d, double x, double size, int n) const {
-    int c = static_cast<int>(std::floor((x - lo_[d]) / size));
-    if (periodic_[d]) {
-      // grains stray at most a little outside the box between sorts: one wrap, without the
-      // integer division of % (a third of the time of binning the 3D bed)
-      if (c < 0) c += n;
-      else if (c >= n) c -= n;
-      if (c < 0 || c >= n) { c %= n; if (c < 0) c += n; }
-    } else {
-      c = std::clamp(c, 0, n - 1);
-    }
-    return c;
-  }
-  int cell_of(int d, double x) const { return cell_index(d, x, cell_size_[d], ncell_[d]); }
-
-  // cells of edge at least 2 r_max + skin along each axis: n and size
-  void grid_of(double skin, int* n, double* size) const {
-    const double want = 2.0 * max_radius_ + skin;
-    for (int d = 0; d < Dim; ++d) {
-      n[d] = std::max(1, static_cast<int>(std::floor(len_[d] / want)));
-      size[d] = len_[d] / n[d];
-    }
-  }
-
-  void setup_cells() {
-    grid_of(cfg_.skin, ncell_, cell_size_);
-    grid_of(cfg_.sort_skin < 0 ? cfg_.skin : cfg_.sort_skin, sort_ncell_, sort_cell_size_);
-    for (int d = 0; d < Dim; ++d) {
-      if (periodic_[d] && ncell_[d] < 3)
-        throw InputError("the periodic box is narrower than 3 cells of (largest diameter + skin) along " +
-                         std::string(1, "xyz"[d]) + "; widen the box");
-      image_half_[d] = periodic_[d] ? 0.5 * len_[d] : std::numeric_limits<double>::infinity();
-      image_len_[d] = periodic_[d] ? len_[d] : 0.0;
-    }
-    ncells_total_ = 1;
-    for (int d = 0; d < Dim; ++d) ncells_total_ *= static_cast<std::size_t>(ncell_[d]);
-  }
+  // Both grids of the cell grid (cell_grid.hpp) for the grains now: the lists' and the sort's.
+  void setup_cells() { cells_.setup(max_radius_, cfg_.skin, cfg_.sort_skin < 0 ? cfg_.skin : cfg_.sort_skin); }
 
   // Wraps periodic coordinates into the box and orders the grains by cell (spatial sort).
   void resort() {
@@ -484,8 +448,8 @@ class EngineImpl final : public Engine {
         while (x >= hi_[d]) { x -= len_[d]; ++g_.image[d][i]; x = std::max(x, lo_[d]); }
       }
     }
-    if (ncells_total_ == 0) setup_cells();
-    for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = sort_cell(i);
+    if (!cells_.ready()) setup_cells();
+    for (std::size_t i = 0; i < n_; ++i) g_.sort_cell[i] = cells_.sort_key(g_, i);
     if (halo_ != nullptr) {
       migrate();
       return;
@@ -545,17 +509,6 @@ class EngineImpl final : public Engine {
     }
   }
 
-  // grain i's cell, numbered with the vertical slowest, in the lists' grid (linear_cell) or
-  // the sort's (sort_cell)
-  std::size_t cell_number(std::size_t i, const int* n, const double* size) const {
-    std::size_t c = 0;
-    for (int d = Dim - 1; d >= 0; --d)
-      c = c * static_cast<std::size_t>(n[d]) + static_cast<std::size_t>(cell_index(d, g_.x[d][i], size[d], n[d]));
-    return c;
-  }
-  std::size_t linear_cell(std::size_t i) const { return cell_number(i, ncell_, cell_size_); }
-  std::size_t sort_cell(std::size_t i) const { return cell_number(i, sort_ncell_, sort_cell_size_); }
-
   // History of every touching contact before the lists change, and the ledger's spring
   // cache (cached_spring_loss), so that they survive the rebuild. When the grain order
   // stays (`same_order`: a rebuild between sorts) the old lists themselves are kept and
@@ -612,27 +565,7 @@ class EngineImpl final : public Engine {
   // Builds the grain list, the wall list and the intruder list from the current positions.
   void build_lists() {
     ++rebuilds_;
-    // bin grains (they are roughly sorted; the bins are exact). Only the layers of cells up
-    // to one above the highest grain are kept (the vertical is the slowest index of
-    // linear_cell, so they are a prefix): a tall box is mostly empty above the bed, and
-    // clearing and summing all its cells was a third of a 3D rebuild.
-    cell_of_.resize(n_);
-    std::size_t top = 0;
-    for (std::size_t i = 0; i < n_; ++i) { cell_of_[i] = linear_cell(i); top = std::max(top, cell_of_[i]); }
-    const std::size_t layer = ncells_total_ / static_cast<std::size_t>(ncell_[V]);
-    const std::size_t layers = std::min(static_cast<std::size_t>(ncell_[V]), top / layer + 2);
-    const std::size_t nc = n_ == 0 ? 0 : layers * layer;
-    cell_start_.assign(nc + 1, 0);
-    for (std::size_t i = 0; i < n_; ++i) ++cell_start_[cell_of_[i] + 1];
-    for (std::size_t c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
-    cell_items_.resize(n_);
-    cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n_; ++i) cell_items_[cell_fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-    used_cell_layers_ = static_cast<int>(layers);
-    // each cell's items are ascending (binned in grain order): its last is its largest
-    cell_last_.resize(nc);
-    for (std::size_t c = 0; c < nc; ++c)
-      cell_last_[c] = cell_start_[c + 1] > cell_start_[c] ? cell_items_[cell_start_[c + 1] - 1] : 0;
+    cells_.bin(g_, n_);
     // Rows in one visit of the cells per grain: each thread collects the rows of its share
     // of grains in its own buffers, which are then copied into place; each row is sorted by
     // partner index.
@@ -649,7 +582,7 @@ class EngineImpl final : public Engine {
       std::size_t count = 0;
       for (std::size_t i = r0; i < r1; ++i) {
         const std::size_t before = count;
-        count = visit_neighbours(i, skin, sj, count);
+        count = cells_.neighbours(g_, i, skin, sj, count);
         nbr_start_[i + 1] = count - before;
       }
 #pragma omp barrier
@@ -798,7 +731,7 @@ class EngineImpl final : public Engine {
       double del[Dim];
       pair_del(i, e, del);
       const double radsum = radi + g_.radius[nbr_j_[e]];
-      const bool near = rsq_of(del) < radsum * radsum;
+      const bool near = squared_length<Dim>(del) < radsum * radsum;
       split_near_[e] = near;
       count += near;
     }
@@ -854,108 +787,6 @@ class EngineImpl final : public Engine {
     if constexpr (Friction)
       for (std::size_t e = far0; e < m; ++e)
         if (!all_plus_zero(&shear_[e * H])) far_dirty_[(e - far0) / 8] = 1;
-  }
-
-  // The periodic image of a partner at separation u = x_i - x_j along d: the shift added
-  // to x_j, 0 or one box length (coordinates stray at most a little outside the box between
-  // sorts); an open axis never shifts (image_half_ infinite, image_len_ 0). An entry's shift
-  // is worked out again wherever it is needed instead of being stored with the entry (24
-  // bytes per entry that the pair loop streamed from memory): a partner is within
-  // radsum + skin, a few diameters, and the box is at least three cells wide, so u is
-  // nowhere near half the box and the shift is the same for the list's whole life.
-  // T: double, or lanes of them (pair_kernel).
-  template <class T>
-  static T image_shift(T u, T half, T len) {
-    return u > half ? len : (u < -half ? -len : T{});
-  }
-  double image_shift(int d, double u) const { return image_shift<double>(u, image_half_[d], image_len_[d]); }
-
-  // Writes the neighbours j > i of grain i within radsum + skin into buf_j from position
-  // `count` on (growing it as needed); returns the new
-  // count. The three cells along x are one run of cell_items_ (consecutive linear cells)
-  // unless they wrap, so 9 runs are scanned in 3D instead of 27 cells, and a run whose
-  // largest grain index is below i is skipped whole (cell_last_); each candidate is
-  // tested and appended without a branch (j > i and the distance test are each about even
-  // odds: as branches they mispredicted about once per candidate). The row comes out
-  // sorted by finish_row, so the order of the scan does not matter.
-  std::size_t visit_neighbours(std::size_t i, double skin, std::vector<Index>& buf_j, std::size_t count) const {
-    int ci[Dim];
-    for (int d = 0; d < Dim; ++d) ci[d] = cell_of(d, g_.x[d][i]);
-    // runs [cell_start_[first], cell_start_[last + 1]) of cell items
-    std::size_t run_lo[18], run_hi[18];
-    int runs = 0;
-    std::size_t total = 0;
-    const int n0 = ncell_[0];
-    const std::uint32_t* last = cell_last_.data();
-    auto add_run = [&](std::size_t base, int c_first, int c_last) {
-      // a run whose grains all come before i holds no partner j > i (below i's layer of
-      // cells, about half the runs, as the grains are sorted by cell)
-      std::uint32_t top = 0;
-      for (int c = c_first; c <= c_last; ++c) top = std::max(top, last[base + static_cast<std::size_t>(c)]);
-      if (top <= i) return;
-      const std::size_t lo = cell_start_[base + static_cast<std::size_t>(c_first)];
-      const std::size_t hi = cell_start_[base + static_cast<std::size_t>(c_last) + 1];
-      run_lo[runs] = lo; run_hi[runs] = hi; ++runs;
-      total += hi - lo;
-    };
-    constexpr int outer = Dim == 2 ? 3 : 9;
-    for (int k = 0; k < outer; ++k) {
-      // the outer axes' cells (y and the vertical in 3D, the vertical in 2D)
-      int kk = k;
-      bool skip = false;
-      std::size_t base = 0;
-      int cc[Dim];
-      for (int d = 1; d < Dim; ++d) {
-        int c = ci[d] + (kk % 3 - 1);
-        kk /= 3;
-        if (periodic_[d]) { if (c < 0) c += ncell_[d]; else if (c >= ncell_[d]) c -= ncell_[d]; }
-        else if (c < 0 || c >= (d == V ? used_cell_layers_ : ncell_[d])) { skip = true; break; }
-        cc[d] = c;
-      }
-      if (skip) continue;
-      for (int d = Dim - 1; d >= 1; --d) base = base * static_cast<std::size_t>(ncell_[d]) + static_cast<std::size_t>(cc[d]);
-      base *= static_cast<std::size_t>(n0);
-      const int a = ci[0] - 1, z = ci[0] + 1;
-      if (!periodic_[0]) add_run(base, std::max(a, 0), std::min(z, n0 - 1));
-      else if (a < 0) { add_run(base, n0 - 1, n0 - 1); add_run(base, 0, z); }
-      else if (z >= n0) { add_run(base, a, n0 - 1); add_run(base, 0, 0); }
-      else add_run(base, a, z);
-    }
-    if (buf_j.size() < count + total) {
-      const std::size_t want = std::max(2 * buf_j.size(), count + total + 1024);
-      buf_j.resize(want);
-    }
-    constexpr int D1 = Dim > 1 ? 1 : 0, D2 = Dim > 2 ? 2 : 0;
-    const double* x0 = g_.x[0].data(); const double* x1 = g_.x[D1].data(); const double* x2 = g_.x[D2].data();
-    const double* rad = g_.radius.data();
-    const std::uint32_t* items = cell_items_.data();
-    const double ri = rad[i];
-    Index* out_j = buf_j.data();
-    const std::uint32_t self = static_cast<std::uint32_t>(i);
-    // The candidates copied after the row so far, then in batches of kCandidates: tested in
-    // one vectorised loop, and compacted in place (a write never passes the read).
-    Index* cand = out_j + count;
-    std::size_t k = 0;
-    for (int r = 0; r < runs; ++r)
-      for (std::size_t s = run_lo[r]; s < run_hi[r]; ++s) cand[k++] = items[s];
-    Index take[kCandidates];
-    const double h0 = image_half_[0], l0 = image_len_[0], h1 = image_half_[D1], l1 = image_len_[D1];
-    for (std::size_t c0 = 0; c0 < total; c0 += kCandidates) {
-      const std::size_t c1 = std::min(total, c0 + kCandidates);
-#pragma GCC ivdep
-      for (std::size_t c = c0; c < c1; ++c) {
-        const Index j = cand[c];
-        double del[Dim];  // LAMMPS's minimum image, as in pair_lanes
-        lane_del(x0, x1, x2, i, j, h0, l0, h1, l1, del);
-        const double cut = ri + rad[j] + skin;
-        take[c - c0] = (j > self) & (rsq_of(del) < cut * cut);
-      }
-      for (std::size_t c = c0; c < c1; ++c) {
-        out_j[count] = cand[c];
-        count += take[c - c0];
-      }
-    }
-    return count;
   }
 
   // v = n copies of `value`, growing the capacity with room to spare: the lists' length
@@ -1072,7 +903,7 @@ class EngineImpl final : public Engine {
   void pair_del(std::size_t i, std::size_t e, double* del) const {
     const Index j = nbr_j_[e];
     for (int d = 0; d < Dim; ++d)
-      del[d] = periodic_[d] ? g_.x[d][i] - (g_.x[d][j] + image_shift(d, g_.x[d][i] - g_.x[d][j])) : g_.x[d][i] - g_.x[d][j];
+      del[d] = periodic_[d] ? g_.x[d][i] - (g_.x[d][j] + cells_.image().shift(d, g_.x[d][i] - g_.x[d][j])) : g_.x[d][i] - g_.x[d][j];
   }
 
   // defer_gravity: the grains' gravity left to the kick that follows (kick<true>)
@@ -1124,7 +955,7 @@ class EngineImpl final : public Engine {
     const Index j = nbr_j_[e];
     ContactInput<Dim> in;
     pair_del(i, e, in.del);
-    in.rsq = rsq_of(in.del);
+    in.rsq = squared_length<Dim>(in.del);
     const double radj = g_.radius[j];
     const double radsum = radi + radj;
     if (in.rsq >= radsum * radsum) {
@@ -1188,23 +1019,6 @@ class EngineImpl final : public Engine {
     }
   }
 
-  // del = r_i - r_j of an entry in the lane loops (pair_lanes, far_touch_flags), from the
-  // per-axis position arrays and image_shift's bounds of the two horizontal axes: the same
-  // numbers as pair_del (the vertical, the last axis, is never periodic; an open axis
-  // shifts by 0, and x_j + 0 is x_j). Its arguments are plain pointers and values, so that
-  // the loops stay vectorised (see pair_lanes).
-  [[gnu::always_inline]] static inline void lane_del(const double* x0, const double* x1, const double* x2, Index i,
-                                                     Index j, double h0, double l0, double h1, double l1, double* del) {
-    del[0] = x0[i] - (x0[j] + image_shift(x0[i] - x0[j], h0, l0));
-    if constexpr (Dim == 3) {
-      del[1] = x1[i] - (x1[j] + image_shift(x1[i] - x1[j], h1, l1));
-      del[2] = x2[i] - x2[j];
-    } else {
-      (void)x2; (void)h1; (void)l1;
-      del[1] = x1[i] - x1[j];
-    }
-  }
-
   // Where the lane loop writes entry e's force, torque factor and overlap: at e - base of
   // each array (the lists' own arrays with base 0, or one chunk's buffers).
   struct PairResultArrays {
@@ -1241,7 +1055,7 @@ class EngineImpl final : public Engine {
     const std::size_t base = out.base;
     const Index* ni = nbr_i_.data();
     const Index* nj = nbr_j_.data();
-    const double h0 = image_half_[0], h1 = image_half_[D1], l0 = image_len_[0], l1 = image_len_[D1];
+    const double h0 = cells_.image().half[0], h1 = cells_.image().half[D1], l0 = cells_.image().len[0], l1 = cells_.image().len[D1];
     double* shear = Friction ? shear_.data() : nullptr;
     Index* touching = touching_.data();
     Index* sliding = sliding_.data();
@@ -1251,8 +1065,8 @@ class EngineImpl final : public Engine {
     for (std::size_t e = e0; e < e1; ++e) {
       const Index i = ni[e], j = nj[e];
       ContactInput<Dim> in;
-      lane_del(x0, x1, x2, i, j, h0, l0, h1, l1, in.del);
-      in.rsq = rsq_of(in.del);
+      lane_del<Dim>(x0, x1, x2, i, j, h0, l0, h1, l1, in.del);
+      in.rsq = squared_length<Dim>(in.del);
       in.radi = rad[i];
       in.radj = rad[j];
       const double radsum = in.radi + in.radj;
@@ -1310,8 +1124,8 @@ class EngineImpl final : public Engine {
     double* shear = shear_.data();
     const double* rad = g_.radius.data();
     const double* pmeff = pair_meff_.data();
-    const V h0 = fl::splat(image_half_[0]), h1 = fl::splat(image_half_[D1]);
-    const V l0 = fl::splat(image_len_[0]), l1 = fl::splat(image_len_[D1]);
+    const V h0 = fl::splat(cells_.image().half[0]), h1 = fl::splat(cells_.image().half[D1]);
+    const V l0 = fl::splat(cells_.image().len[0]), l1 = fl::splat(cells_.image().len[D1]);
     const V zero = fl::splat(0.0);
     const double dt = cfg_.dt;
     const Law law = law_;
@@ -1330,7 +1144,7 @@ class EngineImpl final : public Engine {
       } else {
         in.del[1] = fl::gather(x1, i) - fl::gather(x1, j);
       }
-      in.rsq = rsq_of(in.del);
+      in.rsq = squared_length<Dim>(in.del);
       in.radi = fl::gather(rad, i);
       in.radj = fl::gather(rad, j);
       const V radsum = in.radi + in.radj;
@@ -1374,14 +1188,14 @@ class EngineImpl final : public Engine {
     const Index* ni = nbr_i_.data();
     const Index* nj = nbr_j_.data();
     const double* rad = g_.radius.data();
-    const double h0 = image_half_[0], h1 = image_half_[D1], l0 = image_len_[0], l1 = image_len_[D1];
+    const double h0 = cells_.image().half[0], h1 = cells_.image().half[D1], l0 = cells_.image().len[0], l1 = cells_.image().len[D1];
 #pragma GCC ivdep
     for (std::size_t e = c0; e < c1; ++e) {
       const Index i = ni[e], j = nj[e];
       double del[Dim];
-      lane_del(x0, x1, x2, i, j, h0, l0, h1, l1, del);
+      lane_del<Dim>(x0, x1, x2, i, j, h0, l0, h1, l1, del);
       const double radsum = rad[i] + rad[j];
-      flags[e - c0] = rsq_of(del) < radsum * radsum;
+      flags[e - c0] = squared_length<Dim>(del) < radsum * radsum;
     }
   }
 
@@ -1894,14 +1708,6 @@ class EngineImpl final : public Engine {
   }
   static constexpr std::size_t kDampingChunk = 4096;
 
-  // |del|^2, left to right; T: double or lanes of them (pair_kernel). (From the first
-  // square rather than from 0: squares are never -0, so 0 + s is s, bitwise.)
-  template <class T>
-  static T rsq_of(const T* del) {
-    T s = del[0] * del[0];
-    for (int d = 1; d < Dim; ++d) s = s + del[d] * del[d];
-    return s;
-  }
 
   double shear_energy(const double* sh, double scale) const {
     if constexpr (!Friction) return 0;
@@ -1978,7 +1784,7 @@ class EngineImpl final : public Engine {
       for (std::size_t e : row_entries(i)) {
         double del[Dim];
         pair_del(i, e, del);
-        const double rsq = rsq_of(del), radj = g_.radius[nbr_j_[e]], radsum = radi + radj;
+        const double rsq = squared_length<Dim>(del), radj = g_.radius[nbr_j_[e]], radsum = radi + radj;
         if (rsq >= radsum * radsum) { touching_[e] = 0; continue; }
         touching_[e] = 1;
         const double r = std::sqrt(rsq);
@@ -2253,7 +2059,7 @@ class EngineImpl final : public Engine {
       for (int d = 0; d < Dim; ++d)
         in.del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e * Dim + d]) * len_[d])
                                  : g_.x[d][i] - body_.x[d];
-      in.rsq = rsq_of(in.del);
+      in.rsq = squared_length<Dim>(in.del);
       const double radsum = g_.radius[i] + body_.radius;
       if (in.rsq >= radsum * radsum) {
         if constexpr (Ledger) {
@@ -2354,7 +2160,7 @@ class EngineImpl final : public Engine {
     ContactInput<Dim> in{};
     for (int d = 0; d < Dim; ++d) in.del[d] = 0;
     in.del[V] = dz;
-    in.rsq = rsq_of(in.del);
+    in.rsq = squared_length<Dim>(in.del);
     in.radi = body_.radius;
     in.radj = 0;
     for (int d = 0; d < Dim; ++d) in.vr[d] = body_.v[d];
@@ -2395,7 +2201,7 @@ class EngineImpl final : public Engine {
         const int ax = (w - 1) / 2;
         in.del[ax] = (w % 2 == 1) ? g_.x[ax][i] - lo_[ax] : -(hi_[ax] - g_.x[ax][i]);
       }
-      in.rsq = rsq_of(in.del);
+      in.rsq = squared_length<Dim>(in.del);
       const double rad = g_.radius[i];
       if (in.rsq > rad * rad) {
         if constexpr (Ledger) {
@@ -2460,16 +2266,7 @@ class EngineImpl final : public Engine {
   double max_radius_ = 0, min_radius_ = 0;
   Body body_;
 
-  int ncell_[Dim]{};
-  double cell_size_[Dim]{};
-  int sort_ncell_[Dim]{};         // the spatial sort's grid (cfg_.sort_skin)
-  double sort_cell_size_[Dim]{};
-  double image_half_[Dim]{}, image_len_[Dim]{};  // setup_cells: image_shift's bounds
-  std::size_t ncells_total_ = 0;
-  std::vector<std::size_t> cell_start_, cell_of_, cell_fill_;
-  std::vector<std::uint32_t> cell_last_;  // each binned cell's largest grain index (0 if empty)
-  int used_cell_layers_ = 0;  // vertical layers of cells binned by build_lists
-  std::vector<std::uint32_t> cell_items_;
+  CellGrid<Dim> cells_;
 
   // The grain lists come in two segments, each in row order and sorted by partner within a
   // row: the near entries [0, nbr_start_[n_]), whose grains touched when the lists were
@@ -2631,7 +2428,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       const Index j = nbr_j_[e2];
       double del[Dim];
       pair_del(i, e2, del);
-      const double r = std::sqrt(rsq_of(del));
+      const double r = std::sqrt(squared_length<Dim>(del));
       const double rs = g_.radius[i] + g_.radius[j];
       if (r >= rs) continue;
       add(rs - r, g_.radius[i] * g_.radius[j] / rs, Law::pair_scale(rs - r, g_.radius[i], g_.radius[j], rs), Friction ? &shear_[e2 * H] : nullptr);
@@ -2655,7 +2452,7 @@ std::array<double, 2> EngineImpl<Dim, Law, Friction>::elastic_energies() const {
       double del[Dim];
       for (int d = 0; d < Dim; ++d)
         del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e2 * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
-      const double r = std::sqrt(rsq_of(del));
+      const double r = std::sqrt(squared_length<Dim>(del));
       const double rs = g_.radius[i] + body_.radius;
       if (r >= rs) continue;
       add(rs - r, g_.radius[i] * body_.radius / rs, Law::pair_scale(rs - r, g_.radius[i], body_.radius, rs), Friction ? &body_contacts_.shear[e2 * H] : nullptr);
@@ -2735,7 +2532,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
   // earlier of a pair in the global order, whose row lists it on every rank holding both)
   const std::uint8_t* owned = halo_ != nullptr ? halo_->owned().data() : nullptr;
   auto push = [&](std::int32_t a, std::int32_t b, const double* del, const double* f, double overlap, bool slid) {
-    double rsq = rsq_of(del);
+    double rsq = squared_length<Dim>(del);
     double fdot = 0;
     for (int d = 0; d < Dim; ++d) fdot += f[d] * del[d];
     out.contact_i.push_back(a);
@@ -2755,7 +2552,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
       const Index j = nbr_j_[e];
       double del[Dim];
       pair_del(i, e, del);
-      double ov = g_.radius[i] + g_.radius[j] - std::sqrt(rsq_of(del));
+      double ov = g_.radius[i] + g_.radius[j] - std::sqrt(squared_length<Dim>(del));
       if (ov <= 0) continue;
       double f[Dim];
       for (int d = 0; d < Dim; ++d) f[d] = pair_f_[d][e];
@@ -2769,7 +2566,7 @@ void EngineImpl<Dim, Law, Friction>::snapshot(const SnapshotFields& fields, Snap
     double del[Dim];
     for (int d = 0; d < Dim; ++d)
       del[d] = periodic_[d] ? g_.x[d][i] - (body_.x[d] + static_cast<double>(body_contacts_.shift[e * Dim + d]) * len_[d]) : g_.x[d][i] - body_.x[d];
-    double ov = g_.radius[i] + body_.radius - std::sqrt(rsq_of(del));
+    double ov = g_.radius[i] + body_.radius - std::sqrt(squared_length<Dim>(del));
     if (ov <= 0) continue;
     push(static_cast<std::int32_t>(i), static_cast<std::int32_t>(n_), del, body_contacts_.out[e].f, ov, body_contacts_.sliding[e]);
   }
@@ -2944,7 +2741,6 @@ void EngineImpl<Dim, Law, Friction>::restore(const CheckpointState& s) {
     ledger_acc_.dissipated_sliding = s.ledger[2];
     ledger_acc_.integration_loss = s.ledger.size() >= 4 ? s.ledger[3] : 0.0;
   }
-  ncells_total_ = 0;
   setup_cells();
   if constexpr (Friction) {
     history_.clear_and_reserve(s.history_id_i.size());
