@@ -806,73 +806,11 @@ class EngineImpl final : public Engine {
   }
 
   // Walls: 0 the bottom, then 1,2 x lo/hi and 3,4 y lo/hi for non-periodic sides.
-  void build_wall_list() {
-    wall_contacts_.grain.clear(); wall_contacts_.wall.clear();
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double reach = g_.radius[i] + cfg_.skin;
-      if (g_.x[V][i] - lo_[V] < reach) { wall_contacts_.grain.push_back(static_cast<std::uint32_t>(i)); wall_contacts_.wall.push_back(0); }
-      for (int d = 0; d < V; ++d) {
-        if (periodic_[d]) continue;
-        if (g_.x[d][i] - lo_[d] < reach) { wall_contacts_.grain.push_back(static_cast<std::uint32_t>(i)); wall_contacts_.wall.push_back(1 + 2 * d); }
-        if (hi_[d] - g_.x[d][i] < reach) { wall_contacts_.grain.push_back(static_cast<std::uint32_t>(i)); wall_contacts_.wall.push_back(2 + 2 * d); }
-      }
-    }
-    const std::size_t m = wall_contacts_.grain.size();
-    wall_contacts_.touching.assign(m, 0);
-    wall_contacts_.sliding.assign(m, 0);
-    wall_contacts_.out.resize(m);
-    if (ledger_on()) wall_contacts_.fd.assign(m * 3 * Dim, 0.0);
-    if constexpr (Friction) {
-      wall_contacts_.shear.assign(m * H, 0.0);
-      for (std::size_t e = 0; e < m; ++e)
-        if (history_.get(g_.id[wall_contacts_.grain[e]], -2 - wall_contacts_.wall[e], &wall_contacts_.shear[e * H])) wall_contacts_.touching[e] = 1;
-    }
-  }
+  void build_wall_list() { wall_contacts_.template build<H>(g_, n_, cfg_.skin, lo_, hi_, periodic_, ledger_on(), history_); }
 
   void build_intruder_list() {
     if (!body_.present) return;
-    if constexpr (Friction) {
-      // keep the intruder's history across its own rebuilds
-      PairHistoryTable<Dim> local;
-      local.clear_and_reserve(body_contacts_.grain.size());
-      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
-        if (body_contacts_.touching[e]) local.put(body_contacts_.grain_id[e], body_.id, &body_contacts_.shear[e * H]);
-      fill_intruder_list();
-      body_contacts_.shear.assign(body_contacts_.grain.size() * H, 0.0);
-      for (std::size_t e = 0; e < body_contacts_.grain.size(); ++e)
-        if (local.get(g_.id[body_contacts_.grain[e]], body_.id, &body_contacts_.shear[e * H])) body_contacts_.touching[e] = 1;
-    } else {
-      fill_intruder_list();
-    }
-  }
-
-  void fill_intruder_list() {
-    body_contacts_.grain.clear(); body_contacts_.shift.clear(); body_contacts_.grain_id.clear();
-    for (std::size_t i = 0; i < n_; ++i) {
-      double rsq = 0;
-      std::int8_t sh[Dim];
-      for (int d = 0; d < Dim; ++d) {
-        double del = g_.x[d][i] - body_.x[d];
-        sh[d] = 0;
-        if (periodic_[d]) {
-          double k2 = std::nearbyint(del / len_[d]);
-          sh[d] = static_cast<std::int8_t>(k2);
-          del = g_.x[d][i] - (body_.x[d] + k2 * len_[d]);
-        }
-        rsq += del * del;
-      }
-      const double cut = g_.radius[i] + body_.radius + cfg_.intruder_skin;
-      if (rsq < cut * cut) {
-        body_contacts_.grain.push_back(static_cast<std::uint32_t>(i));
-        body_contacts_.grain_id.push_back(g_.id[i]);
-        for (int d = 0; d < Dim; ++d) body_contacts_.shift.push_back(sh[d]);
-      }
-    }
-    const std::size_t m = body_contacts_.grain.size();
-    body_contacts_.touching.assign(m, 0);
-    body_contacts_.sliding.assign(m, 0);
-    body_contacts_.out.resize(m);
-    if (ledger_on()) body_contacts_.fd.assign(m * 3 * Dim, 0.0);
+    body_contacts_.template build<H>(g_, n_, body_.x, body_.radius, body_.id, cfg_.intruder_skin, periodic_, len_, ledger_on());
     for (int d = 0; d < Dim; ++d) body_.xbuild[d] = body_.x[d];
   }
 
