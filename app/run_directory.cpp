@@ -52,9 +52,9 @@ std::size_t clear_previous_outputs(const std::string& dir_name) {
     return (n.rfind("frame_", 0) == 0 && (has_extension(p, ".vtu") || has_extension(p, ".part"))) || n == "run.pvd" ||
            n == "run.pvd.part" || n == "crater_state.py";
   }, removed);
-  // (NAME.mp4.part: a video whose writer was killed before it finished)
+  // (NAME.mp4.part, NAME.mp4.PID-K.part: a video whose writer was killed before it finished)
   const auto video = [](const fs::path& p) {
-    return has_extension(p, ".mp4") || (has_extension(p, ".part") && p.stem().extension() == ".mp4");
+    return has_extension(p, ".mp4") || (has_extension(p, ".part") && p.filename().string().find(".mp4.") != std::string::npos);
   };
   clear_files(dir / "videos" / "supplemental", video, removed);
   // an in-situ video's segments and their state.txt (render/video_sink.hpp): NAME.mp4.segments/

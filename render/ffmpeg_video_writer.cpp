@@ -1,5 +1,6 @@
 #include "render/ffmpeg_video_writer.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <csignal>
@@ -16,9 +17,14 @@
 
 namespace crater {
 
+std::string unfinished_path(const std::string& path) {
+  static std::atomic<unsigned> count{0};
+  return path + "." + std::to_string(::getpid()) + "-" + std::to_string(count++) + ".part";
+}
+
 FfmpegVideoWriter::FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset,
                                      int nice)
-    : path_(path), part_path_(path + ".part"), width_(width), height_(height) {
+    : path_(path), part_path_(unfinished_path(path)), width_(width), height_(height) {
   if (width % 2 || height % 2 || width <= 0 || height <= 0)
     throw std::runtime_error("video " + path + ": frame size must be even, got " + std::to_string(width) + "x" +
                              std::to_string(height));

@@ -17,6 +17,13 @@ namespace crater {
 // medians of 5 in two sets; docs/rendering.md).
 inline constexpr int kInSituEncoderNice = 19;
 
+// The name a video (or a join of segments) is written under until it is finished:
+// PATH.PID-K.part, K counting the writers of this process. One name per writer, because an
+// encoder outlives a run killed by SIGKILL (it is out of crater's process group, and finishes
+// the frames it was sent), and the run resumed at once writes the same segment again: under
+// one shared name the two ffmpeg processes wrote into one file.
+std::string unfinished_path(const std::string& path);
+
 class FfmpegVideoWriter {
  public:
   // width, height even (H.264 yuv420p); fps >= 1. Throws std::runtime_error if ffmpeg
@@ -24,8 +31,8 @@ class FfmpegVideoWriter {
   // preset: an x264 preset (is_x264_preset). nice: the encoder's scheduling niceness
   // (0-19, added to the caller's); in-situ video passes kInSituEncoderNice.
   FfmpegVideoWriter(const std::string& path, int width, int height, int fps, const std::string& preset, int nice = 0);
-  // ffmpeg writes PATH.part; close() renames it to PATH once ffmpeg has finished it. The
-  // destructor of a writer not closed (an exception on the way) removes PATH.part.
+  // ffmpeg writes unfinished_path(PATH); close() renames it to PATH once ffmpeg has
+  // finished it. The destructor of a writer not closed (an exception on the way) removes it.
   ~FfmpegVideoWriter();
   FfmpegVideoWriter(const FfmpegVideoWriter&) = delete;
   FfmpegVideoWriter& operator=(const FfmpegVideoWriter&) = delete;

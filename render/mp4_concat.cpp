@@ -1,5 +1,7 @@
 #include "render/mp4_concat.hpp"
 
+#include "render/ffmpeg_video_writer.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -46,7 +48,7 @@ std::string read_all(const std::string& path) {
 void concatenate_mp4(const std::vector<Mp4Part>& parts, const std::string& path) {
   namespace fs = std::filesystem;
   if (parts.empty()) throw std::invalid_argument("concatenate_mp4: no parts");
-  const std::string part = path + ".part", list = path + ".concat.txt", log = path + ".concat.log";
+  const std::string part = unfinished_path(path), list = path + ".concat.txt", log = path + ".concat.log";
   {
     std::ofstream out(list, std::ios::trunc);
     out << "ffconcat version 1.0\n";

@@ -190,6 +190,9 @@ void VideoSink::resume(const RunInfo& info, const ResumePoint& at) {
   fs::remove(resolved_path_, ec);
   fs::remove(resolved_path_ + ".part", ec);
   std::vector<fs::path> later;
+  const std::string joining = fs::path(resolved_path_).filename().string() + ".";  // unfinished_path's
+  for (const auto& e : fs::directory_iterator(fs::path(resolved_path_).parent_path(), ec))
+    if (e.path().extension() == ".part" && e.path().filename().string().rfind(joining, 0) == 0) later.push_back(e.path());
   for (const auto& e : fs::directory_iterator(segment_directory(), ec)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() == ".part") later.push_back(e.path());

@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "unfinished_video.hpp"
+
 namespace {
 struct Result {
   int status = -1;
@@ -67,7 +69,7 @@ TEST(RenderCommand, AViewTheInputCannotFeedStopsBeforeAnyFrame) {
   EXPECT_NE(r.output.find("--view force-chains needs the contacts"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--local-dump"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_FALSE(std::filesystem::exists(out + ".part"));
+  EXPECT_FALSE(crater::test::unfinished_video_left(out));
   std::filesystem::remove_all(dir);
 }
 

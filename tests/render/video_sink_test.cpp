@@ -11,6 +11,7 @@
 
 #include "ffprobe.hpp"
 #include "pixel_probe.hpp"
+#include "unfinished_video.hpp"
 #include "render/video_sink.hpp"
 #include "sim/scene.hpp"
 
@@ -90,8 +91,34 @@ TEST(FfmpegVideoWriter, OnlyAFinishedVideoGetsItsName) {
     for (int k = 0; k < 3; ++k) writer.write(frame);
   }
   EXPECT_FALSE(std::filesystem::exists(abandoned));
-  EXPECT_FALSE(std::filesystem::exists(abandoned.string() + ".part"));
-  EXPECT_FALSE(std::filesystem::exists(done.string() + ".part"));
+  EXPECT_FALSE(crater::test::unfinished_video_left(abandoned));
+  EXPECT_FALSE(crater::test::unfinished_video_left(done));
+  std::filesystem::remove_all(dir);
+}
+
+// The encoder of a run killed by SIGKILL finishes its frames after the run is gone, while
+// the run resumed at once writes the same segment again: two writers of one video at a
+// time must not write into one file (under one shared PATH.part the later one's open
+// truncated what the first had written, and the resumed video lost its frames).
+TEST(FfmpegVideoWriter, TwoWritersOfOneVideoDoNotShareAFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-video-two-writers-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto video = dir / "0001.mp4";
+  const std::vector<std::uint8_t> frame(64 * 64 * 3, 200);
+  {
+    FfmpegVideoWriter kept(video.string(), 64, 64, 10, "ultrafast");
+    for (int k = 0; k < 5; ++k) kept.write(frame);
+    {
+      // the killed run's encoder: started after, abandoned without close()
+      FfmpegVideoWriter orphan(video.string(), 64, 64, 10, "ultrafast");
+      for (int k = 0; k < 2; ++k) orphan.write(frame);
+      kept.close();
+    }
+  }
+  ASSERT_TRUE(std::filesystem::exists(video));
+  EXPECT_EQ(ffprobe(video.string()).at("nb_read_frames"), "5");
+  EXPECT_FALSE(crater::test::unfinished_video_left(video));
   std::filesystem::remove_all(dir);
 }
 
