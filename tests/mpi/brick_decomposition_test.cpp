@@ -132,17 +132,9 @@ void broadcast_from_rank_0(CheckpointState& s) {
   s.step = ints[0]; s.overlap_step = ints[1]; s.overlap_id_i = ints[2]; s.overlap_id_j = ints[3]; s.has_records = ints[4] != 0;
 }
 
-// The values of positions, velocities and spins of the engine's frame that are not the
-// reference frame's to the bit, particle by particle (matched by id).
-int bits_differing(const Engine& e, const Snapshot& reference) {
-  SnapshotFields all;
-  all.velocities = all.spins = true;
-  Snapshot s;
-  e.snapshot(all, s);  // (a decomposed engine's on rank 0: every rank's grains)
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  if (rank != 0 && s.particle_count() == 0) return 0;
-  EXPECT_EQ(s.particle_count(), reference.particle_count());
+// The values of positions, velocities and spins of frame s that are not the reference
+// frame's to the bit, particle by particle (matched by id).
+int frame_bits_differing(const Snapshot& s, const Snapshot& reference) {
   std::map<std::int64_t, std::size_t> at;
   for (std::size_t k = 0; k < reference.particle_count(); ++k) at[reference.id[k]] = k;
   int differ = 0;
@@ -153,6 +145,19 @@ int bits_differing(const Engine& e, const Snapshot& reference) {
                 !same_bits(s.velocity[3 * k + d], reference.velocity[3 * j + d]) || !same_bits(s.omega[3 * k + d], reference.omega[3 * j + d]);
   }
   return differ;
+}
+
+// The same for the engine's frame.
+int bits_differing(const Engine& e, const Snapshot& reference) {
+  SnapshotFields all;
+  all.velocities = all.spins = true;
+  Snapshot s;
+  e.snapshot(all, s);  // (a decomposed engine's on rank 0: every rank's grains)
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0 && s.particle_count() == 0) return 0;
+  EXPECT_EQ(s.particle_count(), reference.particle_count());
+  return frame_bits_differing(s, reference);
 }
 
 template <int Dim>
@@ -308,16 +313,7 @@ TEST(BrickDecomposition, DecomposedEngineShowsTheWholeRun) {
     return;
   }
   ASSERT_EQ(b.particle_count(), a.particle_count());
-  std::map<std::int64_t, std::size_t> at;
-  for (std::size_t k = 0; k < a.particle_count(); ++k) at[a.id[k]] = k;
-  int differ = 0;
-  for (std::size_t k = 0; k < b.particle_count(); ++k) {
-    const std::size_t j = at.at(b.id[k]);
-    for (int d = 0; d < 3; ++d)
-      differ += !same_bits(a.position[3 * j + d], b.position[3 * k + d]) || !same_bits(a.velocity[3 * j + d], b.velocity[3 * k + d]) ||
-                !same_bits(a.omega[3 * j + d], b.omega[3 * k + d]);
-  }
-  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(frame_bits_differing(b, a), 0);
   EXPECT_TRUE(std::is_sorted(b.id.begin(), b.id.end()));
   // the contacts (force chains): each once, with one rank's forces to the bit
   Snapshot ca_frame, cb_frame;
