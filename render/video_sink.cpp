@@ -188,9 +188,9 @@ void VideoSink::resume(const RunInfo& info, const ResumePoint& at) {
   std::error_code ec;
   // the video a stop joined (or was joining) goes: it is joined again at the end
   fs::remove(resolved_path_, ec);
-  fs::remove(resolved_path_ + ".part", ec);
   std::vector<fs::path> later;
-  const std::string joining = fs::path(resolved_path_).filename().string() + ".";  // unfinished_path's
+  // its unfinished files (PATH.part of end()'s link, unfinished_path's of a join)
+  const std::string joining = fs::path(resolved_path_).filename().string() + ".";
   for (const auto& e : fs::directory_iterator(fs::path(resolved_path_).parent_path(), ec))
     if (e.path().extension() == ".part" && e.path().filename().string().rfind(joining, 0) == 0) later.push_back(e.path());
   for (const auto& e : fs::directory_iterator(segment_directory(), ec)) {
