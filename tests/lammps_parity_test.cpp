@@ -86,9 +86,12 @@ TEST_P(LammpsParity, PositionsAndWallForceAgree) {
   ParticleInit bed = make_bed(c.dim, c.model, lo, hi, c.intruder, density);
   std::string name = std::string("crater_parity_") + c.name;
 #ifdef CRATER_PARITY_OVER_RANKS
-  int rank = 0;
+  // a directory per rank and per rank count: the test runs under 2 and 3 ranks, at the same
+  // time when ctest runs tests in parallel
+  int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  name += "_rank" + std::to_string(rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  name += "_of" + std::to_string(ranks) + "_rank" + std::to_string(rank);
 #endif
   fs::path dir = fs::temp_directory_path() / name;
   fs::remove_all(dir);
